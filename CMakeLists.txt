@@ -1,0 +1,65 @@
+cmake_minimum_required(VERSION 3.22)
+project(scarab VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+add_compile_options(-Wall -Wextra -Wpedantic)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(fmt REQUIRED)
+find_package(GTest REQUIRED)
+find_package(benchmark REQUIRED)
+
+# Controller core: the paper's neural control. Links nothing heavy.
+add_library(scarab_core
+  src/core/legs.cpp
+  src/core/cpg.cpp
+  src/core/pfn.cpp
+  src/core/roc.cpp
+  src/core/controller_params.cpp
+  src/core/controller.cpp)
+target_include_directories(scarab_core PUBLIC src)
+
+# YAML reading/writing of typed parameter structs.
+add_library(scarab_config src/config/yaml_io.cpp src/config/controller_yaml.cpp)
+target_link_libraries(scarab_config PUBLIC scarab_core yaml-cpp fmt::fmt)
+
+# The `scarab` command.
+add_executable(scarab apps/scarab_main.cpp apps/signals_command.cpp)
+target_include_directories(scarab PRIVATE ${CMAKE_SOURCE_DIR})
+target_link_libraries(scarab PRIVATE scarab_config CLI11::CLI11 fmt::fmt)
+
+enable_testing()
+include(GoogleTest)
+
+function(scarab_test name)
+  add_executable(${name} ${ARGN})
+  target_include_directories(${name} PRIVATE ${CMAKE_SOURCE_DIR}/tests)
+  target_link_libraries(${name} PRIVATE scarab_config GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE
+    SCARAB_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+    SCARAB_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+scarab_test(test_core
+  tests/core/test_cpg.cpp
+  tests/core/test_pfn.cpp
+  tests/core/test_roc.cpp
+  tests/core/test_controller.cpp)
+scarab_test(test_alloc tests/core/test_allocation.cpp)
+scarab_test(test_config tests/config/test_controller_yaml.cpp)
+scarab_test(test_cli tests/apps/test_signals_command.cpp)
+add_dependencies(test_cli scarab)
+
+add_executable(bench_controller bench/bench_controller.cpp)
+target_link_libraries(bench_controller PRIVATE scarab_core benchmark::benchmark)

@@ -1,0 +1,186 @@
+// `scarab signals`: the controller alone on a synthetic IMU, one CSV row per
+// control step (joint targets and every internal signal), so that traces
+// like the paper's Fig. 5C can be drawn without a simulator.
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <numbers>
+#include <string>
+
+#include "apps/commands.hpp"
+#include "config/controller_yaml.hpp"
+#include "core/controller.hpp"
+
+namespace scarab::app {
+namespace {
+
+struct SignalsOptions {
+  long steps = 600;
+  std::string out;
+  std::string controller_config;
+  double roll_deg = 0.0;
+  double pitch_deg = 0.0;
+  std::string profile = "constant";
+  double profile_period_s = 4.0;
+};
+
+/// The synthetic IMU: the given angles, shaped by the profile over time t (s).
+Observation synthetic_imu(const SignalsOptions& o, double t, double duration) {
+  double shape = 1.0;
+  if (o.profile == "ramp") {
+    shape = duration > 0.0 ? t / duration : 1.0;
+  } else if (o.profile == "sine") {
+    shape = std::sin(2.0 * std::numbers::pi * t / o.profile_period_s);
+  } else if (o.profile == "step") {
+    shape = t >= 0.5 * duration ? 1.0 : 0.0;
+  }
+  return {o.roll_deg * shape, o.pitch_deg * shape};
+}
+
+/// What a user wants to know of a signals run: gait period, tripod phase,
+/// duty factors, BC excursions and how often ROC acted. The first two
+/// periods are start-up and not counted.
+class GaitSummary {
+ public:
+  explicit GaitSummary(const ControllerParams& p) {
+    for (Leg leg : kAllLegs) {
+      const LegGroupParams& g = p.motor.groups[index(group_of(leg))];
+      lift_threshold_[index(leg)] =
+          deg_to_rad(g.cf_bias_deg) + 0.05 * p.motor.overall_amplitude_rad * g.cf_amplitude;
+    }
+    skip_ = p.tripod_delay_steps + 2 * static_cast<long>(cpg_period_steps(p.cpg));
+  }
+
+  void add(const BallRollingController& c) {
+    const long k = c.step_count() - 1;
+    const auto& s = c.state();
+    if (k < skip_) {
+      prev_r1_ = s.cpg[index(Leg::R1)].output[0];
+      prev_l1_ = s.cpg[index(Leg::L1)].output[0];
+      return;
+    }
+    ++steps_;
+    for (Leg leg : kAllLegs) {
+      const std::size_t l = index(leg);
+      stance_[l] += c.targets()[joint_index(leg, Joint::CF)] < lift_threshold_[l];
+      const double bc = c.targets()[joint_index(leg, Joint::BC)];
+      bc_min_[l] = std::min(bc_min_[l], bc);
+      bc_max_[l] = std::max(bc_max_[l], bc);
+    }
+    const double r1 = s.cpg[index(Leg::R1)].output[0];
+    const double l1 = s.cpg[index(Leg::L1)].output[0];
+    if (prev_r1_ < 0.0 && r1 >= 0.0) {
+      if (last_r1_cross_ >= 0) {
+        period_sum_ += static_cast<double>(k - last_r1_cross_);
+        ++periods_;
+      }
+      last_r1_cross_ = k;
+    }
+    if (prev_l1_ < 0.0 && l1 >= 0.0 && last_r1_cross_ >= 0) {
+      lag_sum_ += static_cast<double>(k - last_r1_cross_);
+      ++lags_;
+    }
+    prev_r1_ = r1;
+    prev_l1_ = l1;
+    roll_active_ += c.signal_by_index(kRollInhibitionSignal) > 0.0 ||
+                    c.signal_by_index(kMLeftSignal) > 0.0 || c.signal_by_index(kMRightSignal) > 0.0;
+    pitch_active_ += c.signal_by_index(kSfFrontSignal) < 0.999 || c.signal_by_index(kSfBackSignal) < 0.999;
+  }
+
+  void print(const ControllerParams& p) const {
+    if (steps_ == 0 || periods_ == 0) {
+      std::printf("too few steps for a gait summary (need more than %ld)\n", skip_);
+      return;
+    }
+    const double period = period_sum_ / periods_;
+    const double phase = lags_ > 0 ? 2.0 * std::numbers::pi * (lag_sum_ / lags_) / period : 0.0;
+    std::printf("controller %s: CPG period %.1f steps (%.2f s), tripod phase L1-R1 %.2f rad (pi = 3.14)\n",
+                std::string(kControllerVariantNames[static_cast<std::size_t>(p.variant)]).c_str(),
+                period, period / p.control_rate_hz, phase);
+    std::printf("leg  duty  BC range (deg)\n");
+    for (Leg leg : kAllLegs) {
+      const std::size_t l = index(leg);
+      std::printf("%s   %.2f  %6.1f .. %5.1f\n", std::string(name(leg)).c_str(),
+                  static_cast<double>(stance_[l]) / steps_, rad_to_deg(bc_min_[l]),
+                  rad_to_deg(bc_max_[l]));
+    }
+    std::printf("ROC active: roll %.0f %% of steps, pitch %.0f %%\n", 100.0 * roll_active_ / steps_,
+                100.0 * pitch_active_ / steps_);
+  }
+
+ private:
+  std::array<double, kLegCount> lift_threshold_{};
+  std::array<long, kLegCount> stance_{};
+  std::array<double, kLegCount> bc_min_{1e9, 1e9, 1e9, 1e9, 1e9, 1e9};
+  std::array<double, kLegCount> bc_max_{-1e9, -1e9, -1e9, -1e9, -1e9, -1e9};
+  long skip_ = 0, steps_ = 0, last_r1_cross_ = -1, periods_ = 0, lags_ = 0;
+  long roll_active_ = 0, pitch_active_ = 0;
+  double prev_r1_ = 0.0, prev_l1_ = 0.0, period_sum_ = 0.0, lag_sum_ = 0.0;
+};
+
+int run_signals(const SignalsOptions& o) {
+  ControllerParams params;
+  if (!o.controller_config.empty()) params = config::load_controller_params(o.controller_config);
+  BallRollingController controller(params);
+
+  std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(std::fopen(o.out.c_str(), "w"), &std::fclose);
+  if (!file) throw UsageError(o.out + ": cannot open for writing");
+  std::FILE* f = file.get();
+
+  std::fputs("step,time_s,roll_deg,pitch_deg", f);
+  for (Leg leg : kAllLegs) {
+    for (Joint joint : kAllJoints) {
+      std::fprintf(f, ",%s.%s", std::string(name(leg)).c_str(), std::string(name(joint)).c_str());
+    }
+  }
+  for (const std::string& n : BallRollingController::signal_names()) std::fprintf(f, ",%s", n.c_str());
+  std::fputc('\n', f);
+
+  const double dt = 1.0 / params.control_rate_hz;
+  const double duration = static_cast<double>(o.steps) * dt;
+  GaitSummary summary(params);
+  for (long k = 0; k < o.steps; ++k) {
+    const double t = static_cast<double>(k) * dt;
+    const Observation imu = synthetic_imu(o, t, duration);
+    const JointArray& q = controller.step(imu);
+    summary.add(controller);
+    std::fprintf(f, "%ld,%.6f,%.9g,%.9g", k, t, imu.roll_deg, imu.pitch_deg);
+    for (double v : q) std::fprintf(f, ",%.9g", v);
+    for (double v : controller.signals()) std::fprintf(f, ",%.9g", v);
+    std::fputc('\n', f);
+  }
+  if (std::fflush(f) != 0 || std::ferror(f)) throw UsageError(o.out + ": write failed");
+  std::printf("wrote %ld steps (%.2f s at %.0f Hz) of %zu joint targets and %zu signals to %s\n",
+              o.steps, duration, params.control_rate_hz, kJointCount, kSignalCount, o.out.c_str());
+  summary.print(params);
+  return 0;
+}
+
+}  // namespace
+
+Command add_signals_command(CLI::App& app) {
+  auto options = std::make_shared<SignalsOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "signals", "Run the controller alone on a synthetic IMU and write its signals as CSV");
+  cmd->add_option("--steps", options->steps, "Control steps to run (at the control rate)")
+      ->check(CLI::Range(1L, 10000000L));
+  cmd->add_option("--out", options->out, "CSV file to write")->required();
+  cmd->add_option("--controller-config", options->controller_config,
+                  "Controller YAML (top level 'controller:'); defaults otherwise")
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--roll", options->roll_deg, "IMU roll, degrees (right side down > 0)")
+      ->check(CLI::Range(-180.0, 180.0));
+  cmd->add_option("--pitch", options->pitch_deg, "IMU pitch, degrees (head down > 0)")
+      ->check(CLI::Range(-180.0, 180.0));
+  cmd->add_option("--profile", options->profile,
+                  "How the angles vary: constant, ramp (0 to the value), step (at half time), "
+                  "sine (amplitude = value)")
+      ->check(CLI::IsMember({"constant", "ramp", "step", "sine"}));
+  cmd->add_option("--profile-period-s", options->profile_period_s, "Period of the sine profile, s")
+      ->check(CLI::Range(0.01, 1e6));
+  return {cmd, [options] { return run_signals(*options); }};
+}
+
+}  // namespace scarab::app

@@ -1,0 +1,140 @@
+#include "config/yaml_io.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+namespace scarab::config {
+
+YamlReader::YamlReader(const YAML::Node& node, std::string source, std::string prefix)
+    : source_(std::move(source)) {
+  frames_.push_back({node, std::move(prefix), {}});
+}
+
+std::string YamlReader::join(std::string_view key) const {
+  const std::string& path = frames_.back().path;
+  return path.empty() ? std::string(key) : path + "." + std::string(key);
+}
+
+void YamlReader::fail(std::string_view key, const std::string& problem) const {
+  throw ConfigError(source_ + ": " + join(key) + ": " + problem);
+}
+
+YAML::Node YamlReader::enter(std::string_view key) {
+  Frame& frame = frames_.back();
+  frame.seen.insert(std::string(key));
+  // operator[] on a const node never inserts.
+  const YAML::Node& node = frame.node;
+  return node[std::string(key)];
+}
+
+std::string YamlReader::scalar(std::string_view key, const YAML::Node& node) const {
+  if (!node.IsScalar()) fail(key, "expected a single value");
+  return node.Scalar();
+}
+
+void YamlReader::number(std::string_view key, double& value, double min, double max) {
+  YAML::Node node = enter(key);
+  if (!node) return;
+  const std::string raw = scalar(key, node);
+  double parsed = 0.0;
+  try {
+    parsed = node.as<double>();
+  } catch (const YAML::Exception&) {
+    std::ostringstream msg;
+    msg << "expected a number in [" << min << ", " << max << "], got '" << raw << "'";
+    fail(key, msg.str());
+  }
+  if (!std::isfinite(parsed) || parsed < min || parsed > max) {
+    std::ostringstream msg;
+    msg << "value " << raw << " is out of range (allowed: [" << min << ", " << max << "])";
+    fail(key, msg.str());
+  }
+  value = parsed;
+}
+
+void YamlReader::integer(std::string_view key, long& value, long min, long max) {
+  YAML::Node node = enter(key);
+  if (!node) return;
+  const std::string raw = scalar(key, node);
+  long parsed = 0;
+  try {
+    parsed = node.as<long>();
+  } catch (const YAML::Exception&) {
+    std::ostringstream msg;
+    msg << "expected an integer in [" << min << ", " << max << "], got '" << raw << "'";
+    fail(key, msg.str());
+  }
+  if (parsed < min || parsed > max) {
+    std::ostringstream msg;
+    msg << "value " << raw << " is out of range (allowed: [" << min << ", " << max << "])";
+    fail(key, msg.str());
+  }
+  value = parsed;
+}
+
+void YamlReader::integer(std::string_view key, int& value, int min, int max) {
+  long wide = value;
+  integer(key, wide, min, max);
+  value = static_cast<int>(wide);
+}
+
+void YamlReader::boolean(std::string_view key, bool& value) {
+  YAML::Node node = enter(key);
+  if (!node) return;
+  const std::string raw = scalar(key, node);
+  try {
+    value = node.as<bool>();
+  } catch (const YAML::Exception&) {
+    fail(key, "expected true or false, got '" + raw + "'");
+  }
+}
+
+void YamlReader::text(std::string_view key, std::string& value) {
+  YAML::Node node = enter(key);
+  if (!node) return;
+  value = scalar(key, node);
+}
+
+void YamlReader::check_unknown_keys() const {
+  const Frame& frame = frames_.back();
+  for (const auto& entry : frame.node) {
+    const std::string key = entry.first.as<std::string>();
+    if (!frame.seen.count(key)) {
+      std::string known;
+      for (const auto& k : frame.seen) known += (known.empty() ? "" : ", ") + k;
+      throw ConfigError(source_ + ": " + join(key) + ": unknown key (known here: " + known + ")");
+    }
+  }
+}
+
+void YamlReader::finish() { check_unknown_keys(); }
+
+void YamlWriter::number(std::string_view key, double& value, double, double) {
+  out_ << YAML::Key << std::string(key) << YAML::Value << value;
+}
+void YamlWriter::integer(std::string_view key, int& value, int, int) {
+  out_ << YAML::Key << std::string(key) << YAML::Value << value;
+}
+void YamlWriter::integer(std::string_view key, long& value, long, long) {
+  out_ << YAML::Key << std::string(key) << YAML::Value << value;
+}
+void YamlWriter::boolean(std::string_view key, bool& value) {
+  out_ << YAML::Key << std::string(key) << YAML::Value << value;
+}
+void YamlWriter::text(std::string_view key, std::string& value) {
+  out_ << YAML::Key << std::string(key) << YAML::Value << YAML::DoubleQuoted << value;
+}
+
+YAML::Node load_yaml_file(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw ConfigError(path + ": cannot open the file");
+  try {
+    return YAML::Load(in);
+  } catch (const YAML::ParserException& e) {
+    throw ConfigError(path + ":" + std::to_string(e.mark.line + 1) + ":" +
+                      std::to_string(e.mark.column + 1) + ": malformed YAML: " + e.msg);
+  }
+}
+
+}  // namespace scarab::config

@@ -1,0 +1,130 @@
+#pragma once
+// Reading and writing typed parameter structs as YAML. A struct lists its
+// fields once in visit_fields(V&, T&); YamlReader and YamlWriter are the two
+// visitors. Reading rejects unknown keys, wrong types, and out-of-range or
+// non-finite values with a one-line ConfigError that names the file, the
+// full key and the allowed range. A key that is absent keeps the struct's
+// documented default, so a file may override only what it changes.
+#include <yaml-cpp/yaml.h>
+
+#include <array>
+#include <set>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace scarab::config {
+
+class ConfigError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+class YamlReader {
+ public:
+  /// node: the mapping that holds the fields; source: the file name for
+  /// messages; prefix: the key path of node ("controller").
+  YamlReader(const YAML::Node& node, std::string source, std::string prefix);
+
+  template <class Fn>
+  void section(std::string_view key, Fn&& visit_children) {
+    YAML::Node child = enter(key);
+    if (!child) return;
+    if (!child.IsMap()) fail(key, "expected a mapping");
+    frames_.push_back({child, join(key), {}});
+    visit_children();
+    check_unknown_keys();
+    frames_.pop_back();
+  }
+  void number(std::string_view key, double& value, double min, double max);
+  void integer(std::string_view key, int& value, int min, int max);
+  void integer(std::string_view key, long& value, long min, long max);
+  void boolean(std::string_view key, bool& value);
+  void text(std::string_view key, std::string& value);
+  template <class Enum, std::size_t N>
+  void choice(std::string_view key, Enum& value, const std::array<std::string_view, N>& names) {
+    YAML::Node child = enter(key);
+    if (!child) return;
+    const std::string given = scalar(key, child);
+    for (std::size_t k = 0; k < N; ++k) {
+      if (names[k] == given) {
+        value = static_cast<Enum>(k);
+        return;
+      }
+    }
+    std::string allowed;
+    for (std::size_t k = 0; k < N; ++k) allowed += (k ? ", " : "") + std::string(names[k]);
+    fail(key, "unknown value '" + given + "' (allowed: " + allowed + ")");
+  }
+
+  /// Call after visiting the top level: rejects keys no field claimed.
+  void finish();
+
+  [[noreturn]] void fail(std::string_view key, const std::string& problem) const;
+
+ private:
+  struct Frame {
+    YAML::Node node;
+    std::string path;
+    std::set<std::string> seen;
+  };
+  YAML::Node enter(std::string_view key);
+  std::string scalar(std::string_view key, const YAML::Node& node) const;
+  std::string join(std::string_view key) const;
+  void check_unknown_keys() const;
+
+  std::string source_;
+  std::vector<Frame> frames_;
+};
+
+class YamlWriter {
+ public:
+  explicit YamlWriter(YAML::Emitter& out) : out_(out) {}
+  template <class Fn>
+  void section(std::string_view key, Fn&& visit_children) {
+    out_ << YAML::Key << std::string(key) << YAML::Value << YAML::BeginMap;
+    visit_children();
+    out_ << YAML::EndMap;
+  }
+  void number(std::string_view key, double& value, double, double);
+  void integer(std::string_view key, int& value, int, int);
+  void integer(std::string_view key, long& value, long, long);
+  void boolean(std::string_view key, bool& value);
+  void text(std::string_view key, std::string& value);
+  template <class Enum, std::size_t N>
+  void choice(std::string_view key, Enum& value, const std::array<std::string_view, N>& names) {
+    out_ << YAML::Key << std::string(key) << YAML::Value
+         << std::string(names[static_cast<std::size_t>(value)]);
+  }
+
+ private:
+  YAML::Emitter& out_;
+};
+
+/// Parses a YAML file; a missing file or a syntax error becomes a ConfigError.
+YAML::Node load_yaml_file(const std::string& path);
+
+/// Reads the mapping under root_key of document into value (fields not given
+/// keep value's current contents). Unknown keys at any level are errors,
+/// including unknown keys beside root_key when strict_top_level is true.
+template <class T>
+void read_section(const YAML::Node& document, const std::string& source,
+                  const std::string& root_key, T& value, bool strict_top_level) {
+  if (!document || document.IsNull()) return;
+  YamlReader top(document, source, "");
+  if (!document.IsMap()) top.fail(root_key, "the file must hold a mapping");
+  top.section(root_key, [&] { visit_fields(top, value); });
+  if (strict_top_level) top.finish();
+}
+
+/// Writes value as the mapping under root_key, with full double precision
+/// so that reading it back gives the same numbers bit for bit.
+template <class T>
+void write_section(YAML::Emitter& out, const std::string& root_key, const T& value) {
+  T copy = value;
+  YamlWriter writer(out);
+  writer.section(root_key, [&] { visit_fields(writer, copy); });
+}
+
+}  // namespace scarab::config

@@ -1,0 +1,143 @@
+#include "core/controller.hpp"
+
+#include <stdexcept>
+#include <vector>
+
+#include "core/neurons.hpp"
+
+namespace scarab {
+namespace {
+
+constexpr std::size_t kLegSignals = kLegSignalNames.size();
+constexpr std::size_t kGlobalBase = kLegCount * kLegSignals;
+
+double clamp_to(double value, const JointRange& range) {
+  return neuron::piecewise_linear(value, range.min_rad, range.max_rad);
+}
+
+}  // namespace
+
+BallRollingController::BallRollingController(const ControllerParams& params) : params_(params) {
+  if (const std::string problem = validate(params_); !problem.empty()) {
+    throw std::invalid_argument(problem);
+  }
+  ControllerState s;
+  for (std::size_t leg = 0; leg < kLegCount; ++leg) {
+    s.cpg[leg] = cpg_initial_state(params_.cpg);
+    s.pfn[leg] = pfn_initial_state(params_.pfn, params_.cpg);
+  }
+  s.roc = roc_initial_state();
+  s.targets = posture();
+  s.signals.fill(0.0);
+  initial_state_ = s;
+  reset();
+}
+
+void BallRollingController::reset() { state_ = initial_state_; }
+
+JointArray BallRollingController::posture() const {
+  JointArray q{};
+  for (Leg leg : kAllLegs) {
+    const LegGroupParams& g = params_.motor.groups[index(group_of(leg))];
+    q[joint_index(leg, Joint::BC)] = clamp_to(deg_to_rad(g.bc_bias_deg), g.bc_range);
+    q[joint_index(leg, Joint::CF)] = clamp_to(deg_to_rad(g.cf_bias_deg), g.cf_range);
+    q[joint_index(leg, Joint::FT)] = clamp_to(deg_to_rad(g.ft_bias_deg), g.ft_range);
+  }
+  return q;
+}
+
+const JointArray& BallRollingController::step(const Observation& observation) {
+  ControllerState& s = state_;
+  const RocOutput roc =
+      roc_step(params_.roc, roll_control_enabled(params_.variant),
+               pitch_control_enabled(params_.variant), observation.roll_deg,
+               observation.pitch_deg, s.roc);
+
+  const double overall = params_.motor.overall_amplitude_rad;
+  for (Leg leg : kAllLegs) {
+    const std::size_t l = index(leg);
+    const LegGroup group = group_of(leg);
+    const LegGroupParams& g = params_.motor.groups[index(group)];
+
+    // Tripod by delayed activation: the second tripod's CPGs stay at their
+    // initial outputs for tripod_delay_steps steps.
+    if (in_first_tripod(leg) || s.step_count >= params_.tripod_delay_steps) {
+      cpg_step(params_.cpg, s.cpg[l]);
+    }
+    PfnState& pfn = s.pfn[l];
+    pfn_step(params_.pfn, s.cpg[l].output[0], g.walk_backward, pfn);
+
+    // Motor neurons: bias + weight * PFN drive (ROC scales the BC amplitude,
+    // Eq. 10-11, and raises the front legs' CF and FT, Eq. 5-6).
+    const double bc_bias = deg_to_rad(g.bc_bias_deg);
+    const double cf_bias = deg_to_rad(g.cf_bias_deg);
+    const double ft_bias = deg_to_rad(g.ft_bias_deg);
+    const double scale = group == LegGroup::Front ? roc.sf_front : roc.sf_back;
+    double bc = bc_bias + scale * overall * g.bc_amplitude * pfn.bc_drive;
+    double cf = cf_bias + overall * g.cf_amplitude * pfn.lift_drive;
+    double ft = ft_bias + overall * g.ft_amplitude * pfn.lift_drive;
+    if (group == LegGroup::Front) {
+      const double m = is_left(leg) ? roc.m_left : roc.m_right;
+      cf += params_.roc.k_cf_rad_per_deg * m;
+      ft += params_.roc.k_ft_rad_per_deg * m;
+    } else if (roc.roll_inhibition) {
+      // Shunting inhibition: middle and hind legs held at their biases.
+      bc = bc_bias;
+      cf = cf_bias;
+      ft = ft_bias;
+    }
+    s.targets[joint_index(leg, Joint::BC)] = clamp_to(bc, g.bc_range);
+    s.targets[joint_index(leg, Joint::CF)] = clamp_to(cf, g.cf_range);
+    s.targets[joint_index(leg, Joint::FT)] = clamp_to(ft, g.ft_range);
+
+    double* sig = s.signals.data() + l * kLegSignals;
+    sig[0] = s.cpg[l].output[0];
+    sig[1] = s.cpg[l].output[1];
+    sig[2] = pfn.pc1;
+    sig[3] = pfn.pc2;
+    sig[4] = pfn.protraction_ramp;
+    sig[5] = pfn.lift_ramp;
+    for (std::size_t k = 0; k < kPsnNeuronCount; ++k) sig[6 + k] = pfn.psn[k];
+    sig[18] = bc;
+    sig[19] = cf;
+    sig[20] = ft;
+  }
+
+  double* glob = s.signals.data() + kGlobalBase;
+  glob[0] = s.roc.has_sample ? s.roc.roll_filtered_deg : params_.roc.roll_reference_deg;
+  glob[1] = s.roc.has_sample ? s.roc.pitch_filtered_deg : params_.roc.pitch_reference_deg;
+  glob[2] = roc.roll_error_deg;
+  glob[3] = roc.pitch_error_deg;
+  glob[4] = roc.m_left;
+  glob[5] = roc.m_right;
+  glob[6] = roc.sf_front;
+  glob[7] = roc.sf_back;
+  glob[8] = roc.roll_inhibition ? 1.0 : 0.0;
+  glob[9] = roc.imu_fault ? 1.0 : 0.0;
+
+  ++s.step_count;
+  return s.targets;
+}
+
+std::span<const std::string> BallRollingController::signal_names() {
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> n;
+    n.reserve(kSignalCount);
+    for (Leg leg : kAllLegs) {
+      for (std::string_view s : kLegSignalNames) n.push_back(std::string(name(leg)) + "." + std::string(s));
+    }
+    for (std::string_view s : kGlobalSignalNames) n.emplace_back(s);
+    return n;
+  }();
+  return names;
+}
+
+double BallRollingController::signal(std::string_view signal_name) const {
+  const auto names = signal_names();
+  for (std::size_t k = 0; k < names.size(); ++k) {
+    if (names[k] == signal_name) return state_.signals[k];
+  }
+  throw std::out_of_range("unknown controller signal '" + std::string(signal_name) + "'");
+}
+
+}  // namespace scarab

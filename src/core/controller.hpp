@@ -1,0 +1,97 @@
+#pragma once
+// The ball-rolling controller: one LCPG module (CPG + PFN + motor neurons)
+// per leg, tripod coupling by delayed activation, and ROC (paper section 4).
+//
+//   BallRollingController c(params);
+//   c.reset();
+//   every 1/60 s: const JointArray& q = c.step({roll_deg, pitch_deg});
+//
+// step() allocates nothing and reads no clock; the same observations give
+// the same targets bit for bit. Every internal signal is readable by name.
+#include <array>
+#include <cstddef>
+#include <span>
+#include <string>
+#include <string_view>
+
+#include "core/controller_params.hpp"
+
+namespace scarab {
+
+/// What the controller senses: the IMU's roll and pitch, degrees (roll > 0
+/// with the right side down, pitch > 0 with the head down; x forward, y left,
+/// z up). Nothing else: the paper's controller uses no joint feedback.
+struct Observation {
+  double roll_deg = 0.0;
+  double pitch_deg = 0.0;
+};
+
+/// Per-leg signals, in this order, named "<leg>.<signal>".
+inline constexpr std::array<std::string_view, 21> kLegSignalNames = {
+    "cpg0", "cpg1", "pc1",  "pc2",  "ramp_bc", "ramp_lift", "P1",    "P2",    "P3",   "P4",  "P5",
+    "P6",   "P7",   "P8",   "P9",   "P10",     "P11",       "P12",   "mn_BC", "mn_CF", "mn_FT"};
+/// Whole-robot signals, after the per-leg ones.
+inline constexpr std::array<std::string_view, 10> kGlobalSignalNames = {
+    "roll_f_deg", "pitch_f_deg", "e_roll_deg", "e_pitch_deg",     "m_L",
+    "m_R",        "sf_F",        "sf_B",       "roll_inhibition", "imu_fault"};
+inline constexpr std::size_t kSignalCount =
+    kLegCount * kLegSignalNames.size() + kGlobalSignalNames.size();
+
+/// Index in signals() of a whole-robot signal (for loggers that read many
+/// steps without looking names up).
+constexpr std::size_t global_signal_index(std::size_t k) {
+  return kLegCount * kLegSignalNames.size() + k;
+}
+inline constexpr std::size_t kRollFilteredSignal = global_signal_index(0);
+inline constexpr std::size_t kPitchFilteredSignal = global_signal_index(1);
+inline constexpr std::size_t kMLeftSignal = global_signal_index(4);
+inline constexpr std::size_t kMRightSignal = global_signal_index(5);
+inline constexpr std::size_t kSfFrontSignal = global_signal_index(6);
+inline constexpr std::size_t kSfBackSignal = global_signal_index(7);
+inline constexpr std::size_t kRollInhibitionSignal = global_signal_index(8);
+inline constexpr std::size_t kImuFaultSignal = global_signal_index(9);
+
+struct ControllerState {
+  long step_count = 0;
+  std::array<CpgState, kLegCount> cpg{};
+  std::array<PfnState, kLegCount> pfn{};
+  RocState roc{};
+  JointArray targets{};
+  std::array<double, kSignalCount> signals{};
+};
+
+class BallRollingController {
+ public:
+  /// Throws std::invalid_argument when validate(params) finds a problem.
+  explicit BallRollingController(const ControllerParams& params);
+
+  /// Back to the state before the first step (CPGs at their initial outputs,
+  /// filters empty, scale factors 1), targets at the rolling posture.
+  void reset();
+
+  /// One control step at the control rate. No allocation, no clock.
+  const JointArray& step(const Observation& observation);
+
+  const ControllerParams& params() const { return params_; }
+  const ControllerState& state() const { return state_; }
+  const JointArray& targets() const { return state_.targets; }
+  long step_count() const { return state_.step_count; }
+
+  /// Targets of the posture the motor-neuron biases define, radians.
+  JointArray posture() const;
+
+  std::span<const double> signals() const { return state_.signals; }
+  double signal_by_index(std::size_t k) const { return state_.signals[k]; }
+  /// Names of signals(), in the same order (built once, on first use).
+  static std::span<const std::string> signal_names();
+  /// Value of a signal by name; throws std::out_of_range for an unknown name.
+  /// Linear search: for tools and tests, not for the control loop.
+  double signal(std::string_view signal_name) const;
+
+ private:
+  ControllerParams params_;
+  ControllerState initial_state_;
+  ControllerState state_;
+};
+
+}  // namespace scarab

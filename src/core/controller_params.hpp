@@ -1,0 +1,154 @@
+#pragma once
+// Every parameter of the ball-rolling controller, with its default, unit and
+// source. Each field is listed once, in visit_fields(), for reading, writing
+// and range checking (see config/yaml_io.hpp).
+#include <array>
+#include <string>
+#include <string_view>
+
+#include "core/cpg.hpp"
+#include "core/legs.hpp"
+#include "core/pfn.hpp"
+#include "core/roc.hpp"
+
+namespace scarab {
+
+/// The controllers the paper compares, plus the two ablations.
+enum class ControllerVariant { Lcpg, LcpgRoc, LcpgRoll, LcpgPitch };
+inline constexpr std::array<std::string_view, 4> kControllerVariantNames = {
+    "lcpg", "lcpg+roc", "lcpg+roll", "lcpg+pitch"};
+
+constexpr bool roll_control_enabled(ControllerVariant v) {
+  return v == ControllerVariant::LcpgRoc || v == ControllerVariant::LcpgRoll;
+}
+constexpr bool pitch_control_enabled(ControllerVariant v) {
+  return v == ControllerVariant::LcpgRoc || v == ControllerVariant::LcpgPitch;
+}
+
+struct JointRange {
+  double min_rad;
+  double max_rad;
+};
+
+/// Motor-neuron weights and biases of one leg group (front, middle, hind).
+/// target = clamp(bias + overall * factor * drive, joint range), drive from
+/// the PFN (BC: [-1, 1], CF and FT: lift in [0, 1]).
+struct LegGroupParams {
+  /// Input neuron i of the PSN: true = walk backward (front legs on the
+  /// ground), false = walk forward (middle and hind legs on the ball).
+  bool walk_backward = false;
+  /// Biases b_BC, b_CF, b_FT in degrees: the rolling posture (paper-facts).
+  double bc_bias_deg = 0.0;
+  double cf_bias_deg = 0.0;
+  double ft_bias_deg = 0.0;
+  /// Amplitude factors W_BC, W_CF, W_FT (paper-facts, simulation values),
+  /// dimensionless; multiplied by MotorParams::overall_amplitude_rad.
+  double bc_amplitude = 0.0;
+  double cf_amplitude = 0.0;
+  double ft_amplitude = 0.0;
+  /// Joint ranges in radians; the motor neurons saturate there.
+  JointRange bc_range{-1.0, 1.0};
+  JointRange cf_range{-1.0, 1.0};
+  JointRange ft_range{-1.0, 1.0};
+};
+
+struct MotorParams {
+  /// Overall amplitude during rolling, radians per unit factor (facts: 0.5).
+  /// Range [0, 1.5].
+  double overall_amplitude_rad = 0.5;
+  /// Indexed by LegGroup. Biases and factors from paper-facts; joint ranges:
+  /// the real ALPHA's where the facts give them, otherwise our choice (the
+  /// hind leg's CF range for the middle CF, +-1.556 for every FT).
+  std::array<LegGroupParams, kLegGroupCount> groups{
+      LegGroupParams{true, 10.0, -75.0, 10.0, 0.5, 0.55, 0.7,
+                     {-0.35, 1.556}, {-1.808, -0.549}, {-1.556, 1.556}},
+      LegGroupParams{false, 10.0, -35.0, -5.0, 0.4, 0.6, 0.7,
+                     {-0.212, 0.371}, {-1.556, -0.015}, {-1.556, 1.556}},
+      LegGroupParams{false, 0.0, -35.0, 0.0, 0.4, 0.55, 0.6,
+                     {-1.286, 0.157}, {-1.556, -0.015}, {-1.556, 1.556}}};
+};
+
+struct ControllerParams {
+  /// Which pathways run (lcpg, lcpg+roc, lcpg+roll, lcpg+pitch).
+  ControllerVariant variant = ControllerVariant::LcpgRoc;
+  /// Control rate, Hz (paper: 60). Sets only the time axis of logs; the
+  /// neurons are discrete. Range [1, 1000].
+  double control_rate_hz = 60.0;
+  /// tau, control steps: the CPGs of L1, R2, L3 start this many steps after
+  /// those of R1, L2, R3 (paper: 70). Range [0, 10000].
+  int tripod_delay_steps = 70;
+  CpgParams cpg;
+  PfnParams pfn;
+  MotorParams motor;
+  RocParams roc;
+};
+
+inline double deg_to_rad(double deg) { return deg * 0.017453292519943295; }
+inline double rad_to_deg(double rad) { return rad * 57.29577951308232; }
+
+/// Lists every field once. The visitor V provides:
+///   section(key, fn)               nested mapping; fn() visits its fields
+///   number(key, double&, min, max) closed range
+///   integer(key, int&, min, max)
+///   boolean(key, bool&)
+///   choice(key, Enum&, names)      one of a closed set of names
+template <class V>
+void visit_fields(V& v, JointRange& r, double lo, double hi) {
+  v.number("min", r.min_rad, lo, hi);
+  v.number("max", r.max_rad, lo, hi);
+}
+
+template <class V>
+void visit_fields(V& v, LegGroupParams& g) {
+  v.boolean("walk_backward", g.walk_backward);
+  v.number("bc_bias_deg", g.bc_bias_deg, -180.0, 180.0);
+  v.number("cf_bias_deg", g.cf_bias_deg, -180.0, 180.0);
+  v.number("ft_bias_deg", g.ft_bias_deg, -180.0, 180.0);
+  v.number("bc_amplitude", g.bc_amplitude, -3.0, 3.0);
+  v.number("cf_amplitude", g.cf_amplitude, -3.0, 3.0);
+  v.number("ft_amplitude", g.ft_amplitude, -3.0, 3.0);
+  v.section("bc_range_rad", [&] { visit_fields(v, g.bc_range, -3.15, 3.15); });
+  v.section("cf_range_rad", [&] { visit_fields(v, g.cf_range, -3.15, 3.15); });
+  v.section("ft_range_rad", [&] { visit_fields(v, g.ft_range, -3.15, 3.15); });
+}
+
+template <class V>
+void visit_fields(V& v, ControllerParams& p) {
+  v.choice("variant", p.variant, kControllerVariantNames);
+  v.number("control_rate_hz", p.control_rate_hz, 1.0, 1000.0);
+  v.integer("tripod_delay_steps", p.tripod_delay_steps, 0, 10000);
+  v.section("cpg", [&] {
+    v.number("modulatory_input", p.cpg.modulatory_input, 0.0, 0.5);
+    v.number("self_weight", p.cpg.self_weight, 1.0001, 3.0);
+    v.number("cross_weight", p.cpg.cross_weight, 0.0001, 1.0);
+    v.number("initial_output", p.cpg.initial_output, 0.0001, 0.9999);
+  });
+  v.section("pfn", [&] {
+    v.number("pc1_threshold", p.pfn.pc1_threshold, -0.9999, 0.9999);
+    v.number("pc2_threshold", p.pfn.pc2_threshold, -0.9999, 0.9999);
+    v.integer("max_up_steps", p.pfn.max_up_steps, 1, 1000);
+    v.integer("max_down_steps", p.pfn.max_down_steps, 1, 1000);
+  });
+  v.section("motor", [&] {
+    v.number("overall_amplitude_rad", p.motor.overall_amplitude_rad, 0.0, 1.5);
+    for (std::size_t g = 0; g < kLegGroupCount; ++g) {
+      v.section(name(static_cast<LegGroup>(g)), [&] { visit_fields(v, p.motor.groups[g]); });
+    }
+  });
+  v.section("roc", [&] {
+    v.number("imu_filter_alpha", p.roc.imu_filter_alpha, 0.0001, 1.0);
+    v.number("roll_reference_deg", p.roc.roll_reference_deg, -45.0, 45.0);
+    v.number("roll_deadband_deg", p.roc.roll_deadband_deg, 0.0, 45.0);
+    v.number("k_cf_rad_per_deg", p.roc.k_cf_rad_per_deg, -0.2, 0.2);
+    v.number("k_ft_rad_per_deg", p.roc.k_ft_rad_per_deg, -0.4, 0.4);
+    v.number("pitch_reference_deg", p.roc.pitch_reference_deg, -90.0, 90.0);
+    v.number("pitch_range_deg", p.roc.pitch_range_deg, 0.0001, 90.0);
+    v.number("pitch_alpha", p.roc.pitch_alpha, 0.0001, 1.0);
+  });
+}
+
+/// Checks that cross the fields' own ranges. Returns an empty string when the
+/// parameters are consistent, else "key: what is wrong (allowed ...)".
+std::string validate(const ControllerParams& params);
+
+}  // namespace scarab

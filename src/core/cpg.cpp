@@ -1,0 +1,49 @@
+#include "core/cpg.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/neurons.hpp"
+
+namespace scarab {
+namespace {
+constexpr double kMinAmplitude = 0.1;
+}  // namespace
+
+CpgState cpg_initial_state(const CpgParams& params) {
+  CpgState state;
+  state.output = {params.initial_output, params.initial_output};
+  return state;
+}
+
+void cpg_step(const CpgParams& params, CpgState& state) {
+  const double w_cross = params.cross_weight + params.modulatory_input;
+  const double o0 = state.output[0];
+  const double o1 = state.output[1];
+  state.output[0] = neuron::tanh_transfer(params.self_weight * o0 + w_cross * o1);
+  state.output[1] = neuron::tanh_transfer(-w_cross * o0 + params.self_weight * o1);
+}
+
+double cpg_period_steps(const CpgParams& params, int transient_steps, int measured_steps) {
+  CpgState state = cpg_initial_state(params);
+  for (int t = 0; t < transient_steps; ++t) cpg_step(params, state);
+  int first = -1;
+  int last = -1;
+  int crossings = 0;
+  double amplitude = 0.0;
+  for (int t = 0; t < measured_steps; ++t) {
+    const double before = state.output[0];
+    cpg_step(params, state);
+    amplitude = std::max(amplitude, std::abs(state.output[0]));
+    if (before < 0.0 && state.output[0] >= 0.0) {
+      if (first < 0) first = t;
+      last = t;
+      ++crossings;
+    }
+  }
+  // A decaying spiral also crosses zero; only a sustained oscillation counts.
+  if (crossings < 2 || amplitude < kMinAmplitude) return 0.0;
+  return static_cast<double>(last - first) / (crossings - 1);
+}
+
+}  // namespace scarab

@@ -1,0 +1,105 @@
+// End-to-end checks of `scarab signals` through the built program.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "support/temp_dir.hpp"
+
+namespace {
+
+using scarab::testing::make_temp_dir;
+using scarab::testing::read_file;
+using scarab::testing::write_file;
+
+struct Result {
+  int exit_code;
+  std::string stderr_text;
+};
+
+Result scarab_cmd(const std::string& args, const std::filesystem::path& dir) {
+  const auto err = dir / "stderr.txt";
+  const std::string cmd = std::string(SCARAB_BIN_DIR) + "/scarab " + args + " >" +
+                          (dir / "stdout.txt").string() + " 2>" + err.string() + " </dev/null";
+  const int status = std::system(cmd.c_str());
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, read_file(err)};
+}
+
+std::vector<std::string> split(const std::string& line) {
+  std::vector<std::string> cells;
+  std::stringstream s(line);
+  for (std::string c; std::getline(s, c, ',');) cells.push_back(c);
+  return cells;
+}
+
+int count_lines(const std::string& text) {
+  int n = 0;
+  for (char c : text) n += c == '\n';
+  return n;
+}
+
+TEST(SignalsCommand, WritesOneRowPerStepWithNamedColumns) {
+  const auto dir = make_temp_dir();
+  const auto csv = (dir / "s.csv").string();
+  const Result r = scarab_cmd("signals --steps 120 --roll -15 --pitch 3 --out " + csv, dir);
+  ASSERT_EQ(r.exit_code, 0) << r.stderr_text;
+  std::stringstream in(read_file(csv));
+  std::string header;
+  std::getline(in, header);
+  const auto cols = split(header);
+  ASSERT_GE(cols.size(), 1u + 18u + 12u);
+  EXPECT_EQ(cols[0], "step");
+  for (const char* c : {"L1.BC", "L1.CF", "R3.FT", "L1.cpg0", "R3.cpg1", "L2.P12", "m_L", "m_R",
+                        "sf_F", "sf_B", "roll_inhibition"}) {
+    EXPECT_NE(std::find(cols.begin(), cols.end(), c), cols.end()) << c;
+  }
+  int rows = 0;
+  std::size_t m_r = std::find(cols.begin(), cols.end(), "m_R") - cols.begin();
+  std::string last;
+  for (std::string line; std::getline(in, line); ++rows) {
+    EXPECT_EQ(split(line).size(), cols.size());
+    last = line;
+  }
+  EXPECT_EQ(rows, 120);
+  // Constant -15 degrees roll: the filtered error settles at 15, m_R = 5.
+  EXPECT_NEAR(std::stod(split(last)[m_r]), 5.0, 1e-6);
+}
+
+TEST(SignalsCommand, SineProfileAndConfigFileAreAccepted) {
+  const auto dir = make_temp_dir();
+  write_file(dir / "c.yaml", "controller:\n  variant: lcpg\n");
+  const Result r = scarab_cmd("signals --steps 30 --roll 20 --profile sine --controller-config " +
+                                  (dir / "c.yaml").string() + " --out " + (dir / "s.csv").string(),
+                              dir);
+  EXPECT_EQ(r.exit_code, 0) << r.stderr_text;
+}
+
+TEST(SignalsCommand, BadInputGivesOneLineAndExitCodeTwo) {
+  const auto dir = make_temp_dir();
+  const std::string out = " --out " + (dir / "s.csv").string();
+  write_file(dir / "bad.yaml", "controller:\n  roc:\n    pitch_alpha: 2\n");
+  const struct {
+    std::string args;
+    std::string expected;
+  } cases[] = {
+      {"signals --steps 10 --bogus" + out, "--bogus"},
+      {"signals --steps ten" + out, "--steps"},
+      {"signals --steps 10 --profile zigzag" + out, "--profile"},
+      {"signals --steps 10 --controller-config " + (dir / "none.yaml").string() + out, "none.yaml"},
+      {"signals --steps 10 --controller-config " + (dir / "bad.yaml").string() + out,
+       "controller.roc.pitch_alpha: value 2 is out of range (allowed: [0.0001, 1])"},
+      {"signals --steps 10 --out /nonexistent/dir/s.csv", "/nonexistent/dir/s.csv"},
+      {"launch", "launch"},
+  };
+  for (const auto& c : cases) {
+    const Result r = scarab_cmd(c.args, dir);
+    EXPECT_EQ(r.exit_code, 2) << c.args << "\n" << r.stderr_text;
+    EXPECT_EQ(count_lines(r.stderr_text), 1) << c.args << "\n" << r.stderr_text;
+    EXPECT_NE(r.stderr_text.find(c.expected), std::string::npos) << c.args << "\n" << r.stderr_text;
+  }
+}
+
+}  // namespace

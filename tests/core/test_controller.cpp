@@ -1,0 +1,310 @@
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <numbers>
+#include <random>
+#include <vector>
+
+#include "core/controller.hpp"
+
+namespace scarab {
+namespace {
+
+constexpr int kStartup = 300;  // steps before the gait is in its steady state
+
+ControllerParams with_variant(ControllerVariant v) {
+  ControllerParams p;
+  p.variant = v;
+  return p;
+}
+
+std::vector<JointArray> run(BallRollingController& c, int steps, Observation obs = {}) {
+  std::vector<JointArray> out;
+  for (int t = 0; t < steps; ++t) out.push_back(c.step(obs));
+  return out;
+}
+
+/// Times (steps) of the upward zero crossings of a leg's CPG output o0.
+std::vector<long> upward_crossings(const std::vector<std::array<double, kLegCount>>& o0, Leg leg) {
+  std::vector<long> times;
+  for (std::size_t t = kStartup; t < o0.size(); ++t) {
+    if (o0[t - 1][index(leg)] < 0.0 && o0[t][index(leg)] >= 0.0) times.push_back(static_cast<long>(t));
+  }
+  return times;
+}
+
+TEST(Controller, TripodsRunInAntiPhaseAndLegsWithinATripodInPhase) {
+  BallRollingController c{ControllerParams{}};
+  std::vector<std::array<double, kLegCount>> o0;
+  for (int t = 0; t < 1500; ++t) {
+    c.step({});
+    std::array<double, kLegCount> row{};
+    for (Leg leg : kAllLegs) row[index(leg)] = c.state().cpg[index(leg)].output[0];
+    o0.push_back(row);
+  }
+  const auto r1 = upward_crossings(o0, Leg::R1);
+  const auto l1 = upward_crossings(o0, Leg::L1);
+  ASSERT_GE(r1.size(), 10u);
+  const double period = static_cast<double>(r1.back() - r1.front()) / (r1.size() - 1);
+  // Phase of L1 relative to R1, from the time from each R1 crossing to the next L1 crossing.
+  for (long t : r1) {
+    const auto next = std::lower_bound(l1.begin(), l1.end(), t);
+    if (next == l1.end()) break;
+    const double phase = 2.0 * std::numbers::pi * static_cast<double>(*next - t) / period;
+    EXPECT_NEAR(phase, std::numbers::pi, 0.3) << "R1 crossing at step " << t;
+  }
+  // Legs within a tripod are in phase: identical CPG outputs.
+  for (std::size_t t = kStartup; t < o0.size(); ++t) {
+    EXPECT_EQ(o0[t][index(Leg::L2)], o0[t][index(Leg::R1)]);
+    EXPECT_EQ(o0[t][index(Leg::R3)], o0[t][index(Leg::R1)]);
+    EXPECT_EQ(o0[t][index(Leg::R2)], o0[t][index(Leg::L1)]);
+    EXPECT_EQ(o0[t][index(Leg::L3)], o0[t][index(Leg::L1)]);
+  }
+}
+
+TEST(Controller, SecondTripodWaitsTauSteps) {
+  ControllerParams p;
+  BallRollingController c{p};
+  for (int t = 0; t < p.tripod_delay_steps; ++t) {
+    c.step({});
+    EXPECT_EQ(c.signal("L1.cpg0"), p.cpg.initial_output) << t;
+    EXPECT_NE(c.signal("R1.cpg0"), p.cpg.initial_output) << t;
+  }
+  c.step({});
+  EXPECT_NE(c.signal("L1.cpg0"), p.cpg.initial_output);
+}
+
+/// Stance: CF at its bias (foot not lifted); swing: CF lifted.
+struct GaitStats {
+  double duty_factor;
+  double bc_motion_in_stance;  // rad summed over stance steps
+};
+
+GaitStats gait_stats(const ControllerParams& p, const std::vector<JointArray>& q, Leg leg) {
+  const LegGroupParams& g = p.motor.groups[index(group_of(leg))];
+  const double lift_threshold =
+      deg_to_rad(g.cf_bias_deg) + 0.05 * p.motor.overall_amplitude_rad * g.cf_amplitude;
+  int stance = 0, n = 0;
+  double bc_motion = 0.0;
+  for (std::size_t t = kStartup; t < q.size(); ++t) {
+    const bool in_stance = q[t][joint_index(leg, Joint::CF)] < lift_threshold;
+    stance += in_stance;
+    ++n;
+    if (in_stance) {
+      bc_motion += q[t][joint_index(leg, Joint::BC)] - q[t - 1][joint_index(leg, Joint::BC)];
+    }
+  }
+  return {static_cast<double>(stance) / n, bc_motion};
+}
+
+TEST(Controller, StanceIsLongerThanSwingAndFrontLegsWalkBackward) {
+  const ControllerParams p;
+  BallRollingController c{p};
+  const auto q = run(c, kStartup + 20 * 48);
+  for (Leg leg : kAllLegs) {
+    const GaitStats s = gait_stats(p, q, leg);
+    EXPECT_GT(s.duty_factor, 0.5) << name(leg);
+    EXPECT_LT(s.duty_factor, 0.8) << name(leg);
+    if (group_of(leg) == LegGroup::Front) {
+      // Backward walking: the foot moves backward relative to the body on the
+      // ground, i.e. the leg swings forward (BC rises) during stance.
+      EXPECT_GT(s.bc_motion_in_stance, 1.0) << name(leg);
+    } else {
+      EXPECT_LT(s.bc_motion_in_stance, -1.0) << name(leg);
+    }
+  }
+}
+
+TEST(Controller, RollWithinTheDeadBandChangesNothing) {
+  ControllerParams p;
+  p.roc.imu_filter_alpha = 1.0;
+  BallRollingController roc{p};
+  BallRollingController lcpg{with_variant(ControllerVariant::Lcpg)};
+  for (int t = 0; t < 400; ++t) {
+    const double roll = 10.0 * std::sin(0.05 * t);  // never beyond +-10
+    EXPECT_EQ(roc.step({roll, 0.0}), lcpg.step({})) << t;
+    EXPECT_EQ(roc.signal("roll_inhibition"), 0.0);
+  }
+}
+
+TEST(Controller, RollErrorRaisesThatSidesFrontLegAndHoldsTheOthers) {
+  ControllerParams p;
+  p.roc.imu_filter_alpha = 1.0;
+  p.roc.k_cf_rad_per_deg = 0.02;
+  p.roc.k_ft_rad_per_deg = 0.04;
+  BallRollingController roc{p};
+  BallRollingController lcpg{with_variant(ControllerVariant::Lcpg)};
+  const JointArray bias = lcpg.posture();
+  for (int t = 0; t < 400; ++t) {
+    // Left side down 15 degrees: e_phi = 0 - (-15) = 15, m_R = 5.
+    const JointArray q = roc.step({-15.0, 0.0});
+    const JointArray free = lcpg.step({});
+    EXPECT_DOUBLE_EQ(roc.signal("m_R"), 5.0);
+    EXPECT_EQ(roc.signal("m_L"), 0.0);
+    EXPECT_EQ(roc.signal("roll_inhibition"), 1.0);
+    const auto cf = [](Leg l) { return joint_index(l, Joint::CF); };
+    const auto ft = [](Leg l) { return joint_index(l, Joint::FT); };
+    EXPECT_NEAR(q[cf(Leg::R1)], free[cf(Leg::R1)] + 0.02 * 5.0, 1e-12);
+    EXPECT_NEAR(q[ft(Leg::R1)], free[ft(Leg::R1)] + 0.04 * 5.0, 1e-12);
+    EXPECT_EQ(q[cf(Leg::L1)], free[cf(Leg::L1)]);
+    EXPECT_EQ(q[ft(Leg::L1)], free[ft(Leg::L1)]);
+    for (Leg leg : {Leg::L2, Leg::L3, Leg::R2, Leg::R3}) {
+      for (Joint j : kAllJoints) {
+        EXPECT_EQ(q[joint_index(leg, j)], bias[joint_index(leg, j)]) << name(leg) << name(j);
+      }
+    }
+  }
+}
+
+TEST(Controller, PitchScaleFactorsScaleTheBcAmplitudes) {
+  ControllerParams p;
+  p.roc.imu_filter_alpha = 1.0;
+  p.roc.pitch_reference_deg = 30.0;
+  BallRollingController roc{p};
+  BallRollingController lcpg{with_variant(ControllerVariant::Lcpg)};
+  const JointArray bias = lcpg.posture();
+  for (int t = 0; t < 400; ++t) {
+    const double pitch = 30.0 - 6.0 * std::sin(0.03 * t);  // e in [-6, 6]
+    const JointArray q = roc.step({0.0, pitch});
+    const JointArray free = lcpg.step({});
+    const double sf_f = roc.signal("sf_F");
+    const double sf_b = roc.signal("sf_B");
+    for (Leg leg : kAllLegs) {
+      const std::size_t bc = joint_index(leg, Joint::BC);
+      const double sf = group_of(leg) == LegGroup::Front ? sf_f : sf_b;
+      // Unclamped legs: (BC - bias) scales exactly by the factor.
+      const auto& range = p.motor.groups[index(group_of(leg))].bc_range;
+      if (free[bc] > range.min_rad && free[bc] < range.max_rad) {
+        EXPECT_NEAR(q[bc] - bias[bc], sf * (free[bc] - bias[bc]), 1e-12) << name(leg) << " " << t;
+      }
+      // CF and FT do not depend on pitch.
+      EXPECT_EQ(q[joint_index(leg, Joint::CF)], free[joint_index(leg, Joint::CF)]);
+    }
+  }
+}
+
+TEST(Controller, PitchErrorOfTenStopsTheFrontBcSwing) {
+  ControllerParams p;
+  p.roc.imu_filter_alpha = 1.0;
+  p.roc.pitch_alpha = 1.0;
+  p.roc.pitch_reference_deg = 10.0;
+  BallRollingController c{p};
+  const JointArray bias = c.posture();
+  for (int t = 0; t < 200; ++t) {
+    const JointArray q = c.step({0.0, 0.0});  // e = +10 -> sf_F = 0 at once
+    EXPECT_EQ(q[joint_index(Leg::L1, Joint::BC)], bias[joint_index(Leg::L1, Joint::BC)]);
+    EXPECT_EQ(q[joint_index(Leg::R1, Joint::BC)], bias[joint_index(Leg::R1, Joint::BC)]);
+    EXPECT_EQ(c.signal("sf_B"), 1.0);
+  }
+}
+
+TEST(Controller, WithRocOffTheOutputsEqualLcpgAlone) {
+  BallRollingController off{with_variant(ControllerVariant::Lcpg)};
+  BallRollingController reference{with_variant(ControllerVariant::Lcpg)};
+  BallRollingController roc_at_reference{ControllerParams{}};
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> angle(-60.0, 60.0);
+  for (int t = 0; t < 2000; ++t) {
+    const JointArray q = off.step({angle(rng), angle(rng)});
+    const JointArray r = reference.step({});
+    ASSERT_EQ(q, r) << t;
+    // LCPG+ROC at its reference orientation is the LCPG controller too.
+    ASSERT_EQ(roc_at_reference.step({0.0, 0.0}), r) << t;
+  }
+}
+
+TEST(Controller, AblationsRunOnlyTheirPathway) {
+  ControllerParams roll_only = with_variant(ControllerVariant::LcpgRoll);
+  ControllerParams pitch_only = with_variant(ControllerVariant::LcpgPitch);
+  roll_only.roc.imu_filter_alpha = pitch_only.roc.imu_filter_alpha = 1.0;
+  BallRollingController r{roll_only}, q{pitch_only};
+  for (int t = 0; t < 50; ++t) {
+    r.step({-20.0, -20.0});
+    q.step({-20.0, -20.0});
+  }
+  EXPECT_EQ(r.signal("m_R"), 10.0);
+  EXPECT_EQ(r.signal("sf_B"), 1.0);
+  EXPECT_EQ(r.signal("sf_F"), 1.0);
+  EXPECT_EQ(q.signal("m_R"), 0.0);
+  EXPECT_EQ(q.signal("roll_inhibition"), 0.0);
+  // e_theta = 0 - (-20) = +20: the front legs' BC swing stops, the others' stays.
+  EXPECT_LT(q.signal("sf_F"), 1e-6);
+  EXPECT_EQ(q.signal("sf_B"), 1.0);
+}
+
+TEST(Controller, NonFiniteImuNeverGivesANonFiniteTarget) {
+  const ControllerParams p;
+  BallRollingController c{p};
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> angle(-500.0, 500.0);
+  std::bernoulli_distribution bad(0.2);
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const double inf = std::numeric_limits<double>::infinity();
+  for (int t = 0; t < 5000; ++t) {
+    const bool fault = bad(rng);
+    Observation obs{angle(rng), angle(rng)};
+    if (fault) (t % 2 ? obs.roll_deg : obs.pitch_deg) = (t % 3 ? nan : (t % 5 ? inf : -inf));
+    const JointArray& q = c.step(obs);
+    EXPECT_EQ(c.signal("imu_fault"), fault ? 1.0 : 0.0) << t;
+    for (Leg leg : kAllLegs) {
+      const LegGroupParams& g = p.motor.groups[index(group_of(leg))];
+      const JointRange ranges[3] = {g.bc_range, g.cf_range, g.ft_range};
+      for (Joint j : kAllJoints) {
+        const double v = q[joint_index(leg, j)];
+        ASSERT_TRUE(std::isfinite(v)) << t;
+        ASSERT_GE(v, ranges[index(j)].min_rad);
+        ASSERT_LE(v, ranges[index(j)].max_rad);
+      }
+    }
+    for (double s : c.signals()) ASSERT_TRUE(std::isfinite(s)) << t;
+  }
+}
+
+TEST(Controller, SameInputsGiveTheSameOutputsBitForBit) {
+  BallRollingController a{ControllerParams{}}, b{ControllerParams{}};
+  std::mt19937 rng(11);
+  std::normal_distribution<double> noise(0.0, 12.0);
+  std::vector<Observation> inputs;
+  for (int t = 0; t < 3000; ++t) inputs.push_back({noise(rng), noise(rng)});
+  std::vector<JointArray> first;
+  for (const auto& obs : inputs) {
+    const JointArray qa = a.step(obs);
+    const JointArray qb = b.step(obs);
+    ASSERT_EQ(0, std::memcmp(qa.data(), qb.data(), sizeof(qa))) << "step " << first.size();
+    first.push_back(qa);
+  }
+  a.reset();
+  for (std::size_t t = 0; t < inputs.size(); ++t) {
+    const JointArray qa = a.step(inputs[t]);
+    ASSERT_EQ(0, std::memcmp(qa.data(), first[t].data(), sizeof(qa))) << "after reset, step " << t;
+  }
+}
+
+TEST(Controller, SignalsAreNamedAndReadable) {
+  BallRollingController c{ControllerParams{}};
+  const auto names = BallRollingController::signal_names();
+  ASSERT_EQ(names.size(), kSignalCount);
+  EXPECT_EQ(names.front(), "L1.cpg0");
+  c.step({});
+  for (const char* n : {"R3.cpg1", "L2.pc1", "L2.pc2", "R1.P1", "R1.P12", "L3.mn_FT", "m_L",
+                        "m_R", "sf_F", "sf_B", "roll_inhibition", "imu_fault"}) {
+    EXPECT_NO_THROW(c.signal(n)) << n;
+  }
+  EXPECT_EQ(c.signal("R1.cpg0"), c.state().cpg[index(Leg::R1)].output[0]);
+  EXPECT_THROW(c.signal("no.such.signal"), std::out_of_range);
+}
+
+TEST(Controller, RejectsInconsistentParameters) {
+  ControllerParams p;
+  p.pfn.pc2_threshold = 0.9;  // above PC1's
+  EXPECT_THROW(BallRollingController{p}, std::invalid_argument);
+  p = ControllerParams{};
+  p.motor.groups[0].cf_bias_deg = 0.0;  // outside the front CF range
+  EXPECT_THROW(BallRollingController{p}, std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace scarab
