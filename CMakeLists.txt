@@ -18,6 +18,9 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(GTest REQUIRED)
 find_package(benchmark REQUIRED)
+find_package(mujoco 2.2.2 REQUIRED CONFIG)
+find_package(PNG REQUIRED)
+find_package(OpenGL REQUIRED COMPONENTS EGL OpenGL)
 
 # Controller core: the paper's neural control. Links nothing heavy.
 add_library(scarab_core
@@ -33,10 +36,20 @@ target_include_directories(scarab_core PUBLIC src)
 add_library(scarab_config src/config/yaml_io.cpp src/config/controller_yaml.cpp)
 target_link_libraries(scarab_config PUBLIC scarab_core yaml-cpp fmt::fmt)
 
+# Simulation: MuJoCo world, model generation, offscreen rendering.
+add_library(scarab_sim src/sim/model_builder.cpp src/sim/world.cpp src/sim/renderer.cpp
+  src/sim/video.cpp)
+target_link_libraries(scarab_sim PUBLIC scarab_core mujoco::mujoco PRIVATE OpenGL::EGL OpenGL::OpenGL PNG::PNG)
+
+# Experiments: scenarios, trials, monitors, metrics, results.
+add_library(scarab_experiments src/experiments/scenario.cpp src/experiments/trial.cpp
+  src/experiments/results.cpp)
+target_link_libraries(scarab_experiments PUBLIC scarab_sim scarab_config nlohmann_json::nlohmann_json)
+
 # The `scarab` command.
-add_executable(scarab apps/scarab_main.cpp apps/signals_command.cpp)
+add_executable(scarab apps/scarab_main.cpp apps/signals_command.cpp apps/run_command.cpp)
 target_include_directories(scarab PRIVATE ${CMAKE_SOURCE_DIR})
-target_link_libraries(scarab PRIVATE scarab_config CLI11::CLI11 fmt::fmt)
+target_link_libraries(scarab PRIVATE scarab_experiments CLI11::CLI11 fmt::fmt)
 
 enable_testing()
 include(GoogleTest)
@@ -44,7 +57,7 @@ include(GoogleTest)
 function(scarab_test name)
   add_executable(${name} ${ARGN})
   target_include_directories(${name} PRIVATE ${CMAKE_SOURCE_DIR}/tests)
-  target_link_libraries(${name} PRIVATE scarab_config GTest::gtest_main)
+  target_link_libraries(${name} PRIVATE scarab_experiments GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE
     SCARAB_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
     SCARAB_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
@@ -58,7 +71,10 @@ scarab_test(test_core
   tests/core/test_controller.cpp)
 scarab_test(test_alloc tests/core/test_allocation.cpp)
 scarab_test(test_config tests/config/test_controller_yaml.cpp)
-scarab_test(test_cli tests/apps/test_signals_command.cpp)
+scarab_test(test_sim tests/sim/test_world.cpp)
+scarab_test(test_trial tests/experiments/test_trial.cpp)
+scarab_test(test_outcomes tests/experiments/test_outcomes.cpp)
+scarab_test(test_cli tests/apps/test_signals_command.cpp tests/apps/test_run_command.cpp)
 add_dependencies(test_cli scarab)
 
 add_executable(bench_controller bench/bench_controller.cpp)

@@ -21,8 +21,7 @@ test: build
 	ctest --test-dir $(BUILD_DIR) --output-on-failure -j $(JOBS)
 
 run: build
-	mkdir -p out
-	$(BUILD_DIR)/bin/scarab signals --steps 1200 --out out/signals.csv
+	$(BUILD_DIR)/bin/scarab run --out out/run
 
 bench: build
 	$(BUILD_DIR)/bin/bench_controller

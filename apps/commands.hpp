@@ -24,5 +24,6 @@ struct Command {
 };
 
 Command add_signals_command(CLI::App& app);
+Command add_run_command(CLI::App& app);
 
 }  // namespace scarab::app

@@ -6,11 +6,13 @@
 
 #include "apps/commands.hpp"
 #include "config/yaml_io.hpp"
+#include "sim/world.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"scarab: neural loco-manipulation control of a dung beetle-like robot"};
   app.require_subcommand(1);
   const std::vector<scarab::app::Command> commands = {
+      scarab::app::add_run_command(app),
       scarab::app::add_signals_command(app),
   };
 
@@ -41,6 +43,9 @@ int main(int argc, char** argv) {
       if (command.subcommand->parsed()) return command.run();
     }
   } catch (const scarab::config::ConfigError& e) {
+    std::fprintf(stderr, "scarab: %s\n", e.what());
+    return 2;
+  } catch (const scarab::sim::SimError& e) {
     std::fprintf(stderr, "scarab: %s\n", e.what());
     return 2;
   } catch (const scarab::app::UsageError& e) {

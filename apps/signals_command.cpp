@@ -172,7 +172,7 @@ Command add_signals_command(CLI::App& app) {
       ->check(CLI::ExistingFile);
   cmd->add_option("--roll", options->roll_deg, "IMU roll, degrees (right side down > 0)")
       ->check(CLI::Range(-180.0, 180.0));
-  cmd->add_option("--pitch", options->pitch_deg, "IMU pitch, degrees (head down > 0)")
+  cmd->add_option("--pitch", options->pitch_deg, "IMU pitch, degrees (head up > 0)")
       ->check(CLI::Range(-180.0, 180.0));
   cmd->add_option("--profile", options->profile,
                   "How the angles vary: constant, ramp (0 to the value), step (at half time), "

@@ -6,7 +6,7 @@ controller:
   control_rate_hz: 60        # paper: 60 Hz
   tripod_delay_steps: 70     # tau (paper): second tripod starts 70 steps later
   cpg:
-    modulatory_input: 0.092  # MI; period 46.8 steps, so tau = 1.50 periods (anti-phase)
+    modulatory_input: 0.203  # MI; period 28.0 steps, so tau = 2.50 periods (anti-phase)
     self_weight: 1.4         # w00 = w11
     cross_weight: 0.18       # w01 = -w10 = 0.18 + MI
     initial_output: 0.1

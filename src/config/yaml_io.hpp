@@ -118,6 +118,29 @@ void read_section(const YAML::Node& document, const std::string& source,
   if (strict_top_level) top.finish();
 }
 
+/// Reads a whole document whose top level is value's own fields.
+template <class T>
+void read_document(const YAML::Node& document, const std::string& source, T& value) {
+  if (!document || document.IsNull()) return;
+  YamlReader top(document, source, "");
+  if (!document.IsMap()) top.fail("", "the file must hold a mapping");
+  visit_fields(top, value);
+  top.finish();
+}
+
+/// value's fields as a YAML document, full double precision.
+template <class T>
+std::string write_document(const T& value) {
+  T copy = value;
+  YAML::Emitter out;
+  out.SetDoublePrecision(17);
+  out << YAML::BeginMap;
+  YamlWriter writer(out);
+  visit_fields(writer, copy);
+  out << YAML::EndMap;
+  return std::string(out.c_str()) + "\n";
+}
+
 /// Writes value as the mapping under root_key, with full double precision
 /// so that reading it back gives the same numbers bit for bit.
 template <class T>

@@ -19,8 +19,12 @@
 namespace scarab {
 
 /// What the controller senses: the IMU's roll and pitch, degrees (roll > 0
-/// with the right side down, pitch > 0 with the head down; x forward, y left,
-/// z up). Nothing else: the paper's controller uses no joint feedback.
+/// with the right side down, pitch > 0 with the head up; x forward, y left,
+/// z up). In the head-down rolling posture the pitch is negative; when the
+/// ball runs away the body falls towards level, the pitch rises above
+/// theta_r, e_theta < 0 and the middle and hind legs stop pushing (sf_B),
+/// which is the paper's pitch response. Nothing else is sensed: the paper's
+/// controller uses no joint feedback.
 struct Observation {
   double roll_deg = 0.0;
   double pitch_deg = 0.0;

@@ -11,11 +11,13 @@ namespace scarab {
 
 struct CpgParams {
   /// MI, dimensionless. Our choice for rolling (paper-facts give 0.15 for the
-  /// authors' setting): 0.092 gives a period of 46.8 steps (0.78 s at 60 Hz),
-  /// so the tripod delay of 70 steps is 1.50 periods, i.e. anti-phase. With
+  /// authors' setting): 0.203 gives a period of 28.0 steps (0.47 s at 60 Hz),
+  /// so the tripod delay of 70 steps is 2.50 periods, i.e. anti-phase. With
   /// MI 0.15 (34.3 steps) the same delay would leave the tripods 0.25 rad
-  /// apart, nearly in phase. Range [0, 0.5].
-  double modulatory_input = 0.092;
+  /// apart, nearly in phase; of the MIs that put 70 steps at an odd number
+  /// of half periods (0.092: 46.8 steps, 0.203: 28.0) we take the one
+  /// nearer the authors' stepping rate. Range [0, 0.5].
+  double modulatory_input = 0.203;
   /// w00 = w11, dimensionless (paper-facts: 1.4). Range (1, 3].
   double self_weight = 1.4;
   /// Base of the cross weights w01 = -w10 = cross_weight + MI (paper-facts:

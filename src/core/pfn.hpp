@@ -3,7 +3,7 @@
 //
 // 1. Pre-processing. PC1 and PC2 are step neurons on the CPG output o0 with
 //    thresholds 0.8 and 0.5 (paper-facts). Their high phases are short (about
-//    22 % and 36 % of a period at MI 0.092) and nested (PC1 inside PC2), so
+//    22 % and 36 % of a period) and nested (PC1 inside PC2), so
 //    they mark the swing; the low phases mark the stance. From each step
 //    signal a ramp is rebuilt whose rise and fall last as long as the last
 //    measured high and low phases (capped at 20 and 70 steps, paper-facts):

@@ -31,12 +31,12 @@ TEST(Cpg, OscillatesWithLargeAmplitude) {
   }
   EXPECT_GT(hi, 0.85);
   EXPECT_LT(lo, -0.85);
-  EXPECT_GE(sign_changes, 2 * 14);  // about 700 / 46.8 periods, two crossings each
+  EXPECT_GE(sign_changes, 2 * 24);  // about 700 / 28 periods, two crossings each
 }
 
 TEST(Cpg, PeriodFallsAsModulatoryInputRises) {
   double previous = 1e9;
-  for (double mi : {0.01, 0.03, 0.05, 0.092, 0.12, 0.15, 0.18, 0.2}) {
+  for (double mi : {0.01, 0.03, 0.05, 0.092, 0.12, 0.15, 0.18, 0.203, 0.25}) {
     const double period = cpg_period_steps(with_mi(mi));
     ASSERT_GT(period, 0.0) << "MI " << mi;
     EXPECT_LT(period, previous) << "MI " << mi;
@@ -45,8 +45,8 @@ TEST(Cpg, PeriodFallsAsModulatoryInputRises) {
 }
 
 TEST(Cpg, DefaultRollingPeriodIsTheDocumentedOne) {
-  // Documented in cpg.hpp and ARCHITECTURE.md: MI 0.092 -> 46.8 steps.
-  EXPECT_NEAR(cpg_period_steps(CpgParams{}), 46.8, 2.0);
+  // Documented in cpg.hpp and ARCHITECTURE.md: MI 0.203 -> 28.0 steps.
+  EXPECT_NEAR(cpg_period_steps(CpgParams{}), 28.0, 2.0);
 }
 
 TEST(Cpg, PeriodsMatchThePublishedOnesOfTheFamily) {

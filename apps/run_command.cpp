@@ -1,0 +1,230 @@
+// `scarab run`: one simulated ball-rolling trial with a readable summary and
+// its outputs (result.json, config.yaml, timeseries.csv).
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "apps/commands.hpp"
+#include "experiments/results.hpp"
+#include "experiments/scenario.hpp"
+#include "experiments/trial.hpp"
+#include "sim/renderer.hpp"
+#include "sim/video.hpp"
+
+namespace scarab::app {
+namespace {
+
+struct RunOptions {
+  std::string scenario_file;
+  std::string ball, terrain, legs, controller;
+  std::optional<long> seed;
+  std::vector<std::string> overrides;
+  std::string out = "out/run";
+  std::string save_model;
+  double frames_every_s = 0.0;
+  std::string video;
+  std::string video_size = "640x480";
+  int fps = 30;
+};
+
+/// Camera that follows the robot and the ball from a three-quarter side view.
+sim::CameraPose follow_camera(const experiments::TrialSample& sample) {
+  sim::CameraPose cam;
+  cam.lookat[0] = 0.5 * (sample.ball.x + sample.body.x);
+  cam.lookat[1] = 0.5 * (sample.ball.y + sample.body.y);
+  cam.lookat[2] = 0.3;
+  cam.distance = 2.1;
+  cam.azimuth_deg = 115.0;
+  cam.elevation_deg = -14.0;
+  return cam;
+}
+
+/// Renders trial frames at a fixed rate of simulated time, into a video
+/// and/or PNG stills. Only constructed when asked for: a trial without
+/// --video or --frames-every renders nothing.
+class TrialRecorder {
+ public:
+  TrialRecorder(const RunOptions& o, int width, int height) : o_(o), width_(width), height_(height) {
+    if (!o.video.empty()) frame_period_ = 1.0 / o.fps;
+    if (o.frames_every_s > 0.0) std::filesystem::create_directories(o.out + "/frames");
+  }
+
+  void operator()(const sim::World& world, const experiments::TrialSample& sample) {
+    history_.push_back({sample.time_s, sample.ball_distance_m});
+    while (history_.size() > 1 && history_.front().first < sample.time_s - 1.0) history_.erase(history_.begin());
+    const bool video_due = frame_period_ > 0.0 && sample.time_s + 1e-9 >= next_video_;
+    const bool still_due = o_.frames_every_s > 0.0 && sample.time_s + 1e-9 >= next_still_;
+    if (!video_due && !still_due) return;
+    auto& w = const_cast<sim::World&>(world);  // rendering reads the state only
+    if (!renderer_) {
+      renderer_ = std::make_unique<sim::OffscreenRenderer>(world.model(), width_, height_);
+      if (frame_period_ > 0.0) video_ = std::make_unique<sim::VideoWriter>(o_.video, width_, height_, o_.fps);
+    }
+    const double span = sample.time_s - history_.front().first;
+    const double speed = span > 0.0 ? (sample.ball_distance_m - history_.front().second) / span : 0.0;
+    char text[256];
+    std::snprintf(text, sizeof(text), "t %.1f s   ball %.2f m   %.1f cm/s   roll control %s   pitch control %s",
+                  sample.time_s, sample.ball_distance_m, 100.0 * speed,
+                  (sample.m_left > 0.0 || sample.m_right > 0.0 || sample.roll_inhibition) ? "ON" : "off",
+                  (sample.sf_front < 0.95 || sample.sf_back < 0.95) ? "ON" : "off");
+    const auto& rgb = renderer_->render(w.model(), w.data(), follow_camera(sample), text);
+    if (video_due) {
+      while (next_video_ <= sample.time_s + 1e-9) next_video_ += frame_period_;
+      video_->add_frame(rgb);
+    }
+    if (still_due) {
+      next_still_ += o_.frames_every_s;
+      char path[512];
+      std::snprintf(path, sizeof(path), "%s/frames/frame_%04d.png", o_.out.c_str(), stills_++);
+      sim::write_png(path, rgb, width_, height_);
+    }
+  }
+
+  /// Closes the video; returns the number of frames written.
+  int finish() {
+    if (!video_) return 0;
+    video_->finish();
+    return video_->frames();
+  }
+
+ private:
+  const RunOptions& o_;
+  int width_, height_;
+  double frame_period_ = 0.0, next_video_ = 0.0, next_still_ = 0.0;
+  int stills_ = 0;
+  std::vector<std::pair<double, double>> history_;
+  std::unique_ptr<sim::OffscreenRenderer> renderer_;
+  std::unique_ptr<sim::VideoWriter> video_;
+};
+
+/// Checks --video's path and size before the trial; returns the problem.
+std::string video_problem(const RunOptions& o, int& width, int& height) {
+  if (o.video.empty()) return {};
+  char x = 0;
+  if (std::sscanf(o.video_size.c_str(), "%dx%d%c", &width, &height, &x) != 2) {
+    return "--video-size: expected WxH, e.g. 640x480, got '" + o.video_size + "'";
+  }
+  if (width < 16 || height < 16 || width > 1920 || height > 1080 || width % 2 || height % 2) {
+    return "--video-size: " + o.video_size + " is impossible (allowed: even sizes from 16x16 to 1920x1080)";
+  }
+  std::FILE* probe = std::fopen(o.video.c_str(), "wb");
+  if (!probe) return o.video + ": cannot write the video there";
+  std::fclose(probe);
+  std::remove(o.video.c_str());
+  return {};
+}
+
+template <std::size_t N>
+std::string joined(const std::array<std::string_view, N>& names) {
+  std::string s;
+  for (auto n : names) s += (s.empty() ? "" : "|") + std::string(n);
+  return s;
+}
+
+template <class Enum, std::size_t N>
+Enum parse_choice(const std::string& option, const std::string& value,
+                  const std::array<std::string_view, N>& names) {
+  for (std::size_t k = 0; k < N; ++k) {
+    if (names[k] == value) return static_cast<Enum>(k);
+  }
+  throw UsageError(option + ": unknown value '" + value + "' (allowed: " + joined(names) + ")");
+}
+
+experiments::Scenario resolve(const RunOptions& o) {
+  experiments::Scenario s = o.scenario_file.empty() ? experiments::default_scenario()
+                                                    : experiments::load_scenario(o.scenario_file);
+  if (!o.ball.empty()) experiments::set_ball(s, parse_choice<sim::BallKind>("--ball", o.ball, sim::kBallKindNames));
+  if (!o.terrain.empty()) s.world.terrain_kind = parse_choice<sim::TerrainKind>("--terrain", o.terrain, sim::kTerrainKindNames);
+  if (!o.legs.empty()) s.world.leg_setup = parse_choice<sim::LegSetup>("--legs", o.legs, sim::kLegSetupNames);
+  if (!o.controller.empty()) s.controller.variant = parse_choice<ControllerVariant>("--controller", o.controller, kControllerVariantNames);
+  if (o.seed) s.seed = *o.seed;
+  for (const std::string& assignment : o.overrides) experiments::apply_override(s, assignment);
+  experiments::check_scenario(s, "command line");
+  return s;
+}
+
+int run_trial_command(const RunOptions& o) {
+  const experiments::Scenario scenario = resolve(o);
+  if (!o.save_model.empty()) {
+    sim::World world(scenario.world, scenario.controller.motor.groups, 0);
+    world.save_model(o.save_model);
+    std::printf("model written to %s\n", o.save_model.c_str());
+  }
+  // Fail on an unwritable output before simulating, not after.
+  std::error_code ec;
+  std::filesystem::create_directories(o.out, ec);
+  if (ec) throw UsageError(o.out + ": cannot create the output directory: " + ec.message());
+
+  // A bad video request must not cost the result: run the trial without
+  // video, write its outputs, then report the problem (exit code 2).
+  int width = 640, height = 480;
+  const std::string video_error = video_problem(o, width, height);
+  RunOptions recorded = o;
+  if (!video_error.empty()) recorded.video.clear();
+  std::unique_ptr<TrialRecorder> recorder;
+  if (!recorded.video.empty() || recorded.frames_every_s > 0.0) {
+    recorder = std::make_unique<TrialRecorder>(recorded, width, height);
+  }
+  experiments::StepObserver observer;
+  if (recorder) observer = [&](const sim::World& w, const experiments::TrialSample& s) { (*recorder)(w, s); };
+
+  const auto start = std::chrono::steady_clock::now();
+  experiments::TrialOutcome outcome;
+  std::string render_error;
+  try {
+    outcome = experiments::run_trial(scenario, observer);
+  } catch (const sim::SimError& e) {
+    if (!recorder) throw;
+    // Rendering failed mid-trial: rerun without it so the result is kept.
+    render_error = e.what();
+    outcome = experiments::run_trial(scenario);
+  }
+  int frames = 0;
+  if (recorder && render_error.empty()) {
+    try {
+      frames = recorder->finish();
+    } catch (const sim::SimError& e) {
+      render_error = e.what();
+    }
+  }
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  experiments::write_trial_outputs(o.out, outcome, wall);
+  std::fputs(experiments::trial_summary(outcome).c_str(), stdout);
+  std::printf("outputs:   %s/{result.json,config.yaml,timeseries.csv} (%.1f s wall time)\n",
+              o.out.c_str(), wall);
+  if (frames > 0) std::printf("video:     %s, %d frames, %dx%d at %d frames/s\n", o.video.c_str(), frames, width, height, o.fps);
+  if (!video_error.empty()) throw UsageError(video_error + " (the trial's result was written)");
+  if (!render_error.empty()) throw UsageError(render_error + " (the trial's result was written)");
+  return 0;
+}
+
+}  // namespace
+
+Command add_run_command(CLI::App& app) {
+  auto o = std::make_shared<RunOptions>();
+  CLI::App* cmd = app.add_subcommand("run", "Run one simulated ball-rolling trial");
+  cmd->add_option("--scenario", o->scenario_file, "Scenario YAML (e.g. a trial's config.yaml to replay it)")
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--ball", o->ball, "soft | rigid");
+  cmd->add_option("--terrain", o->terrain, "flat | uneven | wall");
+  cmd->add_option("--legs", o->legs, "NL | FL | FL+SM");
+  cmd->add_option("--controller", o->controller, "lcpg | lcpg+roc | lcpg+roll | lcpg+pitch");
+  cmd->add_option("--seed", o->seed, "Seed of the trial's randomness")->check(CLI::Range(0L, 2147483647L));
+  cmd->add_option("--set", o->overrides, "KEY=VALUE for any scenario or controller field, e.g. "
+                                         "trial.time_limit_s=20 (repeatable)");
+  cmd->add_option("--out", o->out, "Output directory")->capture_default_str();
+  cmd->add_option("--save-model", o->save_model, "Also write the compiled model (MJCF) to this file");
+  cmd->add_option("--frames-every", o->frames_every_s, "Write a PNG still every S seconds to OUT/frames")
+      ->check(CLI::Range(0.01, 1000.0));
+  cmd->add_option("--video", o->video, "Render the trial offscreen into this MP4 (H.264)");
+  cmd->add_option("--video-size", o->video_size, "Video size WxH")->capture_default_str();
+  cmd->add_option("--fps", o->fps, "Video frames per second")->check(CLI::Range(1, 120))->capture_default_str();
+  return {cmd, [o] { return run_trial_command(*o); }};
+}
+
+}  // namespace scarab::app

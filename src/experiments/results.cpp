@@ -1,0 +1,131 @@
+#include "experiments/results.hpp"
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <sstream>
+#include <stdexcept>
+
+namespace scarab::experiments {
+namespace {
+
+std::string name_of(Failure f) { return std::string(kFailureNames[static_cast<std::size_t>(f)]); }
+
+void write_text(const std::string& path, const std::string& text) {
+  std::ofstream out(path);
+  out << text;
+  out.flush();
+  if (!out) throw std::runtime_error(path + ": cannot write");
+}
+
+}  // namespace
+
+nlohmann::json result_to_json(const TrialOutcome& o) {
+  const TrialResult& r = o.result;
+  const Scenario& s = o.resolved;
+  nlohmann::json j;
+  j["success"] = r.success;
+  j["failure"] = r.success ? nlohmann::json(nullptr) : nlohmann::json(name_of(r.failure));
+  if (!r.failure_detail.empty()) j["failure_detail"] = r.failure_detail;
+  j["ball_distance_m"] = r.ball_distance_m;
+  j["mean_speed_mps"] = r.mean_speed_mps;
+  j["mean_speed_leg_lengths_per_s"] = r.mean_speed_mps / r.leg_length_m;
+  j["duration_s"] = r.duration_s;
+  j["cost_of_transport"] = r.cost_of_transport;
+  j["froude"] = r.froude;
+  j["support_patterns"] = {{"tripod", r.support.tripod},
+                           {"atypical_tripod", r.support.atypical_tripod},
+                           {"other", r.support.other}};
+  j["roc_activation"] = {{"roll", r.roll_activation}, {"pitch", r.pitch_activation}};
+  nlohmann::json duty;
+  for (Leg leg : kAllLegs) duty[std::string(name(leg))] = r.duty_factor[index(leg)];
+  j["duty_factor"] = duty;
+  j["robot_mass_kg"] = r.robot_mass_kg;
+  j["ball_mass_kg"] = r.ball_mass_kg;
+  j["leg_length_m"] = r.leg_length_m;
+  j["size_ratio"] = s.world.ball.diameter_m / r.leg_length_m;
+  j["weight_ratio"] = r.ball_mass_kg / r.robot_mass_kg;
+  j["pitch_reference_deg"] = r.pitch_reference_deg;
+  j["seed"] = s.seed;
+  j["condition"] = {
+      {"ball", std::string(sim::kBallKindNames[static_cast<std::size_t>(s.world.ball_kind)])},
+      {"terrain", std::string(sim::kTerrainKindNames[static_cast<std::size_t>(s.world.terrain_kind)])},
+      {"legs", std::string(sim::kLegSetupNames[static_cast<std::size_t>(s.world.leg_setup)])},
+      {"controller", std::string(kControllerVariantNames[static_cast<std::size_t>(s.controller.variant)])}};
+  if (r.final_wall_yaw_deg) {
+    j["wall"] = {{"final_yaw_to_wall_deg", *r.final_wall_yaw_deg},
+                 {"parallel", *r.parallel_to_wall}};
+  }
+  return j;
+}
+
+void write_timeseries_csv(const std::string& path, const TrialOutcome& o) {
+  std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(std::fopen(path.c_str(), "w"), &std::fclose);
+  if (!file) throw std::runtime_error(path + ": cannot open for writing");
+  std::FILE* f = file.get();
+  std::fputs("time_s,ball_x,ball_y,ball_z,body_x,body_y,body_z,roll_deg,pitch_deg,yaw_deg,ball_distance_m", f);
+  for (const char* kind : {"q", "target"}) {
+    for (Leg leg : kAllLegs) {
+      for (Joint j : kAllJoints) {
+        std::fprintf(f, ",%s.%s.%s", kind, std::string(name(leg)).c_str(), std::string(name(j)).c_str());
+      }
+    }
+  }
+  for (Leg leg : kAllLegs) std::fprintf(f, ",contact.%s", std::string(name(leg)).c_str());
+  std::fputs(",m_L,m_R,sf_F,sf_B,roll_inhibition\n", f);
+  for (const TrialSample& s : o.samples) {
+    std::fprintf(f, "%.4f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.4f,%.4f,%.4f,%.6f", s.time_s, s.ball.x,
+                 s.ball.y, s.ball.z, s.body.x, s.body.y, s.body.z, s.roll_deg, s.pitch_deg, s.yaw_deg,
+                 s.ball_distance_m);
+    for (double q : s.joint_angles) std::fprintf(f, ",%.5f", q);
+    for (double q : s.targets) std::fprintf(f, ",%.5f", q);
+    for (auto c : s.contacts) std::fprintf(f, ",%s", std::string(sim::kFootContactNames[static_cast<int>(c)]).c_str());
+    std::fprintf(f, ",%.4f,%.4f,%.4f,%.4f,%d\n", s.m_left, s.m_right, s.sf_front, s.sf_back,
+                 s.roll_inhibition ? 1 : 0);
+  }
+  if (std::fflush(f) != 0 || std::ferror(f)) throw std::runtime_error(path + ": write failed");
+}
+
+void write_trial_outputs(const std::string& dir, const TrialOutcome& o, double wall_time_s) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec) throw std::runtime_error(dir + ": cannot create the output directory: " + ec.message());
+  nlohmann::json j = result_to_json(o);
+  j["wall_time_s"] = wall_time_s;
+  write_text(dir + "/result.json", j.dump(2) + "\n");
+  write_text(dir + "/config.yaml", scenario_to_yaml(o.resolved));
+  write_timeseries_csv(dir + "/timeseries.csv", o);
+}
+
+std::string trial_summary(const TrialOutcome& o) {
+  const TrialResult& r = o.result;
+  const nlohmann::json j = result_to_json(o);
+  std::ostringstream s;
+  s.setf(std::ios::fixed);
+  s.precision(2);
+  const auto& c = j["condition"];
+  s << "condition: ball " << c["ball"].get<std::string>() << ", terrain " << c["terrain"].get<std::string>()
+    << ", legs " << c["legs"].get<std::string>() << ", controller " << c["controller"].get<std::string>()
+    << ", seed " << o.resolved.seed << "\n";
+  s << "result:    " << (r.success ? "SUCCESS" : "FAILED (" + name_of(r.failure) + ")");
+  if (!r.failure_detail.empty()) s << " " << r.failure_detail;
+  s << " after " << r.duration_s << " s\n";
+  s << "ball:      rolled " << r.ball_distance_m << " m at " << 100.0 * r.mean_speed_mps << " cm/s ("
+    << r.mean_speed_mps / r.leg_length_m << " leg lengths/s), Froude " << r.froude << "\n";
+  s.precision(1);
+  s << "gait:      tripod " << 100.0 * r.support.tripod << " %, atypical tripod "
+    << 100.0 * r.support.atypical_tripod << " %, other " << 100.0 * r.support.other << " %\n";
+  s.precision(2);
+  s << "energy:    cost of transport " << r.cost_of_transport << "\n";
+  s.precision(1);
+  s << "ROC:       roll control active " << 100.0 * r.roll_activation << " % of steps, pitch "
+    << 100.0 * r.pitch_activation << " %; theta_r = " << r.pitch_reference_deg << " deg\n";
+  if (r.final_wall_yaw_deg) {
+    s << "wall:      final yaw to the wall " << *r.final_wall_yaw_deg << " deg, "
+      << (*r.parallel_to_wall ? "parallel" : "not parallel") << "\n";
+  }
+  return s.str();
+}
+
+}  // namespace scarab::experiments

@@ -1,0 +1,24 @@
+#pragma once
+// Writing a trial's outputs: result.json, config.yaml, timeseries.csv.
+#include <nlohmann/json.hpp>
+
+#include <string>
+
+#include "experiments/trial.hpp"
+
+namespace scarab::experiments {
+
+/// result.json's content. Everything but wall_time_s (added by the caller)
+/// depends only on the scenario.
+nlohmann::json result_to_json(const TrialOutcome& outcome);
+
+void write_timeseries_csv(const std::string& path, const TrialOutcome& outcome);
+
+/// Writes result.json, config.yaml and timeseries.csv into dir (created).
+/// Throws std::runtime_error naming the path that cannot be written.
+void write_trial_outputs(const std::string& dir, const TrialOutcome& outcome, double wall_time_s);
+
+/// A few human lines: outcome, distance, speed, ROC activity.
+std::string trial_summary(const TrialOutcome& outcome);
+
+}  // namespace scarab::experiments

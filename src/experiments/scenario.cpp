@@ -1,0 +1,93 @@
+#include "experiments/scenario.hpp"
+
+#include "config/controller_yaml.hpp"
+#include "config/yaml_io.hpp"
+#include "sim/model_builder.hpp"
+
+namespace scarab::experiments {
+
+using config::ConfigError;
+
+Scenario default_scenario() {
+  Scenario s;
+  set_ball(s, sim::BallKind::Soft);
+  return s;
+}
+
+void set_ball(Scenario& s, sim::BallKind kind) {
+  s.world.ball_kind = kind;
+  s.world.ball = sim::ball_preset(kind);
+}
+
+Scenario load_scenario(const std::string& path) {
+  const YAML::Node doc = config::load_yaml_file(path);
+  Scenario s = default_scenario();
+  // The named ball sets its preset; values in the file then override it.
+  if (doc.IsMap() && doc["world"] && doc["world"].IsMap() && doc["world"]["ball"]) {
+    sim::WorldParams probe;
+    config::YamlReader reader(doc["world"], path, "world");
+    reader.choice("ball", probe.ball_kind, sim::kBallKindNames);
+    set_ball(s, probe.ball_kind);
+  }
+  config::read_document(doc, path, s);
+  check_scenario(s, path);
+  return s;
+}
+
+void apply_override(Scenario& s, const std::string& assignment) {
+  const std::string source = "--set " + assignment;
+  const auto eq = assignment.find('=');
+  if (eq == std::string::npos || eq == 0) {
+    throw ConfigError(source + ": expected KEY=VALUE, e.g. trial.time_limit_s=20");
+  }
+  const std::string key = assignment.substr(0, eq);
+  const std::string value = assignment.substr(eq + 1);
+  YAML::Node leaf;
+  try {
+    leaf = YAML::Load(value);
+  } catch (const YAML::Exception&) {
+    leaf = YAML::Node(value);
+  }
+  // Build {a: {b: {c: value}}} and read it like a file.
+  std::vector<std::string> parts;
+  for (std::size_t start = 0;;) {
+    const auto dot = key.find('.', start);
+    parts.push_back(key.substr(start, dot - start));
+    if (dot == std::string::npos) break;
+    start = dot + 1;
+  }
+  YAML::Node node = leaf;
+  for (auto it = parts.rbegin(); it != parts.rend(); ++it) {
+    YAML::Node parent(YAML::NodeType::Map);
+    parent[*it] = node;
+    node = parent;
+  }
+  if (key == "world.ball") {
+    sim::WorldParams probe;
+    config::YamlReader reader(node["world"], source, "world");
+    reader.choice("ball", probe.ball_kind, sim::kBallKindNames);
+    set_ball(s, probe.ball_kind);
+  }
+  config::read_document(node, source, s);
+  check_scenario(s, source);
+}
+
+void check_scenario(const Scenario& s, const std::string& source) {
+  config::check_controller_params(s.controller, source);
+  const auto& feet = s.world.feet;
+  const double legs = 18.0 * s.world.robot.segment_mass_kg + 2.0 * feet.tarsus_mass_kg + 0.03;
+  if (s.world.robot.total_mass_kg <= legs + 0.1) {
+    throw ConfigError(source + ": world.robot.total_mass_kg: " +
+                      std::to_string(s.world.robot.total_mass_kg) +
+                      " kg leaves no mass for the body (legs weigh " + std::to_string(legs) +
+                      " kg; allowed: above " + std::to_string(legs + 0.1) + ")");
+  }
+  if (s.world.ball.contact_timeconst_s < 2.0 * s.world.timestep_s) {
+    throw ConfigError(source + ": world.ball_params.contact_timeconst_s: must be at least twice "
+                      "world.timestep_s (" + std::to_string(2.0 * s.world.timestep_s) + " s)");
+  }
+}
+
+std::string scenario_to_yaml(const Scenario& s) { return config::write_document(s); }
+
+}  // namespace scarab::experiments

@@ -1,0 +1,193 @@
+#pragma once
+// A scenario: everything a trial needs, so that (scenario, seed) -> result
+// is a pure function. Saved whole beside every result (config.yaml), and
+// read back by --scenario to replay a trial bit for bit.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "core/controller_params.hpp"
+#include "sim/world_params.hpp"
+
+namespace scarab::experiments {
+
+struct TrialParams {
+  /// Simulated time after settling, s. Range (0, 3600].
+  double time_limit_s = 60.0;
+  /// Time the robot stands in its posture before the controller starts, s.
+  /// Range [0, 10].
+  double settle_time_s = 1.5;
+  /// Success: the ball rolled this far from its start, m (paper: 3.0).
+  /// Range (0, 100].
+  double success_distance_m = 3.0;
+  /// Initial torso pitch, degrees head down, before settling. Our choice for
+  /// the paper's posture (head down, body inclined against the ball),
+  /// calibrated with the coxa mounts. Range [0, 89].
+  double initial_pitch_deg = 65.0;
+  /// Gap left between the feet and the ball or ground when placing, m.
+  double placement_gap_m = 0.003;  ///< Range [0, 0.1].
+  /// Per-trial randomness (all drawn from the seed): Gaussian noise on the
+  /// initial joint angles (rad), on the IMU's roll and pitch (degrees per
+  /// 60 Hz sample), and a fresh uneven terrain.
+  double posture_noise_rad = 0.02;  ///< Range [0, 0.5].
+  double imu_noise_deg = 0.5;       ///< Range [0, 20].
+  /// Use the settled static pitch as the pitch reference theta_r (paper).
+  bool measure_pitch_reference = true;
+  /// Monitors. Fell sideways: |roll| beyond this, degrees. Range (0, 180].
+  double sideways_roll_deg = 50.0;
+  /// Fell off in pitch: no middle or hind foot and no body part has touched
+  /// the ball for this long, s. Range (0, 60].
+  double lost_ball_time_s = 1.5;
+  /// Pushed in place: the ball moved less than this in the last window.
+  double stall_distance_m = 0.15;  ///< Range [0, 10].
+  double stall_window_s = 12.0;    ///< Range (0, 3600].
+  /// Simulation sanity: a ball faster than this, m/s, means the contact
+  /// solver released energy (a walking robot pushes at a few cm/s).
+  double max_ball_speed_mps = 1.5;  ///< Range (0, 100].
+  /// Wall scenario: the robot counts as parallel to the wall when its yaw is
+  /// within this of the wall's direction, degrees.
+  double parallel_tolerance_deg = 15.0;  ///< Range (0, 90].
+};
+
+struct Scenario {
+  /// Seed of every random draw of the trial. Range [0, 2^31 - 1].
+  long seed = 1;
+  sim::WorldParams world;
+  ControllerParams controller;
+  TrialParams trial;
+};
+
+/// Lists every field once (see config/yaml_io.hpp).
+template <class V>
+void visit_fields(V& v, sim::ServoParams& s) {
+  v.number("torque_limit_nm", s.torque_limit_nm, 0.001, 4.1);
+  v.number("kp_nm_per_rad", s.kp_nm_per_rad, 0.001, 200.0);
+  v.number("damping_nms_per_rad", s.damping_nms_per_rad, 0.0, 10.0);
+  v.number("armature_kgm2", s.armature_kgm2, 0.0, 1.0);
+}
+
+template <class V>
+void visit_group_array(V& v, const char* key, std::array<double, kLegGroupCount>& a, double lo,
+                       double hi) {
+  v.section(key, [&] {
+    for (std::size_t g = 0; g < kLegGroupCount; ++g) v.number(name(static_cast<LegGroup>(g)), a[g], lo, hi);
+  });
+}
+
+template <class V>
+void visit_fields(V& v, sim::RobotParams& r) {
+  v.number("total_mass_kg", r.total_mass_kg, 0.1, 50.0);
+  v.number("leg_length_m", r.leg_length_m, 0.1, 1.0);
+  v.number("body_length_m", r.body_length_m, 0.1, 2.0);
+  v.number("thorax_width_m", r.thorax_width_m, 0.02, 1.0);
+  v.number("abdomen_width_m", r.abdomen_width_m, 0.02, 1.0);
+  v.number("body_height_m", r.body_height_m, 0.01, 0.5);
+  v.number("abdomen_angle_deg", r.abdomen_angle_deg, -90.0, 90.0);
+  v.number("segment_mass_kg", r.segment_mass_kg, 0.001, 1.0);
+  v.number("segment_radius_m", r.segment_radius_m, 0.002, 0.1);
+  v.number("foot_radius_m", r.foot_radius_m, 0.003, 0.1);
+  visit_group_array(v, "mount_yaw_deg", r.mount_yaw_deg, -90.0, 90.0);
+  visit_group_array(v, "mount_depression_deg", r.mount_depression_deg, -90.0, 90.0);
+  visit_group_array(v, "mount_twist_deg", r.mount_twist_deg, -180.0, 180.0);
+  visit_group_array(v, "hip_x_m", r.hip_x_m, -1.0, 1.0);
+  v.number("hip_y_m", r.hip_y_m, 0.0, 1.0);
+  v.number("hip_z_m", r.hip_z_m, -0.5, 0.5);
+  v.section("servo", [&] { visit_fields(v, r.servo); });
+}
+
+template <class V>
+void visit_fields(V& v, sim::BallParams& b) {
+  v.number("diameter_m", b.diameter_m, 0.05, 3.0);
+  v.number("mass_kg", b.mass_kg, 0.01, 100.0);
+  v.number("friction", b.friction, 0.0, 3.0);
+  v.number("contact_timeconst_s", b.contact_timeconst_s, 0.002, 1.0);
+  v.number("contact_dampratio", b.contact_dampratio, 0.05, 5.0);
+}
+
+template <class V>
+void visit_fields(V& v, sim::TerrainParams& t) {
+  v.number("floor_friction", t.floor_friction, 0.0, 3.0);
+  v.number("soil_friction", t.soil_friction, 0.0, 3.0);
+  v.number("bump_height_m", t.bump_height_m, 0.0, 0.2);
+  v.number("bump_scale_m", t.bump_scale_m, 0.01, 5.0);
+  v.number("field_size_m", t.field_size_m, 1.0, 100.0);
+  v.integer("field_cells", t.field_cells, 16, 2048);
+  v.number("wall_distance_m", t.wall_distance_m, 0.35, 20.0);
+  v.number("wall_angle_deg", t.wall_angle_deg, -80.0, 80.0);
+  v.number("wall_friction", t.wall_friction, 0.0, 3.0);
+}
+
+template <class V>
+void visit_fields(V& v, sim::FeetParams& f) {
+  v.number("rubber_friction", f.rubber_friction, 0.0, 3.0);
+  v.number("tarsus_length_m", f.tarsus_length_m, 0.005, 0.3);
+  v.number("tarsus_pad_width_m", f.tarsus_pad_width_m, 0.005, 0.3);
+  v.number("tarsus_stiffness_nm_per_rad", f.tarsus_stiffness_nm_per_rad, 0.001, 100.0);
+  v.number("tarsus_damping_nms_per_rad", f.tarsus_damping_nms_per_rad, 0.0, 10.0);
+  v.number("tarsus_range_deg", f.tarsus_range_deg, 1.0, 90.0);
+  v.number("tarsus_mass_kg", f.tarsus_mass_kg, 0.001, 1.0);
+  v.number("tarsus_friction", f.tarsus_friction, 0.0, 3.0);
+  v.number("soft_pad_radius_m", f.soft_pad_radius_m, 0.003, 0.1);
+  v.number("soft_pad_friction", f.soft_pad_friction, 0.0, 3.0);
+  v.number("soft_pad_timeconst_s", f.soft_pad_timeconst_s, 0.002, 1.0);
+}
+
+template <class V>
+void visit_fields(V& v, sim::WorldParams& w) {
+  v.choice("ball", w.ball_kind, sim::kBallKindNames);
+  v.choice("terrain", w.terrain_kind, sim::kTerrainKindNames);
+  v.choice("legs", w.leg_setup, sim::kLegSetupNames);
+  v.number("timestep_s", w.timestep_s, 0.0001, 0.002);
+  v.number("gravity_mps2", w.gravity_mps2, 0.0, 100.0);
+  v.section("robot", [&] { visit_fields(v, w.robot); });
+  v.section("ball_params", [&] { visit_fields(v, w.ball); });
+  v.section("terrain_params", [&] { visit_fields(v, w.terrain); });
+  v.section("feet", [&] { visit_fields(v, w.feet); });
+}
+
+template <class V>
+void visit_fields(V& v, TrialParams& t) {
+  v.number("time_limit_s", t.time_limit_s, 0.001, 3600.0);
+  v.number("settle_time_s", t.settle_time_s, 0.0, 10.0);
+  v.number("success_distance_m", t.success_distance_m, 0.001, 100.0);
+  v.number("initial_pitch_deg", t.initial_pitch_deg, 0.0, 89.0);
+  v.number("placement_gap_m", t.placement_gap_m, 0.0, 0.1);
+  v.number("posture_noise_rad", t.posture_noise_rad, 0.0, 0.5);
+  v.number("imu_noise_deg", t.imu_noise_deg, 0.0, 20.0);
+  v.boolean("measure_pitch_reference", t.measure_pitch_reference);
+  v.number("sideways_roll_deg", t.sideways_roll_deg, 0.001, 180.0);
+  v.number("lost_ball_time_s", t.lost_ball_time_s, 0.001, 60.0);
+  v.number("stall_distance_m", t.stall_distance_m, 0.0, 10.0);
+  v.number("stall_window_s", t.stall_window_s, 0.001, 3600.0);
+  v.number("max_ball_speed_mps", t.max_ball_speed_mps, 0.001, 100.0);
+  v.number("parallel_tolerance_deg", t.parallel_tolerance_deg, 0.001, 90.0);
+}
+
+template <class V>
+void visit_fields(V& v, Scenario& s) {
+  v.integer("seed", s.seed, 0L, 2147483647L);
+  v.section("world", [&] { visit_fields(v, s.world); });
+  v.section("controller", [&] { visit_fields(v, s.controller); });
+  v.section("trial", [&] { visit_fields(v, s.trial); });
+}
+
+/// The default scenario: soft ball, flat floor, FL legs, LCPG+ROC, seed 1.
+Scenario default_scenario();
+
+/// Reads a scenario file: the named ball's preset first, then every value
+/// the file gives. Throws config::ConfigError naming file, key and range.
+Scenario load_scenario(const std::string& path);
+
+/// Sets the ball kind and its preset values.
+void set_ball(Scenario& s, sim::BallKind kind);
+
+/// Applies "KEY=VALUE" (KEY a dotted path such as trial.time_limit_s or
+/// controller.cpg.modulatory_input) with the same checks as a file.
+void apply_override(Scenario& s, const std::string& assignment);
+
+/// Cross-field checks (controller consistency, ball physics); throws.
+void check_scenario(const Scenario& s, const std::string& source);
+
+std::string scenario_to_yaml(const Scenario& s);
+
+}  // namespace scarab::experiments

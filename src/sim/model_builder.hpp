@@ -1,0 +1,38 @@
+#pragma once
+// Generates the MJCF of a world from its typed parameters.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "core/controller_params.hpp"
+#include "sim/world_params.hpp"
+
+namespace scarab::sim {
+
+/// Names used in the generated model (bodies, joints, actuators, geoms).
+std::string joint_name(Leg leg, Joint joint);
+std::string foot_geom_name(Leg leg);
+inline constexpr const char* kTorsoBody = "torso";
+inline constexpr const char* kBallBody = "ball";
+inline constexpr const char* kBallGeom = "ball";
+inline constexpr const char* kFloorGeom = "floor";
+inline constexpr const char* kWallGeom = "wall";
+inline constexpr const char* kImuSite = "imu";
+inline constexpr const char* kTerrainField = "terrain";
+
+/// Joint ranges per leg group; the controller's (MotorParams::groups) are the
+/// robot's, so the model takes them from there: one source for both.
+using JointRanges = std::array<LegGroupParams, kLegGroupCount>;
+
+/// The MJCF document. The uneven terrain's heightfield is declared with its
+/// size; its elevations are filled after loading (World).
+std::string build_world_mjcf(const WorldParams& params, const JointRanges& ranges);
+
+/// Elevations of the uneven terrain, row-major, in [0, 1] of the
+/// heightfield's elevation range: Gaussian white noise blurred to the bump
+/// scale and scaled to the bump height (standard deviation). The seed alone
+/// decides the terrain.
+std::vector<float> terrain_elevations(const TerrainParams& terrain, std::uint64_t seed);
+double terrain_elevation_range_m(const TerrainParams& terrain);
+
+}  // namespace scarab::sim

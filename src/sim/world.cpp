@@ -1,0 +1,223 @@
+#include "sim/world.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <mutex>
+#include <vector>
+
+namespace scarab::sim {
+namespace {
+
+constexpr double kRadToDeg = 57.29577951308232;
+
+void throw_on_error(const char* message) { throw SimError(std::string("MuJoCo error: ") + message); }
+void ignore_warning(const char*) {
+  // Counted in mjData::warning; the trial fails on any of them.
+}
+
+int require_id(const mjModel* m, mjtObj type, const std::string& name) {
+  const int id = mj_name2id(m, type, name.c_str());
+  if (id < 0) throw SimError("model has no " + std::string(mju_type2Str(type)) + " named '" + name + "'");
+  return id;
+}
+
+}  // namespace
+
+void install_mujoco_handlers() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    mju_user_error = throw_on_error;
+    mju_user_warning = ignore_warning;
+  });
+}
+
+World::World(const WorldParams& params, const JointRanges& ranges, std::uint64_t terrain_seed) {
+  install_mujoco_handlers();
+  mjcf_ = build_world_mjcf(params, ranges);
+  auto vfs = std::make_unique<mjVFS>();
+  mj_defaultVFS(vfs.get());
+  const char* file = "scarab_world.xml";
+  if (mj_makeEmptyFileVFS(vfs.get(), file, static_cast<int>(mjcf_.size())) != 0) {
+    throw SimError("cannot create the in-memory model file");
+  }
+  const int slot = mj_findFileVFS(vfs.get(), file);
+  std::memcpy(vfs->filedata[slot], mjcf_.data(), mjcf_.size());
+  char error[1024] = "";
+  model_ = mj_loadXML(file, vfs.get(), error, sizeof(error));
+  mj_deleteVFS(vfs.get());
+  if (!model_) throw SimError(std::string("generated model does not compile: ") + error);
+  if (params.terrain_kind == TerrainKind::Uneven) {
+    const std::vector<float> h = terrain_elevations(params.terrain, terrain_seed);
+    const int field = require_id(model_, mjOBJ_HFIELD, kTerrainField);
+    std::memcpy(model_->hfield_data + model_->hfield_adr[field], h.data(), h.size() * sizeof(float));
+  }
+  bind();
+}
+
+World::World(const std::string& model_path) {
+  install_mujoco_handlers();
+  char error[1024] = "";
+  model_ = mj_loadXML(model_path.c_str(), nullptr, error, sizeof(error));
+  if (!model_) throw SimError(model_path + ": " + error);
+  bind();
+}
+
+World::~World() {
+  if (data_) mj_deleteData(data_);
+  if (model_) mj_deleteModel(model_);
+}
+
+void World::bind() {
+  const mjModel* m = model_;
+  for (Leg leg : kAllLegs) {
+    for (Joint j : kAllJoints) {
+      const std::size_t k = joint_index(leg, j);
+      const std::string n = joint_name(leg, j);
+      actuator_[k] = require_id(m, mjOBJ_ACTUATOR, n);
+      const int joint = require_id(m, mjOBJ_JOINT, n);
+      joint_qpos_[k] = m->jnt_qposadr[joint];
+      joint_dof_[k] = m->jnt_dofadr[joint];
+    }
+    foot_geom_[index(leg)] = require_id(m, mjOBJ_GEOM, foot_geom_name(leg));
+  }
+  torso_body_ = require_id(m, mjOBJ_BODY, kTorsoBody);
+  ball_body_ = require_id(m, mjOBJ_BODY, kBallBody);
+  ball_geom_ = require_id(m, mjOBJ_GEOM, kBallGeom);
+  floor_geom_ = require_id(m, mjOBJ_GEOM, kFloorGeom);
+  torso_qpos_ = m->jnt_qposadr[m->body_jntadr[torso_body_]];
+  ball_qpos_ = m->jnt_qposadr[m->body_jntadr[ball_body_]];
+  data_ = mj_makeData(model_);
+  if (!data_) throw SimError("cannot allocate MuJoCo data");
+  mj_forward(model_, data_);
+}
+
+void World::save_model(const std::string& path) const {
+  // mj_saveLastXML writes the last XML this process parsed; rebuild from our
+  // own document so that it is this world's model.
+  char error[1024] = "";
+  auto vfs = std::make_unique<mjVFS>();
+  mj_defaultVFS(vfs.get());
+  const char* file = "scarab_world.xml";
+  mj_makeEmptyFileVFS(vfs.get(), file, static_cast<int>(mjcf_.size()));
+  std::memcpy(vfs->filedata[mj_findFileVFS(vfs.get(), file)], mjcf_.data(), mjcf_.size());
+  mjModel* fresh = mjcf_.empty() ? nullptr : mj_loadXML(file, vfs.get(), error, sizeof(error));
+  mj_deleteVFS(vfs.get());
+  if (fresh) mj_deleteModel(fresh);
+  if (!mj_saveLastXML(path.c_str(), model_, error, sizeof(error))) {
+    throw SimError(path + ": cannot save the model: " + error);
+  }
+}
+
+void World::set_joint_targets(const JointArray& targets) {
+  for (std::size_t k = 0; k < kJointCount; ++k) data_->ctrl[actuator_[k]] = targets[k];
+}
+
+double World::joint_angle(Leg leg, Joint joint) const {
+  return data_->qpos[joint_qpos_[joint_index(leg, joint)]];
+}
+
+void World::set_joint_angles(const JointArray& angles) {
+  for (std::size_t k = 0; k < kJointCount; ++k) {
+    data_->qpos[joint_qpos_[k]] = angles[k];
+    data_->qvel[joint_dof_[k]] = 0.0;
+  }
+}
+
+void World::imu_roll_pitch_deg(double& roll, double& pitch) const {
+  const mjtNum* R = data_->xmat + 9 * torso_body_;  // row-major, columns = body axes in world
+  roll = std::atan2(R[7], R[8]) * kRadToDeg;
+  // Head up positive: the height component of the body's x axis.
+  pitch = std::asin(std::clamp(R[6], -1.0, 1.0)) * kRadToDeg;
+}
+
+double World::torso_yaw_deg() const {
+  const mjtNum* R = data_->xmat + 9 * torso_body_;
+  return std::atan2(R[3], R[0]) * kRadToDeg;
+}
+
+Vec3 World::ball_position() const {
+  const mjtNum* p = data_->xpos + 3 * ball_body_;
+  return {p[0], p[1], p[2]};
+}
+
+Vec3 World::torso_position() const {
+  const mjtNum* p = data_->xpos + 3 * torso_body_;
+  return {p[0], p[1], p[2]};
+}
+
+Vec3 World::torso_velocity() const {
+  const mjtNum* v = data_->qvel + model_->jnt_dofadr[model_->body_jntadr[torso_body_]];
+  return {v[0], v[1], v[2]};
+}
+
+double World::ball_radius() const { return model_->geom_size[3 * ball_geom_]; }
+
+std::array<FootContact, kLegCount> World::foot_contacts() const {
+  std::array<FootContact, kLegCount> out{};
+  for (int c = 0; c < data_->ncon; ++c) {
+    const mjContact& con = data_->contact[c];
+    for (std::size_t leg = 0; leg < kLegCount; ++leg) {
+      const int foot = foot_geom_[leg];
+      int other = -1;
+      if (con.geom1 == foot) other = con.geom2;
+      if (con.geom2 == foot) other = con.geom1;
+      if (other < 0) continue;
+      if (other == ball_geom_) {
+        out[leg] = FootContact::Ball;  // ball wins over ground if both
+      } else if (out[leg] == FootContact::None && model_->geom_bodyid[other] == 0) {
+        out[leg] = FootContact::Ground;
+      }
+    }
+  }
+  return out;
+}
+
+bool World::body_touches_ground() const {
+  for (int c = 0; c < data_->ncon; ++c) {
+    const mjContact& con = data_->contact[c];
+    for (int g : {con.geom1, con.geom2}) {
+      const int other = g == con.geom1 ? con.geom2 : con.geom1;
+      if (model_->geom_bodyid[g] == torso_body_ && model_->geom_bodyid[other] == 0) return true;
+    }
+  }
+  return false;
+}
+
+bool World::body_touches_ball() const {
+  for (int c = 0; c < data_->ncon; ++c) {
+    const mjContact& con = data_->contact[c];
+    const int b1 = model_->geom_bodyid[con.geom1], b2 = model_->geom_bodyid[con.geom2];
+    if ((b1 == torso_body_ && con.geom2 == ball_geom_) || (b2 == torso_body_ && con.geom1 == ball_geom_)) {
+      return true;
+    }
+  }
+  return false;
+}
+
+double World::actuator_positive_power_w() const {
+  double power = 0.0;
+  for (std::size_t k = 0; k < kJointCount; ++k) {
+    const double p = data_->actuator_force[actuator_[k]] * data_->qvel[joint_dof_[k]];
+    if (p > 0.0) power += p;
+  }
+  return power;
+}
+
+int World::warning_count() const {
+  int n = 0;
+  for (int k = 0; k < mjNWARNING; ++k) n += data_->warning[k].number;
+  return n;
+}
+
+std::string World::first_warning() const {
+  static const char* names[mjNWARNING] = {"inertia", "contact list full", "constraint list full",
+                                          "visual geoms full", "bad qpos", "bad qvel", "bad qacc",
+                                          "bad ctrl"};
+  for (int k = 0; k < mjNWARNING; ++k) {
+    if (data_->warning[k].number > 0) return std::string("MuJoCo warning: ") + names[k];
+  }
+  return {};
+}
+
+}  // namespace scarab::sim

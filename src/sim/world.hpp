@@ -1,0 +1,112 @@
+#pragma once
+// The simulated world: a compiled MuJoCo model and its data, with the
+// robot-facing operations the trial needs (set joint targets, read the IMU,
+// classify foot contacts). The loop sets ctrl, then calls mj_step; nothing
+// else touches the physics: no applied forces, no kinematic drives.
+#include <mujoco/mujoco.h>
+
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <stdexcept>
+#include <string>
+
+#include "core/legs.hpp"
+#include "sim/model_builder.hpp"
+
+namespace scarab::sim {
+
+/// A model that does not load or a simulation that cannot go on.
+class SimError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+enum class FootContact { None = 0, Ground = 1, Ball = 2 };
+inline constexpr std::array<std::string_view, 3> kFootContactNames = {"none", "ground", "ball"};
+
+struct Vec3 {
+  double x = 0.0, y = 0.0, z = 0.0;
+};
+
+class World {
+ public:
+  /// Builds the MJCF from the parameters, compiles it and fills the uneven
+  /// terrain from terrain_seed. Throws SimError with MuJoCo's message.
+  World(const WorldParams& params, const JointRanges& ranges, std::uint64_t terrain_seed);
+  /// Loads a saved model file (e.g. written by save_model).
+  explicit World(const std::string& model_path);
+  ~World();
+  World(const World&) = delete;
+  World& operator=(const World&) = delete;
+
+  const mjModel* model() const { return model_; }
+  mjModel* model() { return model_; }
+  mjData* data() { return data_; }
+  const mjData* data() const { return data_; }
+  const std::string& mjcf() const { return mjcf_; }
+
+  /// Writes the compiled model as MJCF that loads on its own.
+  void save_model(const std::string& path) const;
+
+  void set_joint_targets(const JointArray& targets);
+  /// Joint angles, radians, in the controller's convention.
+  double joint_angle(Leg leg, Joint joint) const;
+  /// Sets joint angles and zero velocities (initial posture).
+  void set_joint_angles(const JointArray& angles);
+
+  /// One physics step.
+  void step() { mj_step(model_, data_); }
+  double time() const { return data_->time; }
+
+  /// Torso orientation as the IMU reports it, degrees: roll > 0 right side
+  /// down, pitch > 0 head up (x head, y left, z up; roll about x, pitch the
+  /// elevation of the body axis).
+  void imu_roll_pitch_deg(double& roll, double& pitch) const;
+  double torso_yaw_deg() const;
+
+  Vec3 ball_position() const;
+  Vec3 torso_position() const;
+  Vec3 torso_velocity() const;
+  double ball_radius() const;
+
+  /// Foot contacts from MuJoCo's contact list.
+  std::array<FootContact, kLegCount> foot_contacts() const;
+  /// True if a robot geom other than a foot or a leg touches the floor.
+  bool body_touches_ground() const;
+  /// True if the torso (thorax, head, abdomen) touches the ball.
+  bool body_touches_ball() const;
+
+  /// Sum over joints of max(0, torque * joint speed) this step, W.
+  double actuator_positive_power_w() const;
+
+  /// MuJoCo warnings raised so far (any is a failure of the trial), and the
+  /// name of the first one.
+  int warning_count() const;
+  std::string first_warning() const;
+
+  int torso_body() const { return torso_body_; }
+  int ball_body() const { return ball_body_; }
+  /// qpos address of the torso's and the ball's free joints.
+  int torso_qpos() const { return torso_qpos_; }
+  int ball_qpos() const { return ball_qpos_; }
+
+ private:
+  void bind();
+
+  mjModel* model_ = nullptr;
+  mjData* data_ = nullptr;
+  std::string mjcf_;
+  std::array<int, kJointCount> actuator_{};
+  std::array<int, kJointCount> joint_qpos_{};
+  std::array<int, kJointCount> joint_dof_{};
+  std::array<int, kLegCount> foot_geom_{};
+  int torso_body_ = -1, ball_body_ = -1, ball_geom_ = -1, floor_geom_ = -1;
+  int torso_qpos_ = -1, ball_qpos_ = -1;
+};
+
+/// Installs MuJoCo error and warning handlers that never wait for input:
+/// errors throw SimError, warnings are left to the per-data counters.
+void install_mujoco_handlers();
+
+}  // namespace scarab::sim

@@ -1,0 +1,187 @@
+#pragma once
+// Typed description of the simulated world: the ALPHA-like robot, the ball,
+// the terrain and the leg setup. The MJCF is generated from these structs
+// (model_builder.hpp), so every number here is a parameter that a scenario
+// file or `--set` can change, and the compiled model can be saved
+// (--save-model) and loaded on its own.
+//
+// Sources: paper-facts (masses, ball size, leg length, joint ranges, servo
+// class) and, where the facts are silent, our choices, documented here and
+// in ARCHITECTURE.md.
+#include <array>
+#include <string>
+#include <string_view>
+
+#include "core/legs.hpp"
+
+namespace scarab::sim {
+
+/// Position servo of one joint (Dynamixel XM430-W350 class).
+struct ServoParams {
+  /// Stall torque limit, N m (XM430-W350: 4.1 N m at 12 V; the authors'
+  /// code caps at 4.0). Range (0, 4.1].
+  double torque_limit_nm = 4.0;
+  /// Proportional gain, N m per rad of error. Our choice: 4 N m at 0.2 rad,
+  /// about what the servo's default position P gain gives. Range (0, 200].
+  double kp_nm_per_rad = 20.0;
+  /// Viscous damping of the joint (servo's D term and gear friction),
+  /// N m s / rad. Range [0, 10].
+  double damping_nms_per_rad = 0.3;
+  /// Reflected rotor inertia, kg m^2 (rotor ~1e-7 kg m^2 x gear 353^2).
+  /// Range [0, 1].
+  double armature_kgm2 = 0.01;
+};
+
+struct RobotParams {
+  /// Total robot mass, kg (paper: 4.7). The body takes what the legs leave.
+  /// Range (0, 50].
+  double total_mass_kg = 4.7;
+  /// Leg length L, m: the mean over the six legs of coxa + femur + tibia
+  /// (BC axis to foot centre, leg stretched). Paper: the 0.60 m ball is 1.7
+  /// leg lengths, so L = 0.35 m. Segment lengths follow the beetle
+  /// proportions of paper-facts scaled to this mean. Range [0.1, 1].
+  double leg_length_m = 0.35;
+  /// Body length head + thorax + abdomen, m; split in the beetle's
+  /// proportions 3.75 : 9.11 : 10.32. Our choice (ALPHA's geometry is not
+  /// available): calibrated with the mounts below. Range [0.1, 2].
+  double body_length_m = 0.336;
+  double thorax_width_m = 0.16;   ///< Range [0.02, 1].
+  double abdomen_width_m = 0.18;  ///< Range [0.02, 1].
+  double body_height_m = 0.07;    ///< Range [0.01, 0.5].
+  /// Thorax-abdomen angle, degrees, abdomen bent ventrally; held fixed while
+  /// rolling. The paper holds ALPHA's TA joint at 25 degrees from its own
+  /// zero, which we do not know; ours is the angle between the thorax and
+  /// abdomen axes, calibrated with the mounts (37). Range [-90, 90].
+  double abdomen_angle_deg = 37.0;
+  /// Mass of each leg segment (coxa, femur, tibia) with its servo, kg
+  /// (XM430: 82 g + bracket). Range (0, 1].
+  double segment_mass_kg = 0.1;
+  /// Radius of the leg links' collision capsules, m. Range [0.002, 0.1].
+  double segment_radius_m = 0.012;
+  /// Foot sphere radius, m (textured rubber cap). Range [0.003, 0.1].
+  double foot_radius_m = 0.018;
+  /// Coxa mounts (front, middle, hind). ALPHA's leg geometry is not
+  /// available, so these three angles per group are our calibration: chosen
+  /// once (a search over mount angles and hip positions on the default
+  /// scenario, seeds 1-2) so that the paper's rolling posture biases put the
+  /// front feet on the ground and the middle and hind feet on the ball, with
+  /// the body head down against it; then fixed for every condition.
+  /// Direction of each leg at BC = 0, degrees from lateral, positive towards
+  /// the head: the front legs point forward, the hind legs backward.
+  std::array<double, kLegGroupCount> mount_yaw_deg{40.0, 16.0, -49.0};
+  /// Ventral tilt of each leg group's coxa (and so of its BC axis), degrees:
+  /// the middle and hind legs leave the body from below, towards the ball.
+  std::array<double, kLegGroupCount> mount_depression_deg{-22.0, 52.0, 30.0};
+  /// Twist of each group's coxa about its own axis, degrees (front, middle,
+  /// hind): turns the BC axis away from the dorsal direction.
+  std::array<double, kLegGroupCount> mount_twist_deg{-23.0, 90.0, 66.0};
+  /// Hip (BC axis) position along the body axis, m from the thorax centre,
+  /// positive towards the head (front, middle, hind).
+  std::array<double, kLegGroupCount> hip_x_m{0.084, -0.004, -0.090};
+  /// Lateral and vertical hip offset from the body axis, m.
+  double hip_y_m = 0.079;
+  double hip_z_m = -0.016;
+  ServoParams servo;
+};
+
+enum class BallKind { Soft, Rigid };
+inline constexpr std::array<std::string_view, 2> kBallKindNames = {"soft", "rigid"};
+
+struct BallParams {
+  /// Diameter, m (paper: 0.60 for both balls). Range [0.05, 3].
+  double diameter_m = 0.6;
+  /// Mass, kg (paper: soft 2.0, rigid 4.6). Inertia is a thin shell's,
+  /// I = 2/3 m r^2. Range (0, 100].
+  double mass_kg = 2.0;
+  /// Sliding friction of the ball's surface. MuJoCo takes the larger of the
+  /// two geoms' coefficients, so this acts against surfaces less grippy
+  /// than the ball. Soft rubber ~0.8; fibreglass gel coat ~0.4. Range [0, 3].
+  double friction = 0.8;
+  /// Contact time constant, s, and damping ratio (MuJoCo solref): the soft
+  /// inflated ball deforms several cm under the robot (0.03 s); the
+  /// fibreglass shell is stiff (0.005 s, the least a 2 ms step resolves).
+  double contact_timeconst_s = 0.03;  ///< Range [0.002, 1].
+  double contact_dampratio = 0.6;     ///< Range [0.05, 5].
+};
+
+/// The preset of a ball kind (paper section 2.2).
+BallParams ball_preset(BallKind kind);
+
+enum class TerrainKind { Flat, Uneven, Wall };
+inline constexpr std::array<std::string_view, 3> kTerrainKindNames = {"flat", "uneven", "wall"};
+
+struct TerrainParams {
+  /// Laminate floor friction (rubber on laminate ~0.7). Range [0, 3].
+  double floor_friction = 0.7;
+  /// Uneven hard soil with some sand: a heightfield of random bumps,
+  /// generated from the trial's seed. Friction of packed soil and sand
+  /// (~0.6, less than laminate under rubber). Range [0, 3].
+  double soil_friction = 0.6;
+  /// Standard deviation of the bump height, m. Range [0, 0.2].
+  double bump_height_m = 0.012;
+  /// Spatial correlation length of the bumps, m (a few times a foot). Range
+  /// [0.01, 5].
+  double bump_scale_m = 0.15;
+  /// Heightfield extent (square, centred on the start), m, and resolution.
+  double field_size_m = 12.0;     ///< Range [1, 100].
+  int field_cells = 240;          ///< Range [16, 2048].
+  /// Wall: distance from the ball's start to the wall face along the
+  /// rolling direction, m, and the angle between the wall's normal and the
+  /// rolling direction, degrees (0 = head on).
+  double wall_distance_m = 1.2;   ///< Range [0.35, 20].
+  double wall_angle_deg = 30.0;   ///< Range [-80, 80].
+  double wall_friction = 0.5;     ///< Painted wall. Range [0, 3].
+};
+
+enum class LegSetup { NL, FL, FLSM };
+inline constexpr std::array<std::string_view, 3> kLegSetupNames = {"NL", "FL", "FL+SM"};
+
+/// Foot mechanics of the leg setups (paper section 2.2).
+struct FeetParams {
+  /// NL: textured rubber caps on every foot (rubber ~0.9).
+  double rubber_friction = 0.9;
+  /// FL: a compliant fin-ray tarsus on each front leg: a passive hinge with
+  /// a spring at the tibia's end, a short tarsus and a wide pad lying across
+  /// the leg (lateral support) of grippy TPU.
+  double tarsus_length_m = 0.05;         ///< Range [0.005, 0.3].
+  double tarsus_pad_width_m = 0.07;      ///< across the leg. Range [0.005, 0.3].
+  double tarsus_stiffness_nm_per_rad = 1.5;   ///< Range (0, 100].
+  double tarsus_damping_nms_per_rad = 0.05;   ///< Range [0, 10].
+  double tarsus_range_deg = 35.0;        ///< passive range +-. Range [1, 90].
+  double tarsus_mass_kg = 0.03;          ///< Range (0, 1].
+  double tarsus_friction = 1.1;          ///< Range [0, 3].
+  /// FL+SM: soft high-friction material on the hind feet: a larger, softer
+  /// pad (contact time constant) with silicone-like friction.
+  double soft_pad_radius_m = 0.025;      ///< Range [0.003, 0.1].
+  double soft_pad_friction = 1.3;        ///< Range [0, 3].
+  double soft_pad_timeconst_s = 0.02;    ///< Range [0.002, 1].
+};
+
+struct WorldParams {
+  /// Physics time step, s (2 ms or finer). Range [0.0001, 0.002].
+  double timestep_s = 0.002;
+  double gravity_mps2 = 9.81;  ///< Range [0, 100].
+  BallKind ball_kind = BallKind::Soft;
+  TerrainKind terrain_kind = TerrainKind::Flat;
+  LegSetup leg_setup = LegSetup::FL;
+  RobotParams robot;
+  BallParams ball;
+  TerrainParams terrain;
+  FeetParams feet;
+};
+
+/// Lengths of one leg's segments, m.
+struct LegSegments {
+  double coxa_m;
+  double femur_m;
+  double tibia_m;
+};
+
+/// Segment lengths of a leg group: beetle proportions (paper-facts) scaled
+/// so that the mean of coxa + femur + tibia over the legs is leg_length_m.
+LegSegments leg_segments(const RobotParams& robot, LegGroup group);
+
+/// Body segment lengths (head, thorax, abdomen), m.
+std::array<double, 3> body_segments(const RobotParams& robot);
+
+}  // namespace scarab::sim

@@ -1,0 +1,122 @@
+// End-to-end checks of `scarab run` through the built program.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <nlohmann/json.hpp>
+
+#include <cstdlib>
+#include <string>
+
+#include "support/temp_dir.hpp"
+
+namespace {
+
+using scarab::testing::make_temp_dir;
+using scarab::testing::read_file;
+using scarab::testing::write_file;
+
+struct Result {
+  int exit_code;
+  std::string out, err;
+};
+
+Result scarab_cmd(const std::string& args, const std::filesystem::path& dir) {
+  const auto out = dir / "stdout.txt", err = dir / "stderr.txt";
+  const std::string cmd = "timeout 120 " + std::string(SCARAB_BIN_DIR) + "/scarab " + args + " >" +
+                          out.string() + " 2>" + err.string() + " </dev/null";
+  const int status = std::system(cmd.c_str());
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, read_file(out), read_file(err)};
+}
+
+int count_lines(const std::string& text) {
+  int n = 0;
+  for (char c : text) n += c == '\n';
+  return n;
+}
+
+nlohmann::json without_wall_time(nlohmann::json j) {
+  j.erase("wall_time_s");
+  return j;
+}
+
+TEST(RunCommand, WritesResultConfigAndTimeseriesAndReplays) {
+  const auto dir = make_temp_dir();
+  const auto a = dir / "a", b = dir / "b";
+  const Result r = scarab_cmd("run --seed 3 --set trial.time_limit_s=3 --out " + a.string(), dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("condition: ball soft, terrain flat, legs FL, controller lcpg+roc, seed 3"),
+            std::string::npos)
+      << r.out;
+  const auto result = nlohmann::json::parse(read_file(a / "result.json"));
+  for (const char* key : {"success", "failure", "ball_distance_m", "mean_speed_mps", "duration_s",
+                          "cost_of_transport", "froude", "support_patterns", "roc_activation",
+                          "robot_mass_kg", "ball_mass_kg", "leg_length_m", "seed", "condition",
+                          "wall_time_s"}) {
+    EXPECT_TRUE(result.contains(key)) << key;
+  }
+  EXPECT_EQ(result["seed"], 3);
+  EXPECT_GT(count_lines(read_file(a / "timeseries.csv")), 100);
+  // Replaying the saved configuration gives the same result.
+  const Result replay = scarab_cmd("run --scenario " + (a / "config.yaml").string() + " --out " + b.string(), dir);
+  ASSERT_EQ(replay.exit_code, 0) << replay.err;
+  EXPECT_EQ(without_wall_time(result), without_wall_time(nlohmann::json::parse(read_file(b / "result.json"))));
+  EXPECT_EQ(read_file(a / "timeseries.csv"), read_file(b / "timeseries.csv"));
+}
+
+TEST(RunCommand, ConditionOptionsReachTheResult) {
+  const auto dir = make_temp_dir();
+  const Result r = scarab_cmd("run --ball rigid --terrain uneven --legs FL+SM --controller lcpg "
+                              "--set trial.time_limit_s=1 --out " + (dir / "o").string(),
+                              dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(read_file(dir / "o" / "result.json"));
+  EXPECT_EQ(j["condition"]["ball"], "rigid");
+  EXPECT_EQ(j["condition"]["terrain"], "uneven");
+  EXPECT_EQ(j["condition"]["legs"], "FL+SM");
+  EXPECT_EQ(j["condition"]["controller"], "lcpg");
+  EXPECT_DOUBLE_EQ(j["ball_mass_kg"].get<double>(), 4.6);
+}
+
+TEST(RunCommand, SaveModelWritesALoadableModel) {
+  const auto dir = make_temp_dir();
+  const auto model = dir / "model.xml";
+  const Result r = scarab_cmd("run --set trial.time_limit_s=0.2 --save-model " + model.string() +
+                                  " --out " + (dir / "o").string(),
+                              dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(read_file(model).find("<mujoco"), std::string::npos);
+}
+
+TEST(RunCommand, BadInputGivesOneLineAndExitCodeTwo) {
+  const auto dir = make_temp_dir();
+  write_file(dir / "bad.yaml", "world:\n  ball_params: {mass_kg: -2}\n");
+  write_file(dir / "broken.yaml", "world: [\n");
+  const std::string out = " --out " + (dir / "o").string();
+  const struct {
+    std::string args, expected;
+  } cases[] = {
+      {"run --ball glass" + out, "--ball: unknown value 'glass' (allowed: soft|rigid)"},
+      {"run --terrain moon" + out, "--terrain"},
+      {"run --legs XL" + out, "--legs"},
+      {"run --controller pid" + out, "--controller"},
+      {"run --scenario " + (dir / "missing.yaml").string() + out, "missing.yaml"},
+      {"run --scenario " + (dir / "bad.yaml").string() + out, "world.ball_params.mass_kg"},
+      {"run --scenario " + (dir / "broken.yaml").string() + out, "malformed YAML"},
+      {"run --set world.ball_params.mass_kg=.nan" + out, "world.ball_params.mass_kg"},
+      {"run --set world.ball_params.friction=-0.5" + out, "world.ball_params.friction"},
+      {"run --set world.ball_params.diameter_m=-1" + out, "world.ball_params.diameter_m"},
+      {"run --set trial.time_limit=5" + out, "trial.time_limit: unknown key"},
+      {"run --set controller.cpg.modulatory_input=2" + out, "allowed: [0, 0.5]"},
+      {"run --set notakeyvalue" + out, "KEY=VALUE"},
+      {"run --seed -4" + out, "--seed"},
+      {"run --out /proc/scarab_cannot_write", "/proc/scarab_cannot_write"},
+  };
+  for (const auto& c : cases) {
+    const Result r = scarab_cmd(c.args, dir);
+    EXPECT_EQ(r.exit_code, 2) << c.args << "\n" << r.err;
+    EXPECT_EQ(count_lines(r.err), 1) << c.args << "\n" << r.err;
+    EXPECT_NE(r.err.find(c.expected), std::string::npos) << c.args << "\n" << r.err;
+  }
+}
+
+}  // namespace

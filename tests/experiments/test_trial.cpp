@@ -1,0 +1,72 @@
+#include <gtest/gtest.h>
+
+#include <cstring>
+
+#include "experiments/results.hpp"
+#include "experiments/trial.hpp"
+
+namespace scarab::experiments {
+namespace {
+
+Scenario short_scenario(sim::BallKind ball, sim::TerrainKind terrain, sim::LegSetup legs,
+                        ControllerVariant variant, double seconds) {
+  Scenario s = default_scenario();
+  set_ball(s, ball);
+  s.world.terrain_kind = terrain;
+  s.world.leg_setup = legs;
+  s.controller.variant = variant;
+  s.trial.time_limit_s = seconds;
+  return s;
+}
+
+TEST(Trial, EveryConditionRunsTwoSecondsWithoutAMujocoWarning) {
+  for (sim::BallKind b : {sim::BallKind::Soft, sim::BallKind::Rigid}) {
+    for (sim::TerrainKind t : {sim::TerrainKind::Flat, sim::TerrainKind::Uneven, sim::TerrainKind::Wall}) {
+      for (sim::LegSetup l : {sim::LegSetup::NL, sim::LegSetup::FL, sim::LegSetup::FLSM}) {
+        for (ControllerVariant v : {ControllerVariant::Lcpg, ControllerVariant::LcpgRoc}) {
+          const TrialOutcome o = run_trial(short_scenario(b, t, l, v, 2.0));
+          const auto j = result_to_json(o);
+          SCOPED_TRACE(j["condition"].dump());
+          EXPECT_NE(o.result.failure, Failure::SimUnstable) << o.result.failure_detail;
+          EXPECT_FALSE(o.samples.empty());
+        }
+      }
+    }
+  }
+}
+
+TEST(Trial, SameSeedGivesTheSameResultBitForBit) {
+  Scenario s = default_scenario();
+  s.trial.time_limit_s = 6.0;
+  s.world.terrain_kind = sim::TerrainKind::Uneven;
+  const TrialOutcome a = run_trial(s), b = run_trial(s);
+  EXPECT_EQ(result_to_json(a).dump(), result_to_json(b).dump());
+  ASSERT_EQ(a.samples.size(), b.samples.size());
+  for (std::size_t k = 0; k < a.samples.size(); ++k) {
+    ASSERT_EQ(0, std::memcmp(&a.samples[k].ball, &b.samples[k].ball, sizeof(sim::Vec3))) << k;
+    ASSERT_EQ(a.samples[k].joint_angles, b.samples[k].joint_angles) << k;
+  }
+  s.seed = 2;
+  const TrialOutcome c = run_trial(s);
+  EXPECT_NE(result_to_json(a).dump(), result_to_json(c).dump());
+}
+
+TEST(Trial, ResultCarriesTheConditionAndTheMeasuredReference) {
+  Scenario s = default_scenario();
+  s.trial.time_limit_s = 1.0;
+  const TrialOutcome o = run_trial(s);
+  const auto j = result_to_json(o);
+  EXPECT_EQ(j["condition"]["ball"], "soft");
+  EXPECT_EQ(j["condition"]["terrain"], "flat");
+  EXPECT_EQ(j["condition"]["legs"], "FL");
+  EXPECT_EQ(j["condition"]["controller"], "lcpg+roc");
+  EXPECT_EQ(j["seed"], 1);
+  EXPECT_NEAR(j["robot_mass_kg"].get<double>(), 4.7, 1e-9);
+  EXPECT_NEAR(j["leg_length_m"].get<double>(), 0.35, 1e-12);
+  // theta_r is the settled static pitch, carried into the resolved config.
+  EXPECT_EQ(o.resolved.controller.roc.pitch_reference_deg, o.result.pitch_reference_deg);
+  EXPECT_LT(o.result.pitch_reference_deg, -10.0);  // head down
+}
+
+}  // namespace
+}  // namespace scarab::experiments
