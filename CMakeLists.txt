@@ -21,6 +21,7 @@ find_package(benchmark REQUIRED)
 find_package(mujoco 2.2.2 REQUIRED CONFIG)
 find_package(PNG REQUIRED)
 find_package(OpenGL REQUIRED COMPONENTS EGL OpenGL)
+find_package(glfw3 3.3 REQUIRED)
 
 # Controller core: the paper's neural control. Links nothing heavy.
 add_library(scarab_core
@@ -47,9 +48,11 @@ add_library(scarab_experiments src/experiments/scenario.cpp src/experiments/tria
 target_link_libraries(scarab_experiments PUBLIC scarab_sim scarab_config nlohmann_json::nlohmann_json)
 
 # The `scarab` command.
-add_executable(scarab apps/scarab_main.cpp apps/signals_command.cpp apps/run_command.cpp)
+add_executable(scarab apps/scarab_main.cpp apps/scenario_options.cpp apps/signals_command.cpp
+  apps/run_command.cpp apps/plot_command.cpp apps/view_command.cpp)
+target_compile_definitions(scarab PRIVATE SCARAB_SCRIPTS_DIR="${CMAKE_SOURCE_DIR}/scripts")
 target_include_directories(scarab PRIVATE ${CMAKE_SOURCE_DIR})
-target_link_libraries(scarab PRIVATE scarab_experiments CLI11::CLI11 fmt::fmt)
+target_link_libraries(scarab PRIVATE scarab_experiments CLI11::CLI11 fmt::fmt glfw OpenGL::OpenGL)
 
 enable_testing()
 include(GoogleTest)
@@ -79,3 +82,6 @@ add_dependencies(test_cli scarab)
 
 add_executable(bench_controller bench/bench_controller.cpp)
 target_link_libraries(bench_controller PRIVATE scarab_core benchmark::benchmark)
+
+add_executable(bench_trial bench/bench_trial.cpp)
+target_link_libraries(bench_trial PRIVATE scarab_experiments benchmark::benchmark)

@@ -25,6 +25,7 @@ run: build
 
 bench: build
 	$(BUILD_DIR)/bin/bench_controller
+	$(BUILD_DIR)/bin/bench_trial
 
 clean:
 	rm -rf $(BUILD_DIR)

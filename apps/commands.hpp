@@ -25,5 +25,7 @@ struct Command {
 
 Command add_signals_command(CLI::App& app);
 Command add_run_command(CLI::App& app);
+Command add_plot_command(CLI::App& app);
+Command add_view_command(CLI::App& app);
 
 }  // namespace scarab::app

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "apps/commands.hpp"
+#include "apps/scenario_options.hpp"
 #include "experiments/results.hpp"
 #include "experiments/scenario.hpp"
 #include "experiments/trial.hpp"
@@ -20,10 +21,7 @@ namespace scarab::app {
 namespace {
 
 struct RunOptions {
-  std::string scenario_file;
-  std::string ball, terrain, legs, controller;
-  std::optional<long> seed;
-  std::vector<std::string> overrides;
+  ScenarioOptions scenario;
   std::string out = "out/run";
   std::string save_model;
   double frames_every_s = 0.0;
@@ -49,7 +47,8 @@ sim::CameraPose follow_camera(const experiments::TrialSample& sample) {
 /// --video or --frames-every renders nothing.
 class TrialRecorder {
  public:
-  TrialRecorder(const RunOptions& o, int width, int height) : o_(o), width_(width), height_(height) {
+  TrialRecorder(const RunOptions& o, int width, int height, double pitch_active_below)
+      : o_(o), width_(width), height_(height), pitch_active_below_(pitch_active_below) {
     if (!o.video.empty()) frame_period_ = 1.0 / o.fps;
     if (o.frames_every_s > 0.0) std::filesystem::create_directories(o.out + "/frames");
   }
@@ -71,7 +70,7 @@ class TrialRecorder {
     std::snprintf(text, sizeof(text), "t %.1f s   ball %.2f m   %.1f cm/s   roll control %s   pitch control %s",
                   sample.time_s, sample.ball_distance_m, 100.0 * speed,
                   (sample.m_left > 0.0 || sample.m_right > 0.0 || sample.roll_inhibition) ? "ON" : "off",
-                  (sample.sf_front < 0.95 || sample.sf_back < 0.95) ? "ON" : "off");
+                  std::min(sample.sf_front, sample.sf_back) < pitch_active_below_ ? "ON" : "off");
     const auto& rgb = renderer_->render(w.model(), w.data(), follow_camera(sample), text);
     if (video_due) {
       while (next_video_ <= sample.time_s + 1e-9) next_video_ += frame_period_;
@@ -95,6 +94,7 @@ class TrialRecorder {
  private:
   const RunOptions& o_;
   int width_, height_;
+  double pitch_active_below_;
   double frame_period_ = 0.0, next_video_ = 0.0, next_still_ = 0.0;
   int stills_ = 0;
   std::vector<std::pair<double, double>> history_;
@@ -119,37 +119,8 @@ std::string video_problem(const RunOptions& o, int& width, int& height) {
   return {};
 }
 
-template <std::size_t N>
-std::string joined(const std::array<std::string_view, N>& names) {
-  std::string s;
-  for (auto n : names) s += (s.empty() ? "" : "|") + std::string(n);
-  return s;
-}
-
-template <class Enum, std::size_t N>
-Enum parse_choice(const std::string& option, const std::string& value,
-                  const std::array<std::string_view, N>& names) {
-  for (std::size_t k = 0; k < N; ++k) {
-    if (names[k] == value) return static_cast<Enum>(k);
-  }
-  throw UsageError(option + ": unknown value '" + value + "' (allowed: " + joined(names) + ")");
-}
-
-experiments::Scenario resolve(const RunOptions& o) {
-  experiments::Scenario s = o.scenario_file.empty() ? experiments::default_scenario()
-                                                    : experiments::load_scenario(o.scenario_file);
-  if (!o.ball.empty()) experiments::set_ball(s, parse_choice<sim::BallKind>("--ball", o.ball, sim::kBallKindNames));
-  if (!o.terrain.empty()) s.world.terrain_kind = parse_choice<sim::TerrainKind>("--terrain", o.terrain, sim::kTerrainKindNames);
-  if (!o.legs.empty()) s.world.leg_setup = parse_choice<sim::LegSetup>("--legs", o.legs, sim::kLegSetupNames);
-  if (!o.controller.empty()) s.controller.variant = parse_choice<ControllerVariant>("--controller", o.controller, kControllerVariantNames);
-  if (o.seed) s.seed = *o.seed;
-  for (const std::string& assignment : o.overrides) experiments::apply_override(s, assignment);
-  experiments::check_scenario(s, "command line");
-  return s;
-}
-
 int run_trial_command(const RunOptions& o) {
-  const experiments::Scenario scenario = resolve(o);
+  const experiments::Scenario scenario = resolve_scenario(o.scenario);
   if (!o.save_model.empty()) {
     sim::World world(scenario.world, scenario.controller.motor.groups, 0);
     world.save_model(o.save_model);
@@ -168,7 +139,7 @@ int run_trial_command(const RunOptions& o) {
   if (!video_error.empty()) recorded.video.clear();
   std::unique_ptr<TrialRecorder> recorder;
   if (!recorded.video.empty() || recorded.frames_every_s > 0.0) {
-    recorder = std::make_unique<TrialRecorder>(recorded, width, height);
+    recorder = std::make_unique<TrialRecorder>(recorded, width, height, scenario.trial.pitch_active_below);
   }
   experiments::StepObserver observer;
   if (recorder) observer = [&](const sim::World& w, const experiments::TrialSample& s) { (*recorder)(w, s); };
@@ -208,15 +179,7 @@ int run_trial_command(const RunOptions& o) {
 Command add_run_command(CLI::App& app) {
   auto o = std::make_shared<RunOptions>();
   CLI::App* cmd = app.add_subcommand("run", "Run one simulated ball-rolling trial");
-  cmd->add_option("--scenario", o->scenario_file, "Scenario YAML (e.g. a trial's config.yaml to replay it)")
-      ->check(CLI::ExistingFile);
-  cmd->add_option("--ball", o->ball, "soft | rigid");
-  cmd->add_option("--terrain", o->terrain, "flat | uneven | wall");
-  cmd->add_option("--legs", o->legs, "NL | FL | FL+SM");
-  cmd->add_option("--controller", o->controller, "lcpg | lcpg+roc | lcpg+roll | lcpg+pitch");
-  cmd->add_option("--seed", o->seed, "Seed of the trial's randomness")->check(CLI::Range(0L, 2147483647L));
-  cmd->add_option("--set", o->overrides, "KEY=VALUE for any scenario or controller field, e.g. "
-                                         "trial.time_limit_s=20 (repeatable)");
+  add_scenario_options(cmd, o->scenario);
   cmd->add_option("--out", o->out, "Output directory")->capture_default_str();
   cmd->add_option("--save-model", o->save_model, "Also write the compiled model (MJCF) to this file");
   cmd->add_option("--frames-every", o->frames_every_s, "Write a PNG still every S seconds to OUT/frames")

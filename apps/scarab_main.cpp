@@ -13,6 +13,8 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   const std::vector<scarab::app::Command> commands = {
       scarab::app::add_run_command(app),
+      scarab::app::add_plot_command(app),
+      scarab::app::add_view_command(app),
       scarab::app::add_signals_command(app),
   };
 

@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <fstream>
 #include <memory>
+#include <iomanip>
 #include <sstream>
 #include <stdexcept>
 
@@ -73,7 +74,11 @@ void write_timeseries_csv(const std::string& path, const TrialOutcome& o) {
     }
   }
   for (Leg leg : kAllLegs) std::fprintf(f, ",contact.%s", std::string(name(leg)).c_str());
-  std::fputs(",m_L,m_R,sf_F,sf_B,roll_inhibition\n", f);
+  std::fputs(",m_L,m_R,sf_F,sf_B,roll_inhibition", f);
+  for (Leg leg : kAllLegs) {
+    for (const char* sig : {"cpg0", "cpg1", "P11", "P12"}) std::fprintf(f, ",%s.%s", std::string(name(leg)).c_str(), sig);
+  }
+  std::fputc('\n', f);
   for (const TrialSample& s : o.samples) {
     std::fprintf(f, "%.4f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.4f,%.4f,%.4f,%.6f", s.time_s, s.ball.x,
                  s.ball.y, s.ball.z, s.body.x, s.body.y, s.body.z, s.roll_deg, s.pitch_deg, s.yaw_deg,
@@ -81,8 +86,12 @@ void write_timeseries_csv(const std::string& path, const TrialOutcome& o) {
     for (double q : s.joint_angles) std::fprintf(f, ",%.5f", q);
     for (double q : s.targets) std::fprintf(f, ",%.5f", q);
     for (auto c : s.contacts) std::fprintf(f, ",%s", std::string(sim::kFootContactNames[static_cast<int>(c)]).c_str());
-    std::fprintf(f, ",%.4f,%.4f,%.4f,%.4f,%d\n", s.m_left, s.m_right, s.sf_front, s.sf_back,
+    std::fprintf(f, ",%.4f,%.4f,%.4f,%.4f,%d", s.m_left, s.m_right, s.sf_front, s.sf_back,
                  s.roll_inhibition ? 1 : 0);
+    for (const auto& leg : s.neural) {
+      for (double v : leg) std::fprintf(f, ",%.5f", v);
+    }
+    std::fputc('\n', f);
   }
   if (std::fflush(f) != 0 || std::ferror(f)) throw std::runtime_error(path + ": write failed");
 }
@@ -112,7 +121,8 @@ std::string trial_summary(const TrialOutcome& o) {
   if (!r.failure_detail.empty()) s << " " << r.failure_detail;
   s << " after " << r.duration_s << " s\n";
   s << "ball:      rolled " << r.ball_distance_m << " m at " << 100.0 * r.mean_speed_mps << " cm/s ("
-    << r.mean_speed_mps / r.leg_length_m << " leg lengths/s), Froude " << r.froude << "\n";
+    << r.mean_speed_mps / r.leg_length_m << " leg lengths/s), Froude " << std::setprecision(4) << r.froude
+    << std::setprecision(2) << "\n";
   s.precision(1);
   s << "gait:      tripod " << 100.0 * r.support.tripod << " %, atypical tripod "
     << 100.0 * r.support.atypical_tripod << " %, other " << 100.0 * r.support.other << " %\n";

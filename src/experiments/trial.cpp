@@ -101,177 +101,193 @@ void place_robot(sim::World& world, const Scenario& s, const JointArray& posture
   mj_forward(m, d);
 }
 
-TrialOutcome run_trial(const Scenario& scenario, const StepObserver& observer) {
-  TrialOutcome out;
-  out.resolved = scenario;
-  Scenario& s = out.resolved;
-  TrialResult& res = out.result;
-
-  sim::World world(s.world, s.controller.motor.groups, stream_seed(s.seed, 1));
-  mjModel* m = world.model();
-  mjData* d = world.data();
-
+TrialRunner::TrialRunner(const Scenario& scenario)
+    : scenario_(scenario),
+      world_(std::make_unique<sim::World>(scenario_.world, scenario_.controller.motor.groups,
+                                          stream_seed(scenario_.seed, 1))) {
+  Scenario& s = scenario_;
+  mjModel* m = world_->model();
   // Initial posture with per-seed noise.
-  JointArray posture;
-  {
-    BallRollingController probe(s.controller);
-    posture = probe.posture();
-  }
+  const JointArray posture = BallRollingController(s.controller).posture();
   std::mt19937_64 posture_rng(stream_seed(s.seed, 2));
   std::normal_distribution<double> posture_noise(0.0, 1.0);
   JointArray noisy = posture;
   for (double& q : noisy) q += s.trial.posture_noise_rad * posture_noise(posture_rng);
-  place_robot(world, s, noisy);
-  world.set_joint_targets(posture);
+  place_robot(*world_, s, noisy);
+  world_->set_joint_targets(posture);
 
   // Settle in the posture; the static pitch becomes theta_r.
   const int settle_steps = static_cast<int>(std::lround(s.trial.settle_time_s / m->opt.timestep));
-  for (int k = 0; k < settle_steps; ++k) world.step();
+  for (int k = 0; k < settle_steps; ++k) world_->step();
   double roll0 = 0.0, pitch0 = 0.0;
-  world.imu_roll_pitch_deg(roll0, pitch0);
+  world_->imu_roll_pitch_deg(roll0, pitch0);
   if (s.trial.measure_pitch_reference) s.controller.roc.pitch_reference_deg = pitch0;
-  res.pitch_reference_deg = s.controller.roc.pitch_reference_deg;
+  result_.pitch_reference_deg = s.controller.roc.pitch_reference_deg;
 
-  BallRollingController controller(s.controller);
-  std::mt19937_64 imu_rng(stream_seed(s.seed, 3));
-  std::normal_distribution<double> imu_noise(0.0, 1.0);
-
-  const double control_dt = 1.0 / s.controller.control_rate_hz;
-  const double t0 = world.time();
-  const sim::Vec3 ball_start = world.ball_position();
-  const int max_steps = static_cast<int>(std::ceil(s.trial.time_limit_s / control_dt));
-  double positive_work = 0.0;
-  double last_ball_contact = 0.0;
-  long tripod = 0, atypical = 0, other = 0, roll_active = 0, pitch_active = 0;
-  std::array<long, kLegCount> stance{};
-  std::deque<std::pair<double, double>> progress;  // (time, distance)
-  const double wall_dir_deg = s.world.terrain.wall_angle_deg;  // wall runs along y rotated by the angle
-  const int warnings_after_settle = world.warning_count();
-  if (warnings_after_settle > 0) {
-    res.failure = Failure::SimUnstable;
-    res.failure_detail = world.first_warning() + " while settling";
+  controller_ = std::make_unique<BallRollingController>(s.controller);
+  imu_rng_.seed(stream_seed(s.seed, 3));
+  t0_ = world_->time();
+  ball_start_ = world_->ball_position();
+  max_steps_ = static_cast<long>(std::ceil(s.trial.time_limit_s * s.controller.control_rate_hz));
+  warnings_after_settle_ = world_->warning_count();
+  if (warnings_after_settle_ > 0) {
+    result_.failure = Failure::SimUnstable;
+    result_.failure_detail = world_->first_warning() + " while settling";
   }
+}
 
-  int step = 0;
-  for (; step < max_steps && res.failure == Failure::None && !res.success; ++step) {
-    double roll = 0.0, pitch = 0.0;
-    world.imu_roll_pitch_deg(roll, pitch);
-    const Observation obs{roll + s.trial.imu_noise_deg * imu_noise(imu_rng),
-                          pitch + s.trial.imu_noise_deg * imu_noise(imu_rng)};
-    const JointArray& targets = controller.step(obs);
-    world.set_joint_targets(targets);
-    // Physics at its own step until the next control instant.
-    const double next = t0 + (step + 1) * control_dt;
-    while (world.time() < next - 1e-9) {
-      world.step();
-      positive_work += world.actuator_positive_power_w() * m->opt.timestep;
-    }
+TrialRunner::~TrialRunner() = default;
 
-    TrialSample sample;
-    sample.time_s = world.time() - t0;
-    sample.ball = world.ball_position();
-    sample.body = world.torso_position();
-    world.imu_roll_pitch_deg(sample.roll_deg, sample.pitch_deg);
-    sample.yaw_deg = world.torso_yaw_deg();
-    for (Leg leg : kAllLegs) {
-      for (Joint j : kAllJoints) sample.joint_angles[joint_index(leg, j)] = world.joint_angle(leg, j);
-    }
-    sample.targets = targets;
-    sample.contacts = world.foot_contacts();
-    sample.m_left = controller.signal_by_index(kMLeftSignal);
-    sample.m_right = controller.signal_by_index(kMRightSignal);
-    sample.sf_front = controller.signal_by_index(kSfFrontSignal);
-    sample.sf_back = controller.signal_by_index(kSfBackSignal);
-    sample.roll_inhibition = controller.signal_by_index(kRollInhibitionSignal) > 0.0;
-    sample.ball_distance_m = horizontal_distance(sample.ball, ball_start);
+bool TrialRunner::finished() const {
+  return result_.success || result_.failure != Failure::None || steps_ >= max_steps_;
+}
 
-    // Support pattern: stance = front leg on the ground, middle/hind on the ball.
-    std::array<bool, kLegCount> in_stance{};
-    bool any_ball = world.body_touches_ball();
-    for (Leg leg : kAllLegs) {
-      const auto c = sample.contacts[index(leg)];
-      in_stance[index(leg)] = group_of(leg) == LegGroup::Front ? c == sim::FootContact::Ground
-                                                               : c == sim::FootContact::Ball;
-      if (group_of(leg) != LegGroup::Front && c == sim::FootContact::Ball) any_ball = true;
-      stance[index(leg)] += in_stance[index(leg)];
-    }
-    auto all = [&](std::initializer_list<Leg> legs) {
-      return std::all_of(legs.begin(), legs.end(), [&](Leg l) { return in_stance[index(l)]; });
-    };
-    const bool t1 = all({Leg::L1, Leg::R2, Leg::L3}), t2 = all({Leg::R1, Leg::L2, Leg::R3});
-    if (t1 != t2) {
-      ++tripod;
-    } else if (!t1 && (all({Leg::L1, Leg::L2, Leg::R3}) || all({Leg::R1, Leg::R2, Leg::L3}))) {
-      ++atypical;
-    } else {
-      ++other;
-    }
-    roll_active += sample.m_left > 0.0 || sample.m_right > 0.0 || sample.roll_inhibition;
-    pitch_active += sample.sf_front < 0.95 || sample.sf_back < 0.95;
+const TrialSample& TrialRunner::step() {
+  const Scenario& s = scenario_;
+  sim::World& world = *world_;
+  mjModel* m = world.model();
+  mjData* d = world.data();
+  BallRollingController& controller = *controller_;
 
-    if (observer) observer(world, sample);
-    out.samples.push_back(sample);
+  double roll = 0.0, pitch = 0.0;
+  world.imu_roll_pitch_deg(roll, pitch);
+  const Observation obs{roll + s.trial.imu_noise_deg * imu_noise_(imu_rng_),
+                        pitch + s.trial.imu_noise_deg * imu_noise_(imu_rng_)};
+  const JointArray& targets = controller.step(obs);
+  world.set_joint_targets(targets);
+  // Physics at its own step until the next control instant.
+  const double next = t0_ + static_cast<double>(steps_ + 1) / s.controller.control_rate_hz;
+  while (world.time() < next - 1e-9) {
+    world.step();
+    positive_work_ += world.actuator_positive_power_w() * m->opt.timestep;
+  }
+  ++steps_;
 
-    // Monitors.
-    if (any_ball) last_ball_contact = sample.time_s;
-    bool finite = std::isfinite(sample.ball.x) && std::isfinite(sample.body.x);
-    for (int k = 0; k < m->nq && finite; ++k) finite = std::isfinite(d->qpos[k]);
-    const double ball_speed = std::hypot(d->qvel[m->jnt_dofadr[m->body_jntadr[world.ball_body()]]],
-                                         d->qvel[m->jnt_dofadr[m->body_jntadr[world.ball_body()]] + 1]);
-    if (!finite || world.warning_count() > warnings_after_settle) {
-      res.failure = Failure::SimUnstable;
-      res.failure_detail = finite ? world.first_warning() : "non-finite state";
-    } else if (ball_speed > s.trial.max_ball_speed_mps) {
-      // A legged robot cannot throw a ball this fast: the contact solver has
-      // released energy (e.g. deep penetration). Count it as unstable.
-      res.failure = Failure::SimUnstable;
-      res.failure_detail = "implausible ball speed";
-    } else if (std::abs(sample.roll_deg) > s.trial.sideways_roll_deg) {
-      res.failure = Failure::FellSideways;
-    } else if (sample.time_s - last_ball_contact > s.trial.lost_ball_time_s ||
-               world.body_touches_ground()) {
-      res.failure = Failure::FellOffPitch;
-    } else if (sample.ball_distance_m >= s.trial.success_distance_m) {
-      res.success = true;
-    } else {
-      progress.emplace_back(sample.time_s, sample.ball_distance_m);
-      while (progress.front().first < sample.time_s - s.trial.stall_window_s) progress.pop_front();
-      if (sample.time_s >= s.trial.stall_window_s &&
-          sample.ball_distance_m - progress.front().second < s.trial.stall_distance_m) {
-        res.failure = Failure::PushedInPlace;
-      }
+  TrialSample sample;
+  sample.time_s = world.time() - t0_;
+  sample.ball = world.ball_position();
+  sample.body = world.torso_position();
+  world.imu_roll_pitch_deg(sample.roll_deg, sample.pitch_deg);
+  sample.yaw_deg = world.torso_yaw_deg();
+  for (Leg leg : kAllLegs) {
+    for (Joint j : kAllJoints) sample.joint_angles[joint_index(leg, j)] = world.joint_angle(leg, j);
+  }
+  sample.targets = targets;
+  sample.contacts = world.foot_contacts();
+  sample.m_left = controller.signal_by_index(kMLeftSignal);
+  sample.m_right = controller.signal_by_index(kMRightSignal);
+  sample.sf_front = controller.signal_by_index(kSfFrontSignal);
+  sample.sf_back = controller.signal_by_index(kSfBackSignal);
+  sample.roll_inhibition = controller.signal_by_index(kRollInhibitionSignal) > 0.0;
+  for (std::size_t l = 0; l < kLegCount; ++l) {
+    const auto& st = controller.state();
+    sample.neural[l] = {st.cpg[l].output[0], st.cpg[l].output[1], st.pfn[l].psn[10], st.pfn[l].psn[11]};
+  }
+  sample.ball_distance_m = horizontal_distance(sample.ball, ball_start_);
+
+  // Support pattern: stance = front leg on the ground, middle/hind on the ball.
+  std::array<bool, kLegCount> in_stance{};
+  bool any_ball = world.body_touches_ball();
+  for (Leg leg : kAllLegs) {
+    const auto c = sample.contacts[index(leg)];
+    in_stance[index(leg)] = group_of(leg) == LegGroup::Front ? c == sim::FootContact::Ground
+                                                             : c == sim::FootContact::Ball;
+    if (group_of(leg) != LegGroup::Front && c == sim::FootContact::Ball) any_ball = true;
+    stance_[index(leg)] += in_stance[index(leg)];
+  }
+  auto all = [&](std::initializer_list<Leg> legs) {
+    return std::all_of(legs.begin(), legs.end(), [&](Leg l) { return in_stance[index(l)]; });
+  };
+  const bool t1 = all({Leg::L1, Leg::R2, Leg::L3}), t2 = all({Leg::R1, Leg::L2, Leg::R3});
+  if (t1 != t2) {
+    ++tripod_;
+  } else if (!t1 && (all({Leg::L1, Leg::L2, Leg::R3}) || all({Leg::R1, Leg::R2, Leg::L3}))) {
+    ++atypical_;
+  } else {
+    ++other_;
+  }
+  roll_active_ += sample.m_left > 0.0 || sample.m_right > 0.0 || sample.roll_inhibition;
+  pitch_active_ += std::min(sample.sf_front, sample.sf_back) < s.trial.pitch_active_below;
+  samples_.push_back(sample);
+
+  // Monitors.
+  if (any_ball) last_ball_contact_ = sample.time_s;
+  bool finite = std::isfinite(sample.ball.x) && std::isfinite(sample.body.x);
+  for (int k = 0; k < m->nq && finite; ++k) finite = std::isfinite(d->qpos[k]);
+  const int ball_dof = m->jnt_dofadr[m->body_jntadr[world.ball_body()]];
+  const double ball_speed = std::hypot(d->qvel[ball_dof], d->qvel[ball_dof + 1]);
+  if (!finite || world.warning_count() > warnings_after_settle_) {
+    result_.failure = Failure::SimUnstable;
+    result_.failure_detail = finite ? world.first_warning() : "non-finite state";
+  } else if (ball_speed > s.trial.max_ball_speed_mps) {
+    // A legged robot cannot throw a ball this fast: the contact solver has
+    // released energy (e.g. deep penetration). Count it as unstable.
+    result_.failure = Failure::SimUnstable;
+    result_.failure_detail = "implausible ball speed";
+  } else if (std::abs(sample.roll_deg) > s.trial.sideways_roll_deg) {
+    result_.failure = Failure::FellSideways;
+  } else if (sample.time_s - last_ball_contact_ > s.trial.lost_ball_time_s ||
+             world.body_touches_ground()) {
+    result_.failure = Failure::FellOffPitch;
+  } else if (sample.ball_distance_m >= s.trial.success_distance_m) {
+    result_.success = true;
+  } else {
+    progress_.emplace_back(sample.time_s, sample.ball_distance_m);
+    while (progress_.front().first < sample.time_s - s.trial.stall_window_s) progress_.pop_front();
+    if (sample.time_s >= s.trial.stall_window_s &&
+        sample.ball_distance_m - progress_.front().second < s.trial.stall_distance_m) {
+      result_.failure = Failure::PushedInPlace;
     }
   }
+  return samples_.back();
+}
+
+TrialOutcome TrialRunner::outcome() const {
+  const Scenario& s = scenario_;
+  const mjModel* m = world_->model();
+  TrialOutcome out;
+  out.resolved = s;
+  out.samples = samples_;
+  TrialResult& res = out.result;
+  res = result_;
   if (!res.success && res.failure == Failure::None) res.failure = Failure::Timeout;
-
   const double g = s.world.gravity_mps2;
-  const long n = std::max<long>(1, static_cast<long>(out.samples.size()));
-  res.duration_s = out.samples.empty() ? 0.0 : out.samples.back().time_s;
-  res.ball_distance_m = out.samples.empty() ? 0.0 : out.samples.back().ball_distance_m;
+  const long n = std::max<long>(1, static_cast<long>(samples_.size()));
+  res.duration_s = samples_.empty() ? 0.0 : samples_.back().time_s;
+  res.ball_distance_m = samples_.empty() ? 0.0 : samples_.back().ball_distance_m;
   res.mean_speed_mps = res.duration_s > 0.0 ? res.ball_distance_m / res.duration_s : 0.0;
   res.robot_mass_kg = 0.0;
-  const int torso = world.torso_body();
+  const int torso = world_->torso_body();
   for (int b = 1; b < m->nbody; ++b) {
     if (m->body_rootid[b] == torso) res.robot_mass_kg += m->body_mass[b];
   }
-  res.ball_mass_kg = m->body_mass[world.ball_body()];
+  res.ball_mass_kg = m->body_mass[world_->ball_body()];
   res.leg_length_m = s.world.robot.leg_length_m;
   res.cost_of_transport =
-      res.ball_distance_m > 1e-6 ? positive_work / (res.robot_mass_kg * g * res.ball_distance_m) : 0.0;
+      res.ball_distance_m > 1e-6 ? positive_work_ / (res.robot_mass_kg * g * res.ball_distance_m) : 0.0;
   res.froude = g > 0.0 ? res.mean_speed_mps * res.mean_speed_mps / (g * res.leg_length_m) : 0.0;
-  res.support = {static_cast<double>(tripod) / n, static_cast<double>(atypical) / n,
-                 static_cast<double>(other) / n};
-  res.roll_activation = static_cast<double>(roll_active) / n;
-  res.pitch_activation = static_cast<double>(pitch_active) / n;
-  for (std::size_t l = 0; l < kLegCount; ++l) res.duty_factor[l] = static_cast<double>(stance[l]) / n;
-  if (s.world.terrain_kind == sim::TerrainKind::Wall && !out.samples.empty()) {
+  res.support = {static_cast<double>(tripod_) / n, static_cast<double>(atypical_) / n,
+                 static_cast<double>(other_) / n};
+  res.roll_activation = static_cast<double>(roll_active_) / n;
+  res.pitch_activation = static_cast<double>(pitch_active_) / n;
+  for (std::size_t l = 0; l < kLegCount; ++l) res.duty_factor[l] = static_cast<double>(stance_[l]) / n;
+  if (s.world.terrain_kind == sim::TerrainKind::Wall && !samples_.empty()) {
     // The wall's face runs along the world y axis turned by the wall angle;
     // parallel means the robot's body axis along that direction (either way).
-    const double rel = std::remainder(out.samples.back().yaw_deg - (90.0 + wall_dir_deg), 180.0);
+    const double rel = std::remainder(samples_.back().yaw_deg - (90.0 + s.world.terrain.wall_angle_deg), 180.0);
     res.final_wall_yaw_deg = rel;
     res.parallel_to_wall = std::abs(rel) <= s.trial.parallel_tolerance_deg;
   }
   return out;
+}
+
+TrialOutcome run_trial(const Scenario& scenario, const StepObserver& observer) {
+  TrialRunner runner(scenario);
+  while (!runner.finished()) {
+    const TrialSample& sample = runner.step();
+    if (observer) observer(runner.world(), sample);
+  }
+  return runner.outcome();
 }
 
 }  // namespace scarab::experiments

@@ -4,6 +4,9 @@
 // physics steps at its own rate; monitors end the trial on success or on a
 // failure of the paper's kinds (Fig. 2F).
 #include <array>
+#include <deque>
+#include <memory>
+#include <random>
 #include <functional>
 #include <optional>
 #include <string>
@@ -58,6 +61,8 @@ struct TrialSample {
   JointArray targets;
   std::array<sim::FootContact, kLegCount> contacts;
   double m_left, m_right, sf_front, sf_back;
+  /// Per leg: CPG outputs o0, o1 and the PSN's BC and lift drives (P11, P12).
+  std::array<std::array<double, 4>, kLegCount> neural;
   bool roll_inhibition;
   double ball_distance_m;
 };
@@ -72,6 +77,46 @@ struct TrialOutcome {
 /// Called after every control step with the world and the step's sample
 /// (e.g. to render video frames). Must not change the world.
 using StepObserver = std::function<void(const sim::World&, const TrialSample&)>;
+
+/// A trial one control step at a time (for viewers and tools); run_trial
+/// drives it to the end. The constructor places the robot and settles it.
+class TrialRunner {
+ public:
+  explicit TrialRunner(const Scenario& scenario);
+  ~TrialRunner();
+  TrialRunner(const TrialRunner&) = delete;
+  TrialRunner& operator=(const TrialRunner&) = delete;
+
+  /// True on success, on a failure, or at the time limit.
+  bool finished() const;
+  /// One control step: IMU, controller, physics until the next control
+  /// instant, logging, monitors.
+  const TrialSample& step();
+  /// Metrics over the samples so far.
+  TrialOutcome outcome() const;
+
+  const sim::World& world() const { return *world_; }
+  sim::World& world() { return *world_; }
+  const Scenario& resolved() const { return scenario_; }
+
+ private:
+  Scenario scenario_;
+  std::unique_ptr<sim::World> world_;
+  std::unique_ptr<BallRollingController> controller_;
+  std::mt19937_64 imu_rng_;
+  std::normal_distribution<double> imu_noise_{0.0, 1.0};
+  TrialResult result_;
+  std::vector<TrialSample> samples_;
+  double t0_ = 0.0;
+  sim::Vec3 ball_start_;
+  long steps_ = 0, max_steps_ = 0;
+  int warnings_after_settle_ = 0;
+  double positive_work_ = 0.0;
+  double last_ball_contact_ = 0.0;
+  long tripod_ = 0, atypical_ = 0, other_ = 0, roll_active_ = 0, pitch_active_ = 0;
+  std::array<long, kLegCount> stance_{};
+  std::deque<std::pair<double, double>> progress_;  // (time, distance)
+};
 
 TrialOutcome run_trial(const Scenario& scenario, const StepObserver& observer = {});
 

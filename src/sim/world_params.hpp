@@ -44,15 +44,13 @@ struct RobotParams {
   /// Body length head + thorax + abdomen, m; split in the beetle's
   /// proportions 3.75 : 9.11 : 10.32. Our choice (ALPHA's geometry is not
   /// available): calibrated with the mounts below. Range [0.1, 2].
-  double body_length_m = 0.336;
+  double body_length_m = 0.35;
   double thorax_width_m = 0.16;   ///< Range [0.02, 1].
   double abdomen_width_m = 0.18;  ///< Range [0.02, 1].
   double body_height_m = 0.07;    ///< Range [0.01, 0.5].
-  /// Thorax-abdomen angle, degrees, abdomen bent ventrally; held fixed while
-  /// rolling. The paper holds ALPHA's TA joint at 25 degrees from its own
-  /// zero, which we do not know; ours is the angle between the thorax and
-  /// abdomen axes, calibrated with the mounts (37). Range [-90, 90].
-  double abdomen_angle_deg = 37.0;
+  /// Thorax-abdomen angle, degrees, abdomen bent ventrally (towards the
+  /// ball); held fixed while rolling (paper: TA at 25). Range [-90, 90].
+  double abdomen_angle_deg = 25.0;
   /// Mass of each leg segment (coxa, femur, tibia) with its servo, kg
   /// (XM430: 82 g + bracket). Range (0, 1].
   double segment_mass_kg = 0.1;
@@ -63,24 +61,24 @@ struct RobotParams {
   /// Coxa mounts (front, middle, hind). ALPHA's leg geometry is not
   /// available, so these three angles per group are our calibration: chosen
   /// once (a search over mount angles and hip positions on the default
-  /// scenario, seeds 1-2) so that the paper's rolling posture biases put the
+  /// and the rigid ball with FL+SM, seeds 1-2) so that the paper's rolling posture biases put the
   /// front feet on the ground and the middle and hind feet on the ball, with
   /// the body head down against it; then fixed for every condition.
   /// Direction of each leg at BC = 0, degrees from lateral, positive towards
   /// the head: the front legs point forward, the hind legs backward.
-  std::array<double, kLegGroupCount> mount_yaw_deg{40.0, 16.0, -49.0};
+  std::array<double, kLegGroupCount> mount_yaw_deg{40.4, 25.0, -43.5};
   /// Ventral tilt of each leg group's coxa (and so of its BC axis), degrees:
   /// the middle and hind legs leave the body from below, towards the ball.
-  std::array<double, kLegGroupCount> mount_depression_deg{-22.0, 52.0, 30.0};
+  std::array<double, kLegGroupCount> mount_depression_deg{-24.9, 56.3, 34.2};
   /// Twist of each group's coxa about its own axis, degrees (front, middle,
   /// hind): turns the BC axis away from the dorsal direction.
-  std::array<double, kLegGroupCount> mount_twist_deg{-23.0, 90.0, 66.0};
+  std::array<double, kLegGroupCount> mount_twist_deg{-18.6, 90.0, 58.7};
   /// Hip (BC axis) position along the body axis, m from the thorax centre,
   /// positive towards the head (front, middle, hind).
-  std::array<double, kLegGroupCount> hip_x_m{0.084, -0.004, -0.090};
+  std::array<double, kLegGroupCount> hip_x_m{0.087, -0.003, -0.087};
   /// Lateral and vertical hip offset from the body axis, m.
-  double hip_y_m = 0.079;
-  double hip_z_m = -0.016;
+  double hip_y_m = 0.082;
+  double hip_z_m = -0.017;
   ServoParams servo;
 };
 

@@ -20,5 +20,16 @@ TEST(Outcomes, DefaultScenarioSucceedsForSeedsOneToFiveAtTheRobotsSpeed) {
   }
 }
 
+TEST(Outcomes, RigidBallWithSoftHindFeetAndRocSucceedsForSeedsOneToFive) {
+  for (long seed = 1; seed <= 5; ++seed) {
+    Scenario s = default_scenario();
+    set_ball(s, sim::BallKind::Rigid);
+    s.world.leg_setup = sim::LegSetup::FLSM;
+    s.seed = seed;
+    const TrialOutcome o = run_trial(s);
+    EXPECT_TRUE(o.result.success) << "seed " << seed << ": " << result_to_json(o).dump();
+  }
+}
+
 }  // namespace
 }  // namespace scarab::experiments

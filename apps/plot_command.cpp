@@ -1,0 +1,57 @@
+// `scarab plot RUN_DIR`: the figures of one trial (gait diagram, neural
+// traces, orientation and ROC, ball distance), drawn by matplotlib.
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <memory>
+#include <string>
+
+#include "apps/commands.hpp"
+
+namespace scarab::app {
+namespace {
+
+struct PlotOptions {
+  std::string run_dir;
+  std::string out_dir;
+  std::string formats = "png";
+};
+
+std::string quote(const std::string& s) {
+  std::string q = "'";
+  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
+int run_plot(const PlotOptions& o) {
+  if (!std::filesystem::exists(o.run_dir + "/timeseries.csv")) {
+    throw UsageError(o.run_dir + ": no timeseries.csv here (a directory written by `scarab run`)");
+  }
+  const std::string out = o.out_dir.empty() ? o.run_dir : o.out_dir;
+  // matplotlib from Debian's python3-matplotlib: /usr/bin/python3, not a
+  // python3 that a version manager may put first on PATH.
+  const std::string cmd = "/usr/bin/python3 " + quote(std::string(SCARAB_SCRIPTS_DIR) + "/plot_trial.py") +
+                          " " + quote(o.run_dir) + " " + quote(out) + " " + quote(o.formats);
+  const int status = std::system(cmd.c_str());
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+    throw UsageError("plotting " + o.run_dir + " failed (see the message above)");
+  }
+  std::printf("figures written to %s: gait, neural, orientation, distance (%s)\n", out.c_str(),
+              o.formats.c_str());
+  return 0;
+}
+
+}  // namespace
+
+Command add_plot_command(CLI::App& app) {
+  auto o = std::make_shared<PlotOptions>();
+  CLI::App* cmd = app.add_subcommand("plot", "Draw the figures of one trial (PNG)");
+  cmd->add_option("run_dir", o->run_dir, "Directory written by `scarab run`")->required();
+  cmd->add_option("--out", o->out_dir, "Directory for the figures (default: RUN_DIR)");
+  cmd->add_option("--formats", o->formats, "Comma-separated: png, svg")
+      ->check(CLI::IsMember({"png", "svg", "png,svg", "svg,png"}));
+  return {cmd, [o] { return run_plot(*o); }};
+}
+
+}  // namespace scarab::app
