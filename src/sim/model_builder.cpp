@@ -159,9 +159,9 @@ std::string build_world_mjcf(const WorldParams& p, const JointRanges& ranges) {
   const bool soft_hind = p.leg_setup == LegSetup::FLSM;
   const double ball_r = 0.5 * ball.diameter_m;
 
-  // Mass budget: 18 segments, the feet, tarsi if fitted; the body takes the rest.
-  const double leg_mass = 18.0 * r.segment_mass_kg + (fin_ray ? 2.0 * feet.tarsus_mass_kg : 0.0) +
-                          (fin_ray ? 4.0 : 6.0) * kFootMassKg;
+  // Mass budget: 18 segments, two front tarsi (rigid or fin-ray, feet
+  // included), four other feet; the body takes the rest.
+  const double leg_mass = 18.0 * r.segment_mass_kg + 2.0 * feet.tarsus_mass_kg + 4.0 * kFootMassKg;
   const double body_mass = r.total_mass_kg - leg_mass;
   const auto seg = body_segments(r);
 
@@ -332,6 +332,16 @@ std::string build_world_mjcf(const WorldParams& p, const JointRanges& ranges) {
         << r.foot_radius_m * 0.8 << "\" mass=\"" << 0.5 * feet.tarsus_mass_kg
         << "\" material=\"tarsus\" friction=\"" << feet.tarsus_friction << " 0.005 0.0001\"/>\n"
         << "            </body>\n";
+    } else if (group == LegGroup::Front) {
+      // NL: the normal front leg ends in a rigid tarsus of the same length
+      // with a textured rubber cap, so that NL and FL differ only in the
+      // tarsus' compliance, its pad and its grip.
+      x << "            <geom type=\"capsule\" fromto=\"" << s.tibia_m << " 0 0 "
+        << s.tibia_m + feet.tarsus_length_m << " 0 0\" size=\"" << 0.6 * rs << "\" mass=\""
+        << feet.tarsus_mass_kg - kFootMassKg << "\"/>\n"
+        << "            <geom name=\"" << foot_geom_name(leg) << "\" type=\"sphere\" pos=\""
+        << s.tibia_m + feet.tarsus_length_m << " 0 0\" size=\"" << r.foot_radius_m
+        << "\" mass=\"" << kFootMassKg << "\" material=\"foot\"/>\n";
     } else if (group == LegGroup::Hind && soft_hind) {
       x << "            <geom name=\"" << foot_geom_name(leg) << "\" type=\"sphere\" pos=\""
         << s.tibia_m << " 0 0\" size=\"" << feet.soft_pad_radius_m
