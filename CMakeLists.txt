@@ -11,11 +11,9 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 
-find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
-find_package(fmt REQUIRED)
 find_package(GTest REQUIRED)
 find_package(benchmark REQUIRED)
 find_package(mujoco 2.2.2 REQUIRED CONFIG)
@@ -35,7 +33,7 @@ target_include_directories(scarab_core PUBLIC src)
 
 # YAML reading/writing of typed parameter structs.
 add_library(scarab_config src/config/yaml_io.cpp src/config/controller_yaml.cpp)
-target_link_libraries(scarab_config PUBLIC scarab_core yaml-cpp fmt::fmt)
+target_link_libraries(scarab_config PUBLIC scarab_core yaml-cpp)
 
 # Simulation: MuJoCo world, model generation, offscreen rendering.
 add_library(scarab_sim src/sim/model_builder.cpp src/sim/world.cpp src/sim/renderer.cpp
@@ -52,7 +50,7 @@ add_executable(scarab apps/scarab_main.cpp apps/scenario_options.cpp apps/signal
   apps/run_command.cpp apps/plot_command.cpp apps/view_command.cpp)
 target_compile_definitions(scarab PRIVATE SCARAB_SCRIPTS_DIR="${CMAKE_SOURCE_DIR}/scripts")
 target_include_directories(scarab PRIVATE ${CMAKE_SOURCE_DIR})
-target_link_libraries(scarab PRIVATE scarab_experiments CLI11::CLI11 fmt::fmt glfw OpenGL::OpenGL)
+target_link_libraries(scarab PRIVATE scarab_experiments CLI11::CLI11 glfw OpenGL::OpenGL)
 
 enable_testing()
 include(GoogleTest)
@@ -77,7 +75,8 @@ scarab_test(test_config tests/config/test_controller_yaml.cpp)
 scarab_test(test_sim tests/sim/test_world.cpp)
 scarab_test(test_trial tests/experiments/test_trial.cpp)
 scarab_test(test_outcomes tests/experiments/test_outcomes.cpp)
-scarab_test(test_cli tests/apps/test_signals_command.cpp tests/apps/test_run_command.cpp)
+scarab_test(test_cli tests/apps/test_signals_command.cpp tests/apps/test_run_command.cpp
+  tests/apps/test_media.cpp)
 add_dependencies(test_cli scarab)
 
 add_executable(bench_controller bench/bench_controller.cpp)

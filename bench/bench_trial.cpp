@@ -14,7 +14,6 @@ using scarab::experiments::Scenario;
 Scenario bench_scenario(double seconds) {
   Scenario s = scarab::experiments::default_scenario();
   s.trial.time_limit_s = seconds;
-  s.trial.settle_time_s = 0.0;  // settling is plain mj_step; leave it out of both
   return s;
 }
 
@@ -27,12 +26,19 @@ void BM_DefaultTrial(benchmark::State& state) {
   }
 }
 
+// Model compilation and placement happen once per trial in both loops and
+// are left out of the timing; what is timed is the stepping.
 void BM_TrialLoop(benchmark::State& state) {
   const Scenario s = bench_scenario(8.0);
   long steps = 0;
   for (auto _ : state) {
-    const auto outcome = scarab::experiments::run_trial(s);
-    steps += static_cast<long>(outcome.result.duration_s / s.world.timestep_s + 0.5);
+    state.PauseTiming();
+    scarab::experiments::TrialRunner runner(s);
+    state.ResumeTiming();
+    while (!runner.finished()) runner.step();
+    state.PauseTiming();
+    steps += static_cast<long>(runner.outcome().result.duration_s / s.world.timestep_s + 0.5);
+    state.ResumeTiming();
   }
   state.SetItemsProcessed(steps);
 }
@@ -44,8 +50,10 @@ void BM_BareMjStep(benchmark::State& state) {
   const int n = static_cast<int>(s.trial.time_limit_s / s.world.timestep_s);
   long steps = 0;
   for (auto _ : state) {
+    state.PauseTiming();
     scarab::experiments::place_robot(world, s, controller.posture());
     world.set_joint_targets(controller.posture());
+    state.ResumeTiming();
     for (int k = 0; k < n; ++k) mj_step(world.model(), world.data());
     steps += n;
   }

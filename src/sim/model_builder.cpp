@@ -173,7 +173,7 @@ std::string build_world_mjcf(const WorldParams& p, const JointRanges& ranges) {
     << "\" integrator=\"Euler\" cone=\"pyramidal\"/>\n"
     << "  <size nconmax=\"400\" njmax=\"2400\"/>\n"
     << "  <visual><global offwidth=\"1920\" offheight=\"1080\"/>"
-       "<quality shadowsize=\"2048\"/><map znear=\"0.01\"/></visual>\n"
+       "<quality shadowsize=\"1024\" offsamples=\"2\"/><map znear=\"0.01\"/></visual>\n"
     << "  <asset>\n"
     << "    <texture type=\"skybox\" builtin=\"gradient\" rgb1=\"0.55 0.7 0.85\" rgb2=\"0.12 0.16 0.24\" "
        "width=\"256\" height=\"256\"/>\n"
