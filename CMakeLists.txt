@@ -20,6 +20,8 @@ find_package(mujoco 2.2.2 REQUIRED CONFIG)
 find_package(PNG REQUIRED)
 find_package(OpenGL REQUIRED COMPONENTS EGL OpenGL)
 find_package(glfw3 3.3 REQUIRED)
+find_package(TBB REQUIRED)
+find_package(MPI REQUIRED COMPONENTS CXX)
 
 # Controller core: the paper's neural control. Links nothing heavy.
 add_library(scarab_core
@@ -42,15 +44,16 @@ target_link_libraries(scarab_sim PUBLIC scarab_core mujoco::mujoco PRIVATE OpenG
 
 # Experiments: scenarios, trials, monitors, metrics, results.
 add_library(scarab_experiments src/experiments/scenario.cpp src/experiments/trial.cpp
-  src/experiments/results.cpp)
-target_link_libraries(scarab_experiments PUBLIC scarab_sim scarab_config nlohmann_json::nlohmann_json)
+  src/experiments/results.cpp src/experiments/sweep.cpp)
+target_link_libraries(scarab_experiments PUBLIC scarab_sim scarab_config nlohmann_json::nlohmann_json
+  PRIVATE TBB::tbb)
 
 # The `scarab` command.
 add_executable(scarab apps/scarab_main.cpp apps/scenario_options.cpp apps/signals_command.cpp
-  apps/run_command.cpp apps/plot_command.cpp apps/view_command.cpp)
+  apps/run_command.cpp apps/plot_command.cpp apps/view_command.cpp apps/sweep_command.cpp)
 target_compile_definitions(scarab PRIVATE SCARAB_SCRIPTS_DIR="${CMAKE_SOURCE_DIR}/scripts")
 target_include_directories(scarab PRIVATE ${CMAKE_SOURCE_DIR})
-target_link_libraries(scarab PRIVATE scarab_experiments CLI11::CLI11 glfw OpenGL::OpenGL)
+target_link_libraries(scarab PRIVATE scarab_experiments CLI11::CLI11 glfw OpenGL::OpenGL MPI::MPI_CXX)
 
 enable_testing()
 include(GoogleTest)
@@ -76,7 +79,7 @@ scarab_test(test_sim tests/sim/test_world.cpp)
 scarab_test(test_trial tests/experiments/test_trial.cpp)
 scarab_test(test_outcomes tests/experiments/test_outcomes.cpp)
 scarab_test(test_cli tests/apps/test_signals_command.cpp tests/apps/test_run_command.cpp
-  tests/apps/test_media.cpp)
+  tests/apps/test_media.cpp tests/apps/test_sweep_command.cpp)
 add_dependencies(test_cli scarab)
 
 add_executable(bench_controller bench/bench_controller.cpp)

@@ -27,5 +27,7 @@ Command add_signals_command(CLI::App& app);
 Command add_run_command(CLI::App& app);
 Command add_plot_command(CLI::App& app);
 Command add_view_command(CLI::App& app);
+Command add_sweep_command(CLI::App& app);
+Command add_merge_command(CLI::App& app);
 
 }  // namespace scarab::app

@@ -15,6 +15,8 @@ int main(int argc, char** argv) {
       scarab::app::add_run_command(app),
       scarab::app::add_plot_command(app),
       scarab::app::add_view_command(app),
+      scarab::app::add_sweep_command(app),
+      scarab::app::add_merge_command(app),
       scarab::app::add_signals_command(app),
   };
 

@@ -56,7 +56,9 @@ nlohmann::json result_to_json(const TrialOutcome& o) {
       {"controller", std::string(kControllerVariantNames[static_cast<std::size_t>(s.controller.variant)])}};
   if (r.final_wall_yaw_deg) {
     j["wall"] = {{"final_yaw_to_wall_deg", *r.final_wall_yaw_deg},
-                 {"parallel", *r.parallel_to_wall}};
+                 {"parallel", *r.parallel_to_wall},
+                 {"yaw_to_wall_trace_deg", r.wall_yaw_trace_deg},
+                 {"trace_period_s", 0.5}};
   }
   return j;
 }

@@ -274,7 +274,12 @@ TrialOutcome TrialRunner::outcome() const {
   if (s.world.terrain_kind == sim::TerrainKind::Wall && !samples_.empty()) {
     // The wall's face runs along the world y axis turned by the wall angle;
     // parallel means the robot's body axis along that direction (either way).
-    const double rel = std::remainder(samples_.back().yaw_deg - (90.0 + s.world.terrain.wall_angle_deg), 180.0);
+    auto relative = [&](double yaw) { return std::remainder(yaw - (90.0 + s.world.terrain.wall_angle_deg), 180.0); };
+    const double rel = relative(samples_.back().yaw_deg);
+    const std::size_t every = static_cast<std::size_t>(std::lround(0.5 * s.controller.control_rate_hz));
+    for (std::size_t k = 0; k < samples_.size(); k += std::max<std::size_t>(1, every)) {
+      res.wall_yaw_trace_deg.push_back(relative(samples_[k].yaw_deg));
+    }
     res.final_wall_yaw_deg = rel;
     res.parallel_to_wall = std::abs(rel) <= s.trial.parallel_tolerance_deg;
   }

@@ -49,6 +49,8 @@ struct TrialResult {
   /// (degrees, 0 = parallel) and whether it ended parallel.
   std::optional<double> final_wall_yaw_deg;
   std::optional<bool> parallel_to_wall;
+  /// Wall scenario: yaw relative to the wall every 0.5 s of the trial.
+  std::vector<double> wall_yaw_trace_deg;
 };
 
 /// One row per control step.

@@ -1,0 +1,174 @@
+// `scarab sweep EXPERIMENT.yaml --out DIR`: the experiment's trials on every
+// core (--jobs), over MPI ranks (mpirun -np K scarab sweep ...), or as one
+// shard of a batch job array (--shard I/N); `scarab merge` joins shards.
+#include <mpi.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <memory>
+#include <set>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "apps/commands.hpp"
+#include "experiments/sweep.hpp"
+
+namespace scarab::app {
+namespace {
+
+struct SweepCommandOptions {
+  std::string experiment;
+  std::string out;
+  int trials = 0;
+  int jobs = 0;
+  std::string shard;
+};
+
+/// True when started by mpirun (OpenMPI or another PMI launcher).
+bool launched_by_mpi() {
+  return std::getenv("OMPI_COMM_WORLD_SIZE") || std::getenv("PMI_SIZE") || std::getenv("PMIX_RANK");
+}
+
+int local_ranks() {
+  const char* s = std::getenv("OMPI_COMM_WORLD_LOCAL_SIZE");
+  return s ? std::max(1, std::atoi(s)) : 1;
+}
+
+void print_summary_table(const nlohmann::json& summary) {
+  std::printf("%-28s %8s %14s  %s\n", "condition", "success", "speed cm/s", "failures");
+  for (const auto& c : summary["conditions"]) {
+    std::string failures;
+    for (const auto& [k, v] : c["failures"].items()) failures += k + " " + std::to_string(v.get<int>()) + "  ";
+    const auto& sp = c["speed_cm_per_s"];
+    std::printf("%-28s %3d/%-4d %7.1f +- %-4.1f  %s\n", c["name"].get<std::string>().c_str(),
+                c["successes"].get<int>(), c["trials"].get<int>(), sp["mean"].get<double>(),
+                sp["std"].get<double>(), failures.c_str());
+  }
+}
+
+int run_sweep_command(const SweepCommandOptions& o) {
+  experiments::Experiment e = experiments::load_experiment(o.experiment);
+  if (o.trials > 0) e.trials = o.trials;
+  experiments::SweepOptions so;
+  if (!o.shard.empty()) {
+    char extra = 0;
+    if (std::sscanf(o.shard.c_str(), "%d/%d%c", &so.shard_index, &so.shard_count, &extra) != 2 ||
+        so.shard_count < 1 || so.shard_index < 0 || so.shard_index >= so.shard_count) {
+      throw UsageError("--shard: expected I/N with 0 <= I < N, got '" + o.shard + "'");
+    }
+  }
+  const bool mpi = launched_by_mpi();
+  if (mpi) {
+    MPI_Init(nullptr, nullptr);
+    MPI_Comm_rank(MPI_COMM_WORLD, &so.rank);
+    MPI_Comm_size(MPI_COMM_WORLD, &so.ranks);
+  }
+  const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  so.jobs = o.jobs > 0 ? o.jobs : std::max(1, cores / (mpi ? local_ranks() : 1));
+  so.progress = so.rank == 0 && isatty(STDERR_FILENO);
+
+  experiments::SweepReport report;
+  std::string error;
+  try {
+    report = experiments::run_sweep(e, o.out, so);
+  } catch (const std::exception& ex) {
+    error = ex.what();
+  }
+  if (mpi) {
+    MPI_Barrier(MPI_COMM_WORLD);
+    MPI_Finalize();
+  }
+  if (!error.empty()) throw UsageError(error);
+  for (int line : report.damaged_lines) {
+    if (so.rank == 0) {
+      std::fprintf(stderr, "scarab: %s/trials.jsonl:%d: damaged record ignored; its trial is run again\n",
+                   o.out.c_str(), line);
+    }
+  }
+  if (so.rank != 0) return 0;
+  const nlohmann::json summary = experiments::write_summary(e, o.out);
+  std::printf("sweep %s: %d trials here (%d already done, %d run, %d successes); %d of %d in %s\n",
+              e.name.c_str(), report.planned, report.skipped, report.ran, report.successes,
+              summary["trials_done"].get<int>(), summary["trials_planned"].get<int>(), o.out.c_str());
+  print_summary_table(summary);
+  return 0;
+}
+
+struct MergeOptions {
+  std::string out;
+  std::vector<std::string> inputs;
+};
+
+std::string read_text(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw UsageError(path + ": cannot read");
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+int run_merge(const MergeOptions& o) {
+  const std::string exp_text = read_text(o.inputs.front() + "/experiment.yaml");
+  const experiments::Experiment e = experiments::experiment_from_yaml(exp_text, o.inputs.front() + "/experiment.yaml");
+  std::map<std::string, nlohmann::json> records;
+  int damaged = 0;
+  for (const std::string& dir : o.inputs) {
+    if (read_text(dir + "/experiment.yaml") != exp_text) {
+      throw UsageError(dir + ": holds a different experiment than " + o.inputs.front());
+    }
+    const auto contents = experiments::TrialLog(dir + "/trials.jsonl").read();
+    for (int line : contents.damaged_lines) {
+      std::fprintf(stderr, "scarab: %s/trials.jsonl:%d: damaged record ignored\n", dir.c_str(), line);
+      ++damaged;
+    }
+    for (const auto& r : contents.records) records.emplace(r["id"].get<std::string>(), r);
+  }
+  std::filesystem::create_directories(o.out);
+  if (std::filesystem::exists(o.out + "/trials.jsonl")) {
+    throw UsageError(o.out + "/trials.jsonl exists already; merge into a new directory");
+  }
+  std::ofstream(o.out + "/experiment.yaml") << exp_text;
+  const experiments::TrialLog log(o.out + "/trials.jsonl");
+  for (const auto& key : experiments::all_trials(e)) {
+    const auto it = records.find(experiments::trial_id(e, key));
+    if (it != records.end()) log.append(it->second);
+  }
+  const nlohmann::json summary = experiments::write_summary(e, o.out);
+  std::printf("merged %zu inputs: %d of %d trials in %s%s\n", o.inputs.size(),
+              summary["trials_done"].get<int>(), summary["trials_planned"].get<int>(), o.out.c_str(),
+              damaged ? " (damaged records were ignored)" : "");
+  print_summary_table(summary);
+  return 0;
+}
+
+}  // namespace
+
+Command add_sweep_command(CLI::App& app) {
+  auto o = std::make_shared<SweepCommandOptions>();
+  CLI::App* cmd = app.add_subcommand("sweep", "Run an experiment's matrix of trials in parallel");
+  cmd->add_option("experiment", o->experiment, "Experiment YAML (configs/experiments/*.yaml)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--out", o->out, "Output directory (resumes what is there)")->required();
+  cmd->add_option("--trials", o->trials, "Trials per condition (seeds first_seed...)")->check(CLI::Range(1, 100000));
+  cmd->add_option("--jobs", o->jobs, "Threads (default: every core, shared among local MPI ranks)")
+      ->check(CLI::Range(1, 1024));
+  cmd->add_option("--shard", o->shard, "Run only shard I of N (0 <= I < N), for batch job arrays");
+  return {cmd, [o] { return run_sweep_command(*o); }};
+}
+
+Command add_merge_command(CLI::App& app) {
+  auto o = std::make_shared<MergeOptions>();
+  CLI::App* cmd = app.add_subcommand("merge", "Join the output directories of sweep shards");
+  cmd->add_option("--out", o->out, "New output directory")->required();
+  cmd->add_option("inputs", o->inputs, "Shard output directories")->required()->check(CLI::ExistingDirectory);
+  return {cmd, [o] { return run_merge(*o); }};
+}
+
+}  // namespace scarab::app

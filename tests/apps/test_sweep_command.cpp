@@ -1,0 +1,155 @@
+// `scarab sweep` and `scarab merge`: threads, MPI ranks and shards give the
+// same trials; an interrupted sweep resumes without losing or repeating
+// trials; a damaged record is reported.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <nlohmann/json.hpp>
+
+#include <chrono>
+#include <csignal>
+#include <cstdlib>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
+#include <thread>
+
+#include "support/temp_dir.hpp"
+
+namespace {
+
+using scarab::testing::make_temp_dir;
+using scarab::testing::read_file;
+
+int shell(const std::string& cmd) {
+  const int status = std::system(cmd.c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+const std::string kExperiment = std::string(SCARAB_SOURCE_DIR) + "/tests/data/small_experiment.yaml";
+std::string scarab() { return std::string(SCARAB_BIN_DIR) + "/scarab"; }
+
+/// id -> record without wall time; fails the test on a duplicate id.
+std::map<std::string, nlohmann::json> records(const std::filesystem::path& dir) {
+  std::map<std::string, nlohmann::json> out;
+  std::istringstream in(read_file(dir / "trials.jsonl"));
+  for (std::string line; std::getline(in, line);) {
+    if (line.empty()) continue;
+    nlohmann::json j;
+    try {
+      j = nlohmann::json::parse(line);
+    } catch (...) {
+      continue;  // damaged lines are checked by the tests that make them
+    }
+    j.erase("wall_time_s");
+    const std::string id = j["id"];
+    EXPECT_FALSE(out.count(id)) << "duplicate " << id << " in " << dir;
+    out[id] = j;
+  }
+  return out;
+}
+
+int count_lines(const std::filesystem::path& file) {
+  std::istringstream in(read_file(file));
+  int n = 0;
+  for (std::string line; std::getline(in, line);) n += !line.empty();
+  return n;
+}
+
+TEST(SweepCommand, ThreadsRanksAndShardsGiveTheSameTrials) {
+  const auto dir = make_temp_dir();
+  const auto one = dir / "one", two = dir / "two", mpi = dir / "mpi", s0 = dir / "s0", s1 = dir / "s1",
+             merged = dir / "merged";
+  const std::string quiet = " >/dev/null 2>&1";
+  ASSERT_EQ(shell(scarab() + " sweep " + kExperiment + " --jobs 1 --out " + one.string() + quiet), 0);
+  ASSERT_EQ(shell(scarab() + " sweep " + kExperiment + " --jobs 2 --out " + two.string() + quiet), 0);
+  ASSERT_EQ(shell("OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 mpirun --oversubscribe -np 2 " +
+                  scarab() + " sweep " + kExperiment + " --out " + mpi.string() + quiet),
+            0);
+  ASSERT_EQ(shell(scarab() + " sweep " + kExperiment + " --shard 0/2 --out " + s0.string() + quiet), 0);
+  ASSERT_EQ(shell(scarab() + " sweep " + kExperiment + " --shard 1/2 --out " + s1.string() + quiet), 0);
+  EXPECT_EQ(count_lines(s0 / "trials.jsonl"), 2);
+  EXPECT_EQ(count_lines(s1 / "trials.jsonl"), 2);
+  ASSERT_EQ(shell(scarab() + " merge --out " + merged.string() + " " + s0.string() + " " + s1.string() + quiet), 0);
+
+  const auto reference = records(one);
+  ASSERT_EQ(reference.size(), 4u);
+  EXPECT_EQ(records(two), reference);
+  EXPECT_EQ(records(mpi), reference);
+  EXPECT_EQ(records(merged), reference);
+  // The summaries do not depend on how the trials were run.
+  const std::string summary = read_file(one / "summary.json");
+  EXPECT_EQ(read_file(two / "summary.json"), summary);
+  EXPECT_EQ(read_file(mpi / "summary.json"), summary);
+  EXPECT_EQ(read_file(merged / "summary.json"), summary);
+  const auto s = nlohmann::json::parse(summary);
+  EXPECT_EQ(s["trials_done"], 4);
+  EXPECT_EQ(s["conditions"].size(), 2u);
+  EXPECT_EQ(s["conditions"][0]["name"], "FL/LCPG");
+}
+
+TEST(SweepCommand, KilledSweepResumesWithoutLossOrDuplicates) {
+  const auto dir = make_temp_dir();
+  const auto out = dir / "out";
+  const auto log = out / "trials.jsonl";
+  // Start a one-thread sweep, kill it hard once the first trial is in.
+  const std::string cmd = scarab() + " sweep " + kExperiment + " --jobs 1 --out " + out.string() +
+                          " >/dev/null 2>&1 & echo $! > " + (dir / "pid").string();
+  ASSERT_EQ(shell(cmd), 0);
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (count_lines(log) < 1 && std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  const int pid = std::stoi(read_file(dir / "pid"));
+  ::kill(pid, SIGKILL);
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  const int before = count_lines(log);
+  ASSERT_GE(before, 1);
+  ASSERT_EQ(shell(scarab() + " sweep " + kExperiment + " --jobs 2 --out " + out.string() + " >/dev/null 2>&1"), 0);
+  EXPECT_EQ(records(out).size(), 4u);
+  EXPECT_EQ(count_lines(log), 4);
+  // A third run has nothing left to do.
+  ASSERT_EQ(shell(scarab() + " sweep " + kExperiment + " --out " + out.string() + " > " +
+                  (dir / "third.txt").string() + " 2>&1"),
+            0);
+  EXPECT_NE(read_file(dir / "third.txt").find("4 already done, 0 run"), std::string::npos)
+      << read_file(dir / "third.txt");
+}
+
+TEST(SweepCommand, DamagedRecordIsReportedAndItsTrialRunAgain) {
+  const auto dir = make_temp_dir();
+  const auto out = dir / "out";
+  ASSERT_EQ(shell(scarab() + " sweep " + kExperiment + " --out " + out.string() + " >/dev/null 2>&1"), 0);
+  // Cut the last record short, as a crash in the middle of a write would.
+  std::string text = read_file(out / "trials.jsonl");
+  text.resize(text.size() - 40);
+  std::ofstream(out / "trials.jsonl") << text;
+  const auto err = dir / "err.txt";
+  ASSERT_EQ(shell(scarab() + " sweep " + kExperiment + " --out " + out.string() + " >/dev/null 2>" + err.string()), 0);
+  EXPECT_NE(read_file(err).find("trials.jsonl:4: damaged record ignored"), std::string::npos) << read_file(err);
+  EXPECT_EQ(records(out).size(), 4u);
+  const auto summary = nlohmann::json::parse(read_file(out / "summary.json"));
+  EXPECT_EQ(summary["trials_done"], 4);
+  EXPECT_EQ(summary["damaged_lines"], nlohmann::json::array({4}));
+}
+
+TEST(SweepCommand, BadExperimentsAreRejected) {
+  const auto dir = make_temp_dir();
+  std::ofstream(dir / "bad.yaml") << "name: x\ntrials: 2\nfactors:\n  a:\n    one: {world.ball: glass}\n";
+  std::ofstream(dir / "unknown.yaml") << "name: x\ntrails: 2\nfactors: {a: {one: {}}}\n";
+  const auto err = dir / "err.txt";
+  EXPECT_EQ(shell(scarab() + " sweep " + (dir / "bad.yaml").string() + " --out " + (dir / "o").string() +
+                  " >/dev/null 2>" + err.string()),
+            2);
+  EXPECT_NE(read_file(err).find("world.ball: unknown value 'glass'"), std::string::npos) << read_file(err);
+  EXPECT_EQ(shell(scarab() + " sweep " + (dir / "unknown.yaml").string() + " --out " + (dir / "o").string() +
+                  " >/dev/null 2>" + err.string()),
+            2);
+  EXPECT_NE(read_file(err).find("trails: unknown key"), std::string::npos) << read_file(err);
+  EXPECT_EQ(shell(scarab() + " sweep " + kExperiment + " --shard 2/2 --out " + (dir / "o").string() +
+                  " >/dev/null 2>" + err.string()),
+            2);
+}
+
+}  // namespace
