@@ -50,7 +50,8 @@ target_link_libraries(scarab_experiments PUBLIC scarab_sim scarab_config nlohman
 
 # The `scarab` command.
 add_executable(scarab apps/scarab_main.cpp apps/scenario_options.cpp apps/signals_command.cpp
-  apps/run_command.cpp apps/plot_command.cpp apps/view_command.cpp apps/sweep_command.cpp)
+  apps/run_command.cpp apps/plot_command.cpp apps/view_command.cpp apps/sweep_command.cpp
+  apps/report_command.cpp apps/python_scripts.cpp)
 target_compile_definitions(scarab PRIVATE SCARAB_SCRIPTS_DIR="${CMAKE_SOURCE_DIR}/scripts")
 target_include_directories(scarab PRIVATE ${CMAKE_SOURCE_DIR})
 target_link_libraries(scarab PRIVATE scarab_experiments CLI11::CLI11 glfw OpenGL::OpenGL MPI::MPI_CXX)

@@ -1,13 +1,11 @@
 // `scarab plot RUN_DIR`: the figures of one trial (gait diagram, neural
 // traces, orientation and ROC, ball distance), drawn by matplotlib.
-#include <sys/wait.h>
-
-#include <cstdlib>
 #include <filesystem>
 #include <memory>
 #include <string>
 
 #include "apps/commands.hpp"
+#include "apps/python_scripts.hpp"
 
 namespace scarab::app {
 namespace {
@@ -18,25 +16,12 @@ struct PlotOptions {
   std::string formats = "png";
 };
 
-std::string quote(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
-
 int run_plot(const PlotOptions& o) {
   if (!std::filesystem::exists(o.run_dir + "/timeseries.csv")) {
     throw UsageError(o.run_dir + ": no timeseries.csv here (a directory written by `scarab run`)");
   }
   const std::string out = o.out_dir.empty() ? o.run_dir : o.out_dir;
-  // matplotlib from Debian's python3-matplotlib: /usr/bin/python3, not a
-  // python3 that a version manager may put first on PATH.
-  const std::string cmd = "/usr/bin/python3 " + quote(std::string(SCARAB_SCRIPTS_DIR) + "/plot_trial.py") +
-                          " " + quote(o.run_dir) + " " + quote(out) + " " + quote(o.formats);
-  const int status = std::system(cmd.c_str());
-  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
-    throw UsageError("plotting " + o.run_dir + " failed (see the message above)");
-  }
+  run_python_script("plot_trial.py", {o.run_dir, out, o.formats});
   std::printf("figures written to %s: gait, neural, orientation, distance (%s)\n", out.c_str(),
               o.formats.c_str());
   return 0;

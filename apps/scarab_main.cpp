@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
       scarab::app::add_view_command(app),
       scarab::app::add_sweep_command(app),
       scarab::app::add_merge_command(app),
+      scarab::app::add_report_command(app),
       scarab::app::add_signals_command(app),
   };
 

@@ -153,3 +153,31 @@ TEST(SweepCommand, BadExperimentsAreRejected) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(ReportCommand, WritesFiguresMarkdownAndASelfContainedPage) {
+  const auto dir = scarab::testing::make_temp_dir();
+  const auto out = dir / "out";
+  ASSERT_EQ(shell(scarab() + " sweep " + kExperiment + " --out " + out.string() + " >/dev/null 2>&1"), 0);
+  ASSERT_EQ(shell(scarab() + " report " + out.string() + " --trial 'FL/LCPG+ROC#2' >/dev/null 2>&1"), 0);
+  const auto report = out / "report";
+  for (const char* fig : {"success", "speed", "cost_of_transport", "support", "activation"}) {
+    EXPECT_TRUE(std::filesystem::exists(report / (std::string(fig) + ".png"))) << fig;
+    EXPECT_TRUE(std::filesystem::exists(report / (std::string(fig) + ".svg"))) << fig;
+  }
+  for (const char* fig : {"gait.png", "orientation.png"}) {
+    EXPECT_TRUE(std::filesystem::exists(report / "trial" / fig)) << fig;
+  }
+  const std::string md = read_file(report / "report.md");
+  EXPECT_NE(md.find("| FL/LCPG+ROC | 2 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("Is the speed 10-20 cm/s?"), std::string::npos);
+  const std::string html = read_file(report / "index.html");
+  EXPECT_NE(html.find("<table>"), std::string::npos);
+  EXPECT_NE(html.find("data:image/png;base64,"), std::string::npos);
+  EXPECT_EQ(html.find("src=\"success.png\""), std::string::npos) << "figures must be inlined";
+  EXPECT_EQ(shell(scarab() + " report " + out.string() + " --trial 'nope#1' >/dev/null 2>&1"), 2);
+  EXPECT_EQ(shell(scarab() + " report " + (dir / "empty").string() + " >/dev/null 2>&1"), 2);
+}
+
+}  // namespace

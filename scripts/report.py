@@ -1,0 +1,353 @@
+#!/usr/bin/python3
+"""Report of a sweep: figures and our numbers beside the paper's.
+
+Usage: report.py SWEEP_DIR [TRIAL_DIR]
+Reads SWEEP_DIR/summary.json and trials.jsonl and writes, under
+SWEEP_DIR/report/: success.png/svg (Fig. 2D-F), speed (2C), cost_of_transport
+(2G), support (1E), activation (6F-G), wall (6H) when the sweep has wall
+trials, report.md and a self-contained index.html. TRIAL_DIR, if given, holds
+the figures of one replayed trial (gait diagram, roll/pitch traces) to embed.
+"""
+import base64
+import json
+import os
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+# The paper's success rates (fractions) where its text gives them
+# (paper-facts, Fig. 2D and 6H). None: not reported to us.
+PAPER_SUCCESS = {
+    "soft/flat/NL/LCPG": 1.0, "soft/flat/NL/LCPG+ROC": 1.0, "soft/flat/FL/LCPG": 1.0,
+    "soft/flat/FL/LCPG+ROC": 1.0, "soft/flat/FL+SM/LCPG+ROC": 1.0,
+    "rigid/flat/NL/LCPG": 0.0, "rigid/flat/FL/LCPG": 0.0,  # "LCPG alone fails"
+    "rigid/flat/FL+SM/LCPG+ROC": 1.0,
+    "soft/uneven/NL/LCPG": 0.0, "soft/uneven/NL/LCPG+ROC": 0.2,
+    "rigid/uneven/NL/LCPG": 0.0, "rigid/uneven/NL/LCPG+ROC": 0.0, "rigid/uneven/FL/LCPG": 0.0,
+    "rigid/uneven/FL/LCPG+ROC": 0.6, "rigid/uneven/FL+SM/LCPG+ROC": 0.8,
+    "soft": 0.8, "rigid": 0.6,  # the wall experiment's conditions
+}
+PAPER_NOTES = {
+    "rigid/flat/NL/LCPG+ROC": "ROC raises success by up to 80 points",
+    "rigid/flat/FL/LCPG+ROC": "ROC raises success by up to 80 points",
+    "soft/uneven/FL/LCPG+ROC": "up to 80 points above NL/LCPG+ROC (tarsi stop sideways tilt)",
+}
+SPEED_RANGE_CM = (10.0, 20.0)  # paper: 10-20 cm/s, 0.3-0.6 leg lengths/s
+FAILURE_COLORS = {"fell_off_pitch": "#4c72b0", "fell_sideways": "#dd8452", "pushed_in_place": "#8172b3",
+                  "sim_unstable": "#c44e52", "timeout": "#937860"}
+
+
+def load(sweep_dir):
+    with open(os.path.join(sweep_dir, "summary.json")) as f:
+        summary = json.load(f)
+    trials = []
+    with open(os.path.join(sweep_dir, "trials.jsonl")) as f:
+        for line in f:
+            try:
+                trials.append(json.loads(line))
+            except ValueError:
+                pass
+    return summary, trials
+
+
+def save(fig, out_dir, name):
+    for ext in ("png", "svg"):
+        fig.savefig(os.path.join(out_dir, f"{name}.{ext}"), dpi=100, bbox_inches="tight")
+    plt.close(fig)
+    return f"{name}.png"
+
+
+def bar_figure(conditions, values, errors, ylabel, title, out_dir, name, band=None, paper=None):
+    names = [c["name"] for c in conditions]
+    fig, ax = plt.subplots(figsize=(max(6, 0.45 * len(names) + 2), 4))
+    x = range(len(names))
+    ax.bar(x, values, yerr=errors, color="#55a868", capsize=3, label="scarab")
+    if paper:
+        px = [i for i, p in enumerate(paper) if p is not None]
+        ax.scatter(px, [paper[i] for i in px], color="black", marker="_", s=300, zorder=3, label="paper")
+        ax.legend()
+    if band:
+        ax.axhspan(band[0], band[1], color="gray", alpha=0.15)
+    ax.set_xticks(list(x))
+    ax.set_xticklabels(names, rotation=60, ha="right", fontsize=8)
+    ax.set_ylabel(ylabel)
+    ax.set_title(title)
+    return save(fig, out_dir, name)
+
+
+def success_figure(conditions, out_dir):
+    names = [c["name"] for c in conditions]
+    fig, ax = plt.subplots(figsize=(max(6, 0.45 * len(names) + 2), 4.5))
+    x = list(range(len(names)))
+    ok = [c["successes"] / max(1, c["trials"]) for c in conditions]
+    ax.bar(x, ok, color="#55a868", label="success")
+    bottom = ok[:]
+    for kind, color in FAILURE_COLORS.items():
+        share = [c["failures"].get(kind, 0) / max(1, c["trials"]) for c in conditions]
+        if any(share):
+            ax.bar(x, share, bottom=bottom, color=color, label=kind)
+            bottom = [b + s for b, s in zip(bottom, share)]
+    px = [i for i, n in enumerate(names) if PAPER_SUCCESS.get(n) is not None]
+    ax.scatter(px, [PAPER_SUCCESS[names[i]] for i in px], color="black", marker="_", s=300, zorder=3,
+               label="paper's success")
+    ax.set_xticks(x)
+    ax.set_xticklabels(names, rotation=60, ha="right", fontsize=8)
+    ax.set_ylabel("share of trials")
+    ax.set_ylim(0, 1.05)
+    ax.set_title("Success and failure types per condition (paper Fig. 2D-F)")
+    ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1, 1))
+    return save(fig, out_dir, "success")
+
+
+def wall_figure(trials, out_dir):
+    wall = [t for t in trials if "wall" in t]
+    if not wall:
+        return None
+    fig, ax = plt.subplots(figsize=(7, 3.5))
+    for t in wall:
+        trace = t["wall"]["yaw_to_wall_trace_deg"]
+        dt = t["wall"]["trace_period_s"]
+        ax.plot([k * dt for k in range(len(trace))], [abs(v) for v in trace],
+                color="#c44e52" if t["condition"]["ball"] == "rigid" else "#4c72b0", alpha=0.7)
+    ax.axhline(15, color="gray", linestyle=":", label="parallel (15 degrees)")
+    ax.set_xlabel("time (s)")
+    ax.set_ylabel("|yaw to the wall| (degrees)")
+    ax.set_title("Robot yaw relative to the wall (blue: soft ball, red: rigid)")
+    ax.legend()
+    return save(fig, out_dir, "wall")
+
+
+def verdict(ours, paper):
+    if paper is None:
+        return "not reported"
+    return "agrees" if abs(ours - paper) <= 0.2 + 1e-9 else "disagrees"
+
+
+def by_name(conditions):
+    return {c["name"]: c for c in conditions}
+
+
+def rate(c):
+    return c["successes"] / max(1, c["trials"])
+
+
+def answers(conditions, trials):
+    """The report's questions, answered from the data (None where the sweep lacks the conditions)."""
+    c = by_name(conditions)
+    out = []
+
+    def pair(a, b):
+        return (c[a], c[b]) if a in c and b in c else None
+
+    rows = [pair(f"rigid/{t}/{l}/LCPG", f"rigid/{t}/{l}/LCPG+ROC") for t in ("flat", "uneven") for l in ("NL", "FL")]
+    rows = [r for r in rows if r]
+    if rows:
+        text = "; ".join(f"{a['name']} {rate(a):.0%} -> {rate(b):.0%} with ROC" for a, b in rows)
+        gain = sum(rate(b) - rate(a) for a, b in rows) / len(rows)
+        out.append(("Does ROC raise success for the rigid ball?",
+                    f"{'Yes' if gain > 0.001 else 'No'} (mean change {0.0 if abs(gain) < 0.005 else gain * 100:+.0f} points): {text}."))
+    rows = [pair(f"{b}/uneven/NL/{ctl}", f"{b}/uneven/FL/{ctl}") for b in ("soft", "rigid") for ctl in ("LCPG", "LCPG+ROC")]
+    rows = [r for r in rows if r]
+    if rows:
+        text = "; ".join(f"{a['name']} {rate(a):.0%} -> FL {rate(b):.0%}" for a, b in rows)
+        gain = sum(rate(b) - rate(a) for a, b in rows) / len(rows)
+        out.append(("Do the tarsi (FL) raise success on uneven terrain?",
+                    f"{'Yes' if gain > 0.001 else 'No'} (mean change {0.0 if abs(gain) < 0.005 else gain * 100:+.0f} points): {text}."))
+    rows = [pair(f"{b}/{t}/FL/LCPG+ROC", f"{b}/{t}/FL+SM/LCPG+ROC") for b in ("soft", "rigid") for t in ("flat", "uneven")]
+    rows = [r for r in rows if r and r[0]["speed_cm_per_s"]["n"] and r[1]["speed_cm_per_s"]["n"]]
+    if rows:
+        text = "; ".join(
+            f"{a['name']}: {a['speed_cm_per_s']['mean']:.1f} +- {a['speed_cm_per_s']['std']:.1f} cm/s, "
+            f"success {rate(a):.0%} -> FL+SM {b['speed_cm_per_s']['mean']:.1f} +- {b['speed_cm_per_s']['std']:.1f} cm/s, "
+            f"success {rate(b):.0%}" for a, b in rows)
+        slower = sum(b["speed_cm_per_s"]["mean"] < a["speed_cm_per_s"]["mean"] for a, b in rows)
+        out.append(("Does the soft material (SM) slow the robot and steady it?",
+                    f"Slower in {slower} of {len(rows)} comparisons: {text}."))
+    speeds = [t["mean_speed_mps"] * 100 for t in trials if t["success"]]
+    if speeds:
+        inside = sum(SPEED_RANGE_CM[0] <= v <= SPEED_RANGE_CM[1] for v in speeds)
+        out.append(("Is the speed 10-20 cm/s?",
+                    f"{inside} of {len(speeds)} successful trials lie in 10-20 cm/s "
+                    f"(range {min(speeds):.1f}-{max(speeds):.1f} cm/s, "
+                    f"{min(speeds) / 35:.2f}-{max(speeds) / 35:.2f} leg lengths/s)."))
+    else:
+        out.append(("Is the speed 10-20 cm/s?", "No trial succeeded, so there is no speed to compare."))
+    wall = [t for t in trials if "wall" in t]
+    if wall:
+        par = sum(t["wall"]["parallel"] for t in wall)
+        out.append(("Does the robot yaw parallel to the wall?",
+                    f"{par} of {len(wall)} wall trials end within 15 degrees of the wall's direction "
+                    f"(mean |final yaw| {sum(abs(t['wall']['final_yaw_to_wall_deg']) for t in wall) / len(wall):.1f} degrees)."))
+    return out
+
+
+EXPLANATIONS = {
+    "fell_sideways": "tip over sideways (roll beyond 50 degrees): with NL's point-like rubber feet our robot "
+                     "has no lateral support at the front and climbs onto the ball within about a second; on "
+                     "uneven ground a bump under one front foot does the same to FL",
+    "pushed_in_place": "keep stepping while the ball barely moves (less than 0.15 m in 12 s): without ROC, "
+                       "or on bumps, the middle and hind feet slip over the ball instead of rolling it",
+    "fell_off_pitch": "lose the ball in pitch: the ball outruns the robot or the robot climbs over it",
+    "sim_unstable": "the simulation became unstable (a MuJoCo warning or an implausible ball speed)",
+    "timeout": "still rolling but too slowly to reach 3 m within the time limit",
+}
+
+
+def markdown(summary, trials, figures, trial_figs):
+    conditions = summary["conditions"]
+    lines = [f"# scarab report: {summary['experiment']}", "",
+             f"{summary['trials_done']} of {summary['trials_planned']} trials. One model and one controller "
+             "parameter set for every condition; nothing is tuned per condition.", ""]
+    if summary.get("damaged_lines"):
+        lines += [f"Damaged records in trials.jsonl (ignored, their trials rerun): lines {summary['damaged_lines']}.", ""]
+    lines += ["## Success per condition, beside the paper", "",
+              "| condition | trials | success | paper | verdict | failures | speed cm/s | L/s | COT | Froude | tripod | atypical | roll ctl % | pitch ctl % |",
+              "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
+    disagreements = []
+    for c in conditions:
+        paper = PAPER_SUCCESS.get(c["name"])
+        ours = rate(c)
+        v = verdict(ours, paper)
+        note = PAPER_NOTES.get(c["name"], "")
+        paper_text = f"{paper:.0%}" if paper is not None else (note or "-")
+        fails = ", ".join(f"{k} {n}" for k, n in c["failures"].items()) or "-"
+        sp, spl = c["speed_cm_per_s"], c["speed_leg_lengths_per_s"]
+        speed = f"{sp['mean']:.1f} +- {sp['std']:.1f}" if sp["n"] else "-"
+        lines.append(f"| {c['name']} | {c['trials']} | {ours:.0%} | {paper_text} | {v} | {fails} | {speed} | "
+                     f"{spl['mean']:.2f} | {c['cost_of_transport']['mean']:.2f} | {c['froude']['mean']:.4f} | "
+                     f"{c['tripod_share']['mean']:.2f} | {c['atypical_tripod_share']['mean']:.2f} | "
+                     f"{c['roll_activation_percent']['mean']:.1f} | {c['pitch_activation_percent']['mean']:.1f} |")
+        if v == "disagrees":
+            main_failure = max(c["failures"].items(), key=lambda kv: kv[1])[0] if c["failures"] else None
+            why = (f"most trials {EXPLANATIONS[main_failure]}" if main_failure and ours < paper
+                   else "our robot succeeds more often than the paper's")
+            disagreements.append(f"- **{c['name']}**: ours {ours:.0%}, paper {paper:.0%}: {why}.")
+    lines += ["", "Verdict: within 20 points (one trial in five) of the paper's rate counts as agreement.", ""]
+    lines += ["## The questions, answered from our data", ""]
+    for q, a in answers(conditions, trials):
+        lines += [f"**{q}** {a}", ""]
+    lines += ["## Where the simulation disagrees with the paper, and why", ""]
+    lines += disagreements or ["- Nowhere within the conditions the paper reports."]
+    lines += ["", "## Fig. 4: size and weight ratios", "",
+              "| condition | size ratio (ball / leg length) | weight ratio (ball / robot) |", "|---|---|---|"]
+    seen = set()
+    for c in conditions:
+        key = (round(c["size_ratio"], 3), round(c["weight_ratio"], 3))
+        if key in seen:
+            continue
+        seen.add(key)
+        lines.append(f"| {c['condition'].get('ball', '')} ball | {c['size_ratio']:.2f} (paper: robot 1.71, beetle 2) | "
+                     f"{c['weight_ratio']:.2f} (paper: robot about 1, beetle 10) |")
+    lines += ["", "## Figures", ""]
+    for title, f in figures + trial_figs:
+        lines += [f"### {title}", "", f"![{title}]({f})", ""]
+    return "\n".join(lines) + "\n"
+
+
+def html(md_text, out_dir):
+    """A self-contained page: the markdown's tables and text, figures inlined."""
+    body = []
+    in_table = False
+    for line in md_text.splitlines():
+        if line.startswith("|"):
+            cells = [c.strip() for c in line.strip("|").split("|")]
+            if all(set(c) <= set("-") for c in cells):
+                continue
+            if not in_table:
+                body.append("<table>")
+                in_table = True
+                body.append("<tr>" + "".join(f"<th>{c}</th>" for c in cells) + "</tr>")
+            else:
+                cls = ' class="bad"' if "disagrees" in cells else (' class="good"' if "agrees" in cells else "")
+                body.append(f"<tr{cls}>" + "".join(f"<td>{c}</td>" for c in cells) + "</tr>")
+            continue
+        if in_table:
+            body.append("</table>")
+            in_table = False
+        if line.startswith("!["):
+            src = line[line.rindex("](") + 2:-1]
+            with open(os.path.join(out_dir, src), "rb") as f:
+                data = base64.b64encode(f.read()).decode()
+            body.append(f'<img src="data:image/png;base64,{data}" style="max-width:100%">')
+        elif line.startswith("### "):
+            body.append(f"<h3>{line[4:]}</h3>")
+        elif line.startswith("## "):
+            body.append(f"<h2>{line[3:]}</h2>")
+        elif line.startswith("# "):
+            body.append(f"<h1>{line[2:]}</h1>")
+        elif line.startswith("- "):
+            body.append(f"<p>&bull; {line[2:].replace('**', '')}</p>")
+        elif line.strip():
+            text = line
+            while "**" in text:
+                text = text.replace("**", "<b>", 1).replace("**", "</b>", 1)
+            body.append(f"<p>{text}</p>")
+    if in_table:
+        body.append("</table>")
+    style = ("body{font-family:sans-serif;max-width:1100px;margin:2em auto;padding:0 1em}"
+             "table{border-collapse:collapse;font-size:12px}td,th{border:1px solid #ccc;padding:3px 6px}"
+             "tr.bad{background:#fde8e8}tr.good{background:#e8f6e8}")
+    return f"<!DOCTYPE html><html><head><meta charset='utf-8'><title>scarab report</title><style>{style}</style></head><body>" + "\n".join(body) + "</body></html>\n"
+
+
+def main(argv):
+    if len(argv) < 2:
+        raise SystemExit(__doc__)
+    sweep_dir = argv[1]
+    trial_dir = argv[2] if len(argv) > 2 else None
+    out_dir = os.path.join(sweep_dir, "report")
+    os.makedirs(out_dir, exist_ok=True)
+    summary, trials = load(sweep_dir)
+    conditions = summary["conditions"]
+    figures = [("Success and failure types (Fig. 2D-F)", success_figure(conditions, out_dir))]
+    sp = [c["speed_cm_per_s"] for c in conditions]
+    figures.append(("Speed of successful trials (Fig. 2C)", bar_figure(
+        conditions, [s["mean"] for s in sp], [s["std"] for s in sp], "cm/s",
+        "Mean speed of successful trials (band: the paper's 10-20 cm/s)", out_dir, "speed", band=SPEED_RANGE_CM)))
+    cot = [c["cost_of_transport"] for c in conditions]
+    figures.append(("Cost of transport (Fig. 2G)", bar_figure(
+        conditions, [s["mean"] for s in cot], [s["std"] for s in cot], "COT", "Cost of transport", out_dir,
+        "cost_of_transport")))
+    fig, ax = plt.subplots(figsize=(max(6, 0.45 * len(conditions) + 2), 4))
+    x = list(range(len(conditions)))
+    ax.bar([i - 0.2 for i in x], [c["tripod_share"]["mean"] for c in conditions], width=0.4, label="tripod")
+    ax.bar([i + 0.2 for i in x], [c["atypical_tripod_share"]["mean"] for c in conditions], width=0.4,
+           label="atypical tripod")
+    ax.set_xticks(x)
+    ax.set_xticklabels([c["name"] for c in conditions], rotation=60, ha="right", fontsize=8)
+    ax.set_ylabel("share of control steps")
+    ax.set_title("Support patterns (Fig. 1E; the paper: the robot shows more tripod than atypical)")
+    ax.legend()
+    figures.append(("Support patterns (Fig. 1E)", save(fig, out_dir, "support")))
+    fig, ax = plt.subplots(figsize=(max(6, 0.45 * len(conditions) + 2), 4))
+    ax.bar([i - 0.2 for i in x], [c["roll_activation_percent"]["mean"] for c in conditions], width=0.4, label="roll")
+    ax.bar([i + 0.2 for i in x], [c["pitch_activation_percent"]["mean"] for c in conditions], width=0.4, label="pitch")
+    ax.set_xticks(x)
+    ax.set_xticklabels([c["name"] for c in conditions], rotation=60, ha="right", fontsize=8)
+    ax.set_ylabel("% of control steps")
+    ax.set_title("ROC activation (Fig. 6F-G)")
+    ax.legend()
+    figures.append(("ROC activation (Fig. 6F-G)", save(fig, out_dir, "activation")))
+    wall = wall_figure(trials, out_dir)
+    if wall:
+        figures.append(("Yaw relative to the wall (Fig. 6H)", wall))
+    trial_figs = []
+    if trial_dir:
+        rel = os.path.relpath(trial_dir, out_dir)
+        for name, title in (("gait", "Gait diagram of the replayed trial"),
+                            ("orientation", "Roll, pitch and ROC of the replayed trial"),
+                            ("neural", "Neural traces of the replayed trial")):
+            if os.path.exists(os.path.join(trial_dir, f"{name}.png")):
+                trial_figs.append((title, os.path.join(rel, f"{name}.png")))
+    md_text = markdown(summary, trials, figures, trial_figs)
+    with open(os.path.join(out_dir, "report.md"), "w") as f:
+        f.write(md_text)
+    with open(os.path.join(out_dir, "index.html"), "w") as f:
+        f.write(html(md_text, out_dir))
+
+
+if __name__ == "__main__":
+    main(sys.argv)
