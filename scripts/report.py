@@ -167,12 +167,13 @@ def answers(conditions, trials):
         out.append(("Does the soft material (SM) slow the robot and steady it?",
                     f"Slower in {slower} of {len(rows)} comparisons: {text}."))
     speeds = [t["mean_speed_mps"] * 100 for t in trials if t["success"]]
+    per_leg = [t["mean_speed_leg_lengths_per_s"] for t in trials if t["success"]]
     if speeds:
         inside = sum(SPEED_RANGE_CM[0] <= v <= SPEED_RANGE_CM[1] for v in speeds)
         out.append(("Is the speed 10-20 cm/s?",
                     f"{inside} of {len(speeds)} successful trials lie in 10-20 cm/s "
                     f"(range {min(speeds):.1f}-{max(speeds):.1f} cm/s, "
-                    f"{min(speeds) / 35:.2f}-{max(speeds) / 35:.2f} leg lengths/s)."))
+                    f"{min(per_leg):.2f}-{max(per_leg):.2f} leg lengths/s)."))
     else:
         out.append(("Is the speed 10-20 cm/s?", "No trial succeeded, so there is no speed to compare."))
     wall = [t for t in trials if "wall" in t]
