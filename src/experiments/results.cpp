@@ -67,7 +67,8 @@ void write_timeseries_csv(const std::string& path, const TrialOutcome& o) {
   std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(std::fopen(path.c_str(), "w"), &std::fclose);
   if (!file) throw std::runtime_error(path + ": cannot open for writing");
   std::FILE* f = file.get();
-  std::fputs("time_s,ball_x,ball_y,ball_z,body_x,body_y,body_z,roll_deg,pitch_deg,yaw_deg,ball_distance_m", f);
+  std::fputs("time_s,ball_x,ball_y,ball_z,ball_qw,ball_qx,ball_qy,ball_qz,body_x,body_y,body_z,roll_deg,"
+             "pitch_deg,yaw_deg,ball_distance_m", f);
   for (const char* kind : {"q", "target"}) {
     for (Leg leg : kAllLegs) {
       for (Joint j : kAllJoints) {
@@ -82,9 +83,9 @@ void write_timeseries_csv(const std::string& path, const TrialOutcome& o) {
   }
   std::fputc('\n', f);
   for (const TrialSample& s : o.samples) {
-    std::fprintf(f, "%.4f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.4f,%.4f,%.4f,%.6f", s.time_s, s.ball.x,
-                 s.ball.y, s.ball.z, s.body.x, s.body.y, s.body.z, s.roll_deg, s.pitch_deg, s.yaw_deg,
-                 s.ball_distance_m);
+    std::fprintf(f, "%.4f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.4f,%.4f,%.4f,%.6f", s.time_s,
+                 s.ball.x, s.ball.y, s.ball.z, s.ball_quat[0], s.ball_quat[1], s.ball_quat[2], s.ball_quat[3],
+                 s.body.x, s.body.y, s.body.z, s.roll_deg, s.pitch_deg, s.yaw_deg, s.ball_distance_m);
     for (double q : s.joint_angles) std::fprintf(f, ",%.5f", q);
     for (double q : s.targets) std::fprintf(f, ",%.5f", q);
     for (auto c : s.contacts) std::fprintf(f, ",%s", std::string(sim::kFootContactNames[static_cast<int>(c)]).c_str());

@@ -139,6 +139,7 @@ void visit_fields(V& v, sim::FeetParams& f) {
 
 template <class V>
 void visit_fields(V& v, sim::WorldParams& w) {
+  v.text("model_file", w.model_file);
   v.choice("ball", w.ball_kind, sim::kBallKindNames);
   v.choice("terrain", w.terrain_kind, sim::kTerrainKindNames);
   v.choice("legs", w.leg_setup, sim::kLegSetupNames);

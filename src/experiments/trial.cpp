@@ -103,8 +103,10 @@ void place_robot(sim::World& world, const Scenario& s, const JointArray& posture
 
 TrialRunner::TrialRunner(const Scenario& scenario)
     : scenario_(scenario),
-      world_(std::make_unique<sim::World>(scenario_.world, scenario_.controller.motor.groups,
-                                          stream_seed(scenario_.seed, 1))) {
+      world_(scenario_.world.model_file.empty()
+                 ? std::make_unique<sim::World>(scenario_.world, scenario_.controller.motor.groups,
+                                                stream_seed(scenario_.seed, 1))
+                 : std::make_unique<sim::World>(scenario_.world.model_file)) {
   Scenario& s = scenario_;
   mjModel* m = world_->model();
   // Initial posture with per-seed noise.
@@ -166,6 +168,8 @@ const TrialSample& TrialRunner::step() {
   TrialSample sample;
   sample.time_s = world.time() - t0_;
   sample.ball = world.ball_position();
+  const mjtNum* bq = d->xquat + 4 * world.ball_body();
+  sample.ball_quat = {bq[0], bq[1], bq[2], bq[3]};
   sample.body = world.torso_position();
   world.imu_roll_pitch_deg(sample.roll_deg, sample.pitch_deg);
   sample.yaw_deg = world.torso_yaw_deg();

@@ -57,6 +57,7 @@ struct TrialResult {
 struct TrialSample {
   double time_s;
   sim::Vec3 ball;
+  std::array<double, 4> ball_quat;  // w x y z
   sim::Vec3 body;
   double roll_deg, pitch_deg, yaw_deg;
   JointArray joint_angles;

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <fstream>
+#include <iterator>
 #include <mutex>
 #include <vector>
 
@@ -11,9 +13,19 @@ namespace {
 
 constexpr double kRadToDeg = 57.29577951308232;
 
-void throw_on_error(const char* message) { throw SimError(std::string("MuJoCo error: ") + message); }
+std::string one_line(std::string text);
+void throw_on_error(const char* message) { throw SimError("MuJoCo error: " + one_line(message)); }
 void ignore_warning(const char*) {
   // Counted in mjData::warning; the trial fails on any of them.
+}
+
+/// MuJoCo's messages may span lines; ours are one line.
+std::string one_line(std::string text) {
+  for (char& c : text) {
+    if (c == '\n' || c == '\r') c = ' ';
+  }
+  while (!text.empty() && text.back() == ' ') text.pop_back();
+  return text;
 }
 
 int require_id(const mjModel* m, mjtObj type, const std::string& name) {
@@ -46,7 +58,7 @@ World::World(const WorldParams& params, const JointRanges& ranges, std::uint64_t
   char error[1024] = "";
   model_ = mj_loadXML(file, vfs.get(), error, sizeof(error));
   mj_deleteVFS(vfs.get());
-  if (!model_) throw SimError(std::string("generated model does not compile: ") + error);
+  if (!model_) throw SimError("generated model does not compile: " + one_line(error));
   if (params.terrain_kind == TerrainKind::Uneven) {
     const std::vector<float> h = terrain_elevations(params.terrain, terrain_seed);
     const int field = require_id(model_, mjOBJ_HFIELD, kTerrainField);
@@ -58,8 +70,12 @@ World::World(const WorldParams& params, const JointRanges& ranges, std::uint64_t
 World::World(const std::string& model_path) {
   install_mujoco_handlers();
   char error[1024] = "";
+  if (!std::ifstream(model_path)) throw SimError(model_path + ": cannot open the model file");
   model_ = mj_loadXML(model_path.c_str(), nullptr, error, sizeof(error));
-  if (!model_) throw SimError(model_path + ": " + error);
+  if (!model_) throw SimError(model_path + ": malformed model: " + one_line(error));
+  // Saving needs the document: keep the file's text.
+  std::ifstream in(model_path);
+  mjcf_.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
   bind();
 }
 

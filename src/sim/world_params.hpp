@@ -156,6 +156,10 @@ struct FeetParams {
 };
 
 struct WorldParams {
+  /// An MJCF file to load instead of generating the model (e.g. one written
+  /// by --save-model and edited by hand); it must name its bodies, joints,
+  /// actuators and geoms as the generated one does. Empty: generate.
+  std::string model_file;
   /// Physics time step, s (2 ms or finer). Range [0.0001, 0.002].
   double timestep_s = 0.002;
   double gravity_mps2 = 9.81;  ///< Range [0, 100].

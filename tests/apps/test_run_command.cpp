@@ -120,3 +120,28 @@ TEST(RunCommand, BadInputGivesOneLineAndExitCodeTwo) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(RunCommand, ModelFileRunsTheSavedModelAndBadOnesAreReported) {
+  const auto dir = make_temp_dir();
+  const auto model = dir / "model.xml";
+  ASSERT_EQ(scarab_cmd("run --set trial.time_limit_s=1 --save-model " + model.string() + " --out " +
+                           (dir / "a").string(), dir).exit_code, 0);
+  const Result r = scarab_cmd("run --set trial.time_limit_s=1 --set world.model_file=" + model.string() +
+                                  " --out " + (dir / "b").string(), dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  // The saved file prints numbers with finite precision: close, not bit-equal.
+  const auto a = nlohmann::json::parse(read_file(dir / "a" / "result.json"));
+  const auto b = nlohmann::json::parse(read_file(dir / "b" / "result.json"));
+  EXPECT_NEAR(a["ball_distance_m"].get<double>(), b["ball_distance_m"].get<double>(), 1e-3);
+  write_file(dir / "bad.xml", "<mujoco><worldbody><geom type='sphere'/></worldbody>\n");
+  for (const std::string& file : {(dir / "missing.xml").string(), (dir / "bad.xml").string()}) {
+    const Result bad = scarab_cmd("run --set world.model_file=" + file + " --out " + (dir / "c").string(), dir);
+    EXPECT_EQ(bad.exit_code, 2) << file;
+    EXPECT_EQ(count_lines(bad.err), 1) << bad.err;
+    EXPECT_NE(bad.err.find(file), std::string::npos) << bad.err;
+  }
+}
+
+}  // namespace

@@ -2,6 +2,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
+#include <iterator>
 
 #include "experiments/scenario.hpp"
 #include "sim/model_builder.hpp"
@@ -124,6 +126,24 @@ TEST(WorldModel, SavedModelLoadsOnItsOwn) {
 
 TEST(WorldModel, MissingModelFileIsAnError) {
   EXPECT_THROW(World("/nonexistent/model.xml"), SimError);
+}
+
+}  // namespace
+}  // namespace scarab::sim
+
+namespace scarab::sim {
+namespace {
+
+TEST(WorldModel, CommittedDefaultModelIsUpToDate) {
+  const experiments::Scenario s = experiments::default_scenario();
+  World world(s.world, s.controller.motor.groups, 1);
+  const std::string path = ::testing::TempDir() + "/scarab_default_model.xml";
+  world.save_model(path);
+  std::ifstream fresh(path), committed(std::string(SCARAB_SOURCE_DIR) + "/models/alpha_soft_flat_FL.xml");
+  const std::string a((std::istreambuf_iterator<char>(fresh)), std::istreambuf_iterator<char>());
+  const std::string b((std::istreambuf_iterator<char>(committed)), std::istreambuf_iterator<char>());
+  EXPECT_FALSE(b.empty());
+  EXPECT_TRUE(a == b) << "models/alpha_soft_flat_FL.xml is out of date; see models/README.md";
 }
 
 }  // namespace
