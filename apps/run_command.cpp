@@ -122,8 +122,7 @@ std::string video_problem(const RunOptions& o, int& width, int& height) {
 int run_trial_command(const RunOptions& o) {
   const experiments::Scenario scenario = resolve_scenario(o.scenario);
   if (!o.save_model.empty()) {
-    sim::World world(scenario.world, scenario.controller.motor.groups, 0);
-    world.save_model(o.save_model);
+    experiments::make_world(scenario)->save_model(o.save_model);
     std::printf("model written to %s\n", o.save_model.c_str());
   }
   // Fail on an unwritable output before simulating, not after.

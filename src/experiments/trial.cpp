@@ -101,12 +101,12 @@ void place_robot(sim::World& world, const Scenario& s, const JointArray& posture
   mj_forward(m, d);
 }
 
-TrialRunner::TrialRunner(const Scenario& scenario)
-    : scenario_(scenario),
-      world_(scenario_.world.model_file.empty()
-                 ? std::make_unique<sim::World>(scenario_.world, scenario_.controller.motor.groups,
-                                                stream_seed(scenario_.seed, 1))
-                 : std::make_unique<sim::World>(scenario_.world.model_file)) {
+std::unique_ptr<sim::World> make_world(const Scenario& s) {
+  if (!s.world.model_file.empty()) return std::make_unique<sim::World>(s.world.model_file);
+  return std::make_unique<sim::World>(s.world, s.controller.motor.groups, stream_seed(s.seed, 1));
+}
+
+TrialRunner::TrialRunner(const Scenario& scenario) : scenario_(scenario), world_(make_world(scenario_)) {
   Scenario& s = scenario_;
   mjModel* m = world_->model();
   // Initial posture with per-seed noise.

@@ -123,6 +123,10 @@ class TrialRunner {
 
 TrialOutcome run_trial(const Scenario& scenario, const StepObserver& observer = {});
 
+/// The scenario's world: generated from its parameters (the uneven terrain
+/// from the seed's terrain stream), or loaded from world.model_file.
+std::unique_ptr<sim::World> make_world(const Scenario& scenario);
+
 /// Places the robot in the rolling posture against the ball (no settling).
 void place_robot(sim::World& world, const Scenario& scenario, const JointArray& posture);
 
