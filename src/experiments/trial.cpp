@@ -43,8 +43,8 @@ void place_robot(sim::World& world, const Scenario& s, const JointArray& posture
   std::array<int, kLegCount> feet{};
   for (Leg leg : kAllLegs) feet[index(leg)] = mj_name2id(m, mjOBJ_GEOM, sim::foot_geom_name(leg).c_str());
 
-  // Ball resting on the ground at the origin (on uneven ground: raised
-  // until it no longer touches the terrain, then lowered onto it).
+  // Ball resting on the ground at the origin (on uneven ground: raised in
+  // 1 mm steps until it clears the terrain; it then drops less than 1 mm).
   const double r = world.ball_radius();
   mjtNum* ball = d->qpos + world.ball_qpos();
   ball[0] = 0.0;
