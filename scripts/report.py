@@ -142,20 +142,23 @@ def answers(conditions, trials):
     def pair(a, b):
         return (c[a], c[b]) if a in c and b in c else None
 
-    rows = [pair(f"rigid/{t}/{l}/LCPG", f"rigid/{t}/{l}/LCPG+ROC") for t in ("flat", "uneven") for l in ("NL", "FL")]
-    rows = [r for r in rows if r]
-    if rows:
-        text = "; ".join(f"{a['name']} {rate(a):.0%} -> {rate(b):.0%} with ROC" for a, b in rows)
-        gain = sum(rate(b) - rate(a) for a, b in rows) / len(rows)
-        out.append(("Does ROC raise success for the rigid ball?",
-                    f"{'Yes' if gain > 0.001 else 'No'} (mean change {0.0 if abs(gain) < 0.005 else gain * 100:+.0f} points): {text}."))
-    rows = [pair(f"{b}/uneven/NL/{ctl}", f"{b}/uneven/FL/{ctl}") for b in ("soft", "rigid") for ctl in ("LCPG", "LCPG+ROC")]
-    rows = [r for r in rows if r]
-    if rows:
-        text = "; ".join(f"{a['name']} {rate(a):.0%} -> FL {rate(b):.0%}" for a, b in rows)
-        gain = sum(rate(b) - rate(a) for a, b in rows) / len(rows)
-        out.append(("Do the tarsi (FL) raise success on uneven terrain?",
-                    f"{'Yes' if gain > 0.001 else 'No'} (mean change {0.0 if abs(gain) < 0.005 else gain * 100:+.0f} points): {text}."))
+    def compare(question, rows, label):
+        rows = [r for r in rows if r]
+        if not rows:
+            return
+        up = sum(rate(b) > rate(a) for a, b in rows)
+        down = sum(rate(b) < rate(a) for a, b in rows)
+        text = "; ".join(f"{a['name']} {rate(a):.0%} -> {label} {rate(b):.0%}" for a, b in rows)
+        verdict_text = "Yes" if up > down else ("No" if up < down else "Not clearly")
+        out.append((question, f"{verdict_text}: higher in {up}, lower in {down}, equal in "
+                              f"{len(rows) - up - down} of {len(rows)} comparisons ({text})."))
+
+    compare("Does ROC raise success for the rigid ball?",
+            [pair(f"rigid/{t}/{l}/LCPG", f"rigid/{t}/{l}/LCPG+ROC") for t in ("flat", "uneven") for l in ("NL", "FL")],
+            "with ROC")
+    compare("Do the tarsi (FL) raise success on uneven terrain?",
+            [pair(f"{b}/uneven/NL/{ctl}", f"{b}/uneven/FL/{ctl}") for b in ("soft", "rigid") for ctl in ("LCPG", "LCPG+ROC")],
+            "FL")
     rows = [pair(f"{b}/{t}/FL/LCPG+ROC", f"{b}/{t}/FL+SM/LCPG+ROC") for b in ("soft", "rigid") for t in ("flat", "uneven")]
     rows = [r for r in rows if r and r[0]["speed_cm_per_s"]["n"] and r[1]["speed_cm_per_s"]["n"]]
     if rows:
@@ -223,8 +226,15 @@ def markdown(summary, trials, figures, trial_figs):
                      f"{c['roll_activation_percent']['mean']:.1f} | {c['pitch_activation_percent']['mean']:.1f} |")
         if v == "disagrees":
             main_failure = max(c["failures"].items(), key=lambda kv: kv[1])[0] if c["failures"] else None
-            why = (f"most trials {EXPLANATIONS[main_failure]}" if main_failure and ours < paper
-                   else "our robot succeeds more often than the paper's")
+            if ours < paper and main_failure:
+                why = f"most trials {EXPLANATIONS[main_failure]}"
+            elif "rigid" not in c["name"]:
+                why = "our robot succeeds more often than the paper's"
+            else:
+                why = ("our robot succeeds more often than the paper's: the paper's failure here (the rigid "
+                       "ball outrunning the robot, which falls off in pitch) is rare in our model, where the "
+                       "robot's body rests on the ball and the heavy rigid ball (about the robot's weight) "
+                       "rolls no faster than the front legs walk")
             disagreements.append(f"- **{c['name']}**: ours {ours:.0%}, paper {paper:.0%}: {why}.")
     lines += ["", "Verdict: within 20 points (one trial in five) of the paper's rate counts as agreement.", ""]
     lines += ["## The questions, answered from our data", ""]
