@@ -219,9 +219,13 @@ def markdown(summary, trials, figures, trial_figs):
         paper_text = f"{paper:.0%}" if paper is not None else (note or "-")
         fails = ", ".join(f"{k} {n}" for k, n in c["failures"].items()) or "-"
         sp, spl = c["speed_cm_per_s"], c["speed_leg_lengths_per_s"]
-        speed = f"{sp['mean']:.1f} +- {sp['std']:.1f}" if sp["n"] else "-"
+        ok = sp["n"] > 0  # speed, COT and Froude exist only for successful trials
+
+        def fmt(stat, digits):
+            return f"{stat['mean']:.{digits}f}" if ok else "-"
+        speed = f"{sp['mean']:.1f} +- {sp['std']:.1f}" if ok else "-"
         lines.append(f"| {c['name']} | {c['trials']} | {ours:.0%} | {paper_text} | {v} | {fails} | {speed} | "
-                     f"{spl['mean']:.2f} | {c['cost_of_transport']['mean']:.2f} | {c['froude']['mean']:.4f} | "
+                     f"{fmt(spl, 2)} | {fmt(c['cost_of_transport'], 2)} | {fmt(c['froude'], 4)} | "
                      f"{c['tripod_share']['mean']:.2f} | {c['atypical_tripod_share']['mean']:.2f} | "
                      f"{c['roll_activation_percent']['mean']:.1f} | {c['pitch_activation_percent']['mean']:.1f} |")
         if v == "disagrees":
