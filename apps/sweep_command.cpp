@@ -46,9 +46,12 @@ void print_summary_table(const nlohmann::json& summary) {
     std::string failures;
     for (const auto& [k, v] : c["failures"].items()) failures += k + " " + std::to_string(v.get<int>()) + "  ";
     const auto& sp = c["speed_cm_per_s"];
-    std::printf("%-28s %3d/%-4d %7.1f +- %-4.1f  %s\n", c["name"].get<std::string>().c_str(),
-                c["successes"].get<int>(), c["trials"].get<int>(), sp["mean"].get<double>(),
-                sp["std"].get<double>(), failures.c_str());
+    char speed[32] = "     -       ";
+    if (sp["n"].get<int>() > 0) {
+      std::snprintf(speed, sizeof(speed), "%5.1f +- %-4.1f", sp["mean"].get<double>(), sp["std"].get<double>());
+    }
+    std::printf("%-28s %3d/%-4d %s  %s\n", c["name"].get<std::string>().c_str(), c["successes"].get<int>(),
+                c["trials"].get<int>(), speed, failures.c_str());
   }
 }
 
