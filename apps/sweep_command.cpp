@@ -96,7 +96,7 @@ int run_sweep_command(const SweepCommandOptions& o) {
   }
   if (so.rank != 0) return 0;
   const nlohmann::json summary = experiments::write_summary(e, o.out);
-  std::printf("sweep %s: %d trials here (%d already done, %d run, %d successes); %d of %d in %s\n",
+  std::printf("sweep %s: %d trials here (%d already done, %d run now, %d of them successes); %d of %d in %s\n",
               e.name.c_str(), report.planned, report.skipped, report.ran, report.successes,
               summary["trials_done"].get<int>(), summary["trials_planned"].get<int>(), o.out.c_str());
   print_summary_table(summary);

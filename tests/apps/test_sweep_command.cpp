@@ -113,7 +113,7 @@ TEST(SweepCommand, KilledSweepResumesWithoutLossOrDuplicates) {
   ASSERT_EQ(shell(scarab() + " sweep " + kExperiment + " --out " + out.string() + " > " +
                   (dir / "third.txt").string() + " 2>&1"),
             0);
-  EXPECT_NE(read_file(dir / "third.txt").find("4 already done, 0 run"), std::string::npos)
+  EXPECT_NE(read_file(dir / "third.txt").find("4 already done, 0 run now"), std::string::npos)
       << read_file(dir / "third.txt");
 }
 
