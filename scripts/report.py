@@ -189,9 +189,11 @@ def answers(conditions, trials):
 
 
 EXPLANATIONS = {
-    "fell_sideways": "tip over sideways (roll beyond 50 degrees): with NL's point-like rubber feet our robot "
-                     "has no lateral support at the front and climbs onto the ball within about a second; on "
-                     "uneven ground a bump under one front foot does the same to FL",
+    "fell_sideways/NL": "tip over sideways (roll beyond 50 degrees) within about a second: the rigid NL front "
+                        "legs lose traction during their stance (the foot's arc is not parallel to the ground; "
+                        "FL's sprung tarsus keeps its pad down), so the robot drifts away from the ball, pitches "
+                        "head down past -80 degrees and topples",
+    "fell_sideways": "tip over sideways (roll beyond 50 degrees): a bump under one front foot rolls the body",
     "pushed_in_place": "keep stepping while the ball barely moves (less than 0.15 m in 12 s): without ROC, "
                        "or on bumps, the middle and hind feet slip over the ball instead of rolling it",
     "fell_off_pitch": "lose the ball in pitch: the ball outruns the robot or the robot climbs over it",
@@ -231,7 +233,8 @@ def markdown(summary, trials, figures, trial_figs):
         if v == "disagrees":
             main_failure = max(c["failures"].items(), key=lambda kv: kv[1])[0] if c["failures"] else None
             if ours < paper and main_failure:
-                why = f"most trials {EXPLANATIONS[main_failure]}"
+                legs = c["condition"].get("legs", "")
+                why = f"most trials {EXPLANATIONS.get(main_failure + '/' + legs, EXPLANATIONS[main_failure])}"
             elif "rigid" not in c["name"]:
                 why = "our robot succeeds more often than the paper's"
             else:
