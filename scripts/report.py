@@ -189,10 +189,11 @@ def answers(conditions, trials):
 
 
 EXPLANATIONS = {
-    "fell_sideways/NL": "tip over sideways (roll beyond 50 degrees) within about a second: the rigid NL front "
-                        "legs lose traction during their stance (the foot's arc is not parallel to the ground; "
-                        "FL's sprung tarsus keeps its pad down), so the robot drifts away from the ball, pitches "
-                        "head down past -80 degrees and topples",
+    "fell_sideways/NL": "tip over sideways (roll beyond 50 degrees) within about a second: the NL front feet "
+                        "(one rubber cap each, friction 0.9) slip backwards on the floor under the push, so the "
+                        "robot drifts away from the ball, pitches head down past -80 degrees and topples; FL's "
+                        "sprung tarsus and wide pad hold (in our model NL with rubber of friction 1.5 stays up "
+                        "for 60 s)",
     "fell_sideways": "tip over sideways (roll beyond 50 degrees): a bump under one front foot rolls the body",
     "pushed_in_place": "keep stepping while the ball barely moves (less than 0.15 m in 12 s): without ROC, "
                        "or on bumps, the middle and hind feet slip over the ball instead of rolling it",
