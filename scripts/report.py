@@ -78,6 +78,20 @@ def bar_figure(conditions, values, errors, ylabel, title, out_dir, name, band=No
     return save(fig, out_dir, name)
 
 
+def paired_bars(conditions, first, second, ylabel, title, out_dir, name):
+    """Two bars per condition: first and second are (label, values)."""
+    fig, ax = plt.subplots(figsize=(max(6, 0.45 * len(conditions) + 2), 4))
+    x = list(range(len(conditions)))
+    for (label, values), shift in ((first, -0.2), (second, 0.2)):
+        ax.bar([i + shift for i in x], values, width=0.4, label=label)
+    ax.set_xticks(x)
+    ax.set_xticklabels([c["name"] for c in conditions], rotation=60, ha="right", fontsize=8)
+    ax.set_ylabel(ylabel)
+    ax.set_title(title)
+    ax.legend()
+    return save(fig, out_dir, name)
+
+
 def success_figure(conditions, out_dir):
     names = [c["name"] for c in conditions]
     fig, ax = plt.subplots(figsize=(max(6, 0.45 * len(names) + 2), 4.5))
@@ -330,26 +344,14 @@ def main(argv):
     figures.append(("Cost of transport (Fig. 2G)", bar_figure(
         conditions, [s["mean"] for s in cot], [s["std"] for s in cot], "COT", "Cost of transport", out_dir,
         "cost_of_transport")))
-    fig, ax = plt.subplots(figsize=(max(6, 0.45 * len(conditions) + 2), 4))
-    x = list(range(len(conditions)))
-    ax.bar([i - 0.2 for i in x], [c["tripod_share"]["mean"] for c in conditions], width=0.4, label="tripod")
-    ax.bar([i + 0.2 for i in x], [c["atypical_tripod_share"]["mean"] for c in conditions], width=0.4,
-           label="atypical tripod")
-    ax.set_xticks(x)
-    ax.set_xticklabels([c["name"] for c in conditions], rotation=60, ha="right", fontsize=8)
-    ax.set_ylabel("share of control steps")
-    ax.set_title("Support patterns (Fig. 1E; the paper: the robot shows more tripod than atypical)")
-    ax.legend()
-    figures.append(("Support patterns (Fig. 1E)", save(fig, out_dir, "support")))
-    fig, ax = plt.subplots(figsize=(max(6, 0.45 * len(conditions) + 2), 4))
-    ax.bar([i - 0.2 for i in x], [c["roll_activation_percent"]["mean"] for c in conditions], width=0.4, label="roll")
-    ax.bar([i + 0.2 for i in x], [c["pitch_activation_percent"]["mean"] for c in conditions], width=0.4, label="pitch")
-    ax.set_xticks(x)
-    ax.set_xticklabels([c["name"] for c in conditions], rotation=60, ha="right", fontsize=8)
-    ax.set_ylabel("% of control steps")
-    ax.set_title("ROC activation (Fig. 6F-G)")
-    ax.legend()
-    figures.append(("ROC activation (Fig. 6F-G)", save(fig, out_dir, "activation")))
+    figures.append(("Support patterns (Fig. 1E)", paired_bars(
+        conditions, ("tripod", [c["tripod_share"]["mean"] for c in conditions]),
+        ("atypical tripod", [c["atypical_tripod_share"]["mean"] for c in conditions]), "share of control steps",
+        "Support patterns (Fig. 1E; the paper: the robot shows more tripod than atypical)", out_dir, "support")))
+    figures.append(("ROC activation (Fig. 6F-G)", paired_bars(
+        conditions, ("roll", [c["roll_activation_percent"]["mean"] for c in conditions]),
+        ("pitch", [c["pitch_activation_percent"]["mean"] for c in conditions]), "% of control steps",
+        "ROC activation (Fig. 6F-G)", out_dir, "activation")))
     wall = wall_figure(trials, out_dir)
     if wall:
         figures.append(("Yaw relative to the wall (Fig. 6H)", wall))

@@ -19,17 +19,25 @@ void set_ball(Scenario& s, sim::BallKind kind) {
   s.world.ball = sim::ball_preset(kind);
 }
 
-Scenario load_scenario(const std::string& path) {
-  const YAML::Node doc = config::load_yaml_file(path);
-  Scenario s = default_scenario();
-  // The named ball sets its preset; values in the file then override it.
+namespace {
+
+/// Reads a document into s; a ball named in it (world.ball) first sets that
+/// ball's preset, so that the document's own ball values then override it.
+void read_with_ball_preset(const YAML::Node& doc, const std::string& source, Scenario& s) {
   if (doc.IsMap() && doc["world"] && doc["world"].IsMap() && doc["world"]["ball"]) {
     sim::WorldParams probe;
-    config::YamlReader reader(doc["world"], path, "world");
+    config::YamlReader reader(doc["world"], source, "world");
     reader.choice("ball", probe.ball_kind, sim::kBallKindNames);
     set_ball(s, probe.ball_kind);
   }
-  config::read_document(doc, path, s);
+  config::read_document(doc, source, s);
+}
+
+}  // namespace
+
+Scenario load_scenario(const std::string& path) {
+  Scenario s = default_scenario();
+  read_with_ball_preset(config::load_yaml_file(path), path, s);
   check_scenario(s, path);
   return s;
 }
@@ -62,13 +70,7 @@ void apply_override(Scenario& s, const std::string& assignment) {
     parent[*it] = node;
     node = parent;
   }
-  if (key == "world.ball") {
-    sim::WorldParams probe;
-    config::YamlReader reader(node["world"], source, "world");
-    reader.choice("ball", probe.ball_kind, sim::kBallKindNames);
-    set_ball(s, probe.ball_kind);
-  }
-  config::read_document(node, source, s);
+  read_with_ball_preset(node, source, s);
   check_scenario(s, source);
 }
 

@@ -1,6 +1,5 @@
 // Video, figures and the interactive viewer, through the built program.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
 #include <cmath>
 #include <cstdlib>
@@ -8,19 +7,15 @@
 #include <string>
 #include <vector>
 
-#include "support/temp_dir.hpp"
+#include "support/cli.hpp"
 
 namespace {
 
 using scarab::testing::make_temp_dir;
 using scarab::testing::read_file;
+using scarab::testing::shell;
 
-int shell(const std::string& cmd) {
-  const int status = std::system(cmd.c_str());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
-
-std::string scarab() { return std::string(SCARAB_BIN_DIR) + "/scarab"; }
+std::string scarab() { return scarab::testing::scarab_path(); }
 
 /// Standard deviation of the grey levels of an image or video frame, via ffmpeg.
 double grey_stddev(const std::string& input, const std::string& select, const std::filesystem::path& dir) {

@@ -1,38 +1,24 @@
 // End-to-end checks of `scarab run` through the built program.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
-
 #include <nlohmann/json.hpp>
 
 #include <cstdlib>
 #include <string>
 
-#include "support/temp_dir.hpp"
+#include "support/cli.hpp"
 
 namespace {
 
 using scarab::testing::make_temp_dir;
 using scarab::testing::read_file;
 using scarab::testing::write_file;
-
-struct Result {
-  int exit_code;
-  std::string out, err;
-};
+using scarab::testing::count_lines;
+using Result = scarab::testing::CommandResult;
 
 Result scarab_cmd(const std::string& args, const std::filesystem::path& dir) {
-  const auto out = dir / "stdout.txt", err = dir / "stderr.txt";
-  const std::string cmd = "timeout 120 " + std::string(SCARAB_BIN_DIR) + "/scarab " + args + " >" +
-                          out.string() + " 2>" + err.string() + " </dev/null";
-  const int status = std::system(cmd.c_str());
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, read_file(out), read_file(err)};
+  return scarab::testing::run_scarab(args, dir);
 }
 
-int count_lines(const std::string& text) {
-  int n = 0;
-  for (char c : text) n += c == '\n';
-  return n;
-}
 
 nlohmann::json without_wall_time(nlohmann::json j) {
   j.erase("wall_time_s");

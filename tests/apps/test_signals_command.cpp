@@ -1,32 +1,24 @@
 // End-to-end checks of `scarab signals` through the built program.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
-
 #include <cstdlib>
 #include <sstream>
 #include <string>
 #include <vector>
 
-#include "support/temp_dir.hpp"
+#include "support/cli.hpp"
 
 namespace {
 
 using scarab::testing::make_temp_dir;
 using scarab::testing::read_file;
 using scarab::testing::write_file;
+using scarab::testing::count_lines;
+using scarab::testing::CommandResult;
 
-struct Result {
-  int exit_code;
-  std::string stderr_text;
-};
-
-Result scarab_cmd(const std::string& args, const std::filesystem::path& dir) {
-  const auto err = dir / "stderr.txt";
-  const std::string cmd = std::string(SCARAB_BIN_DIR) + "/scarab " + args + " >" +
-                          (dir / "stdout.txt").string() + " 2>" + err.string() + " </dev/null";
-  const int status = std::system(cmd.c_str());
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, read_file(err)};
+CommandResult scarab_cmd(const std::string& args, const std::filesystem::path& dir) {
+  return scarab::testing::run_scarab(args, dir);
 }
+
 
 std::vector<std::string> split(const std::string& line) {
   std::vector<std::string> cells;
@@ -35,17 +27,11 @@ std::vector<std::string> split(const std::string& line) {
   return cells;
 }
 
-int count_lines(const std::string& text) {
-  int n = 0;
-  for (char c : text) n += c == '\n';
-  return n;
-}
-
 TEST(SignalsCommand, WritesOneRowPerStepWithNamedColumns) {
   const auto dir = make_temp_dir();
   const auto csv = (dir / "s.csv").string();
-  const Result r = scarab_cmd("signals --steps 120 --roll -15 --pitch 3 --out " + csv, dir);
-  ASSERT_EQ(r.exit_code, 0) << r.stderr_text;
+  const CommandResult r = scarab_cmd("signals --steps 120 --roll -15 --pitch 3 --out " + csv, dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
   std::stringstream in(read_file(csv));
   std::string header;
   std::getline(in, header);
@@ -71,10 +57,10 @@ TEST(SignalsCommand, WritesOneRowPerStepWithNamedColumns) {
 TEST(SignalsCommand, SineProfileAndConfigFileAreAccepted) {
   const auto dir = make_temp_dir();
   write_file(dir / "c.yaml", "controller:\n  variant: lcpg\n");
-  const Result r = scarab_cmd("signals --steps 30 --roll 20 --profile sine --controller-config " +
+  const CommandResult r = scarab_cmd("signals --steps 30 --roll 20 --profile sine --controller-config " +
                                   (dir / "c.yaml").string() + " --out " + (dir / "s.csv").string(),
                               dir);
-  EXPECT_EQ(r.exit_code, 0) << r.stderr_text;
+  EXPECT_EQ(r.exit_code, 0) << r.err;
 }
 
 TEST(SignalsCommand, BadInputGivesOneLineAndExitCodeTwo) {
@@ -95,10 +81,10 @@ TEST(SignalsCommand, BadInputGivesOneLineAndExitCodeTwo) {
       {"launch", "launch"},
   };
   for (const auto& c : cases) {
-    const Result r = scarab_cmd(c.args, dir);
-    EXPECT_EQ(r.exit_code, 2) << c.args << "\n" << r.stderr_text;
-    EXPECT_EQ(count_lines(r.stderr_text), 1) << c.args << "\n" << r.stderr_text;
-    EXPECT_NE(r.stderr_text.find(c.expected), std::string::npos) << c.args << "\n" << r.stderr_text;
+    const CommandResult r = scarab_cmd(c.args, dir);
+    EXPECT_EQ(r.exit_code, 2) << c.args << "\n" << r.err;
+    EXPECT_EQ(count_lines(r.err), 1) << c.args << "\n" << r.err;
+    EXPECT_NE(r.err.find(c.expected), std::string::npos) << c.args << "\n" << r.err;
   }
 }
 

@@ -2,7 +2,6 @@
 // same trials; an interrupted sweep resumes without losing or repeating
 // trials; a damaged record is reported.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
 #include <nlohmann/json.hpp>
 
@@ -15,20 +14,16 @@
 #include <string>
 #include <thread>
 
-#include "support/temp_dir.hpp"
+#include "support/cli.hpp"
 
 namespace {
 
 using scarab::testing::make_temp_dir;
 using scarab::testing::read_file;
-
-int shell(const std::string& cmd) {
-  const int status = std::system(cmd.c_str());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
+using scarab::testing::shell;
 
 const std::string kExperiment = std::string(SCARAB_SOURCE_DIR) + "/tests/data/small_experiment.yaml";
-std::string scarab() { return std::string(SCARAB_BIN_DIR) + "/scarab"; }
+std::string scarab() { return scarab::testing::scarab_path(); }
 
 /// id -> record without wall time; fails the test on a duplicate id.
 std::map<std::string, nlohmann::json> records(const std::filesystem::path& dir) {
