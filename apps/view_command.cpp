@@ -136,14 +136,13 @@ int run_view(const ViewOptions& o) {
   glfwMakeContextCurrent(window);
   glfwSwapInterval(1);
   v.runner = std::make_unique<experiments::TrialRunner>(v.scenario);
-  const mjModel* m = v.runner->world().model();
   mjv_defaultCamera(&v.camera);
   mjv_defaultOption(&v.option);
   mjv_defaultScene(&v.scene);
   mjr_defaultContext(&v.context);
   mjv_defaultPerturb(&v.perturb);
-  mjv_makeScene(m, &v.scene, 2000);
-  mjr_makeContext(m, &v.context, mjFONTSCALE_150);
+  mjv_makeScene(v.runner->world().model(), &v.scene, 2000);
+  mjr_makeContext(v.runner->world().model(), &v.context, mjFONTSCALE_150);
   v.camera.lookat[0] = 0.3;
   v.camera.lookat[2] = 0.3;
   v.camera.distance = 2.2;
@@ -167,11 +166,19 @@ int run_view(const ViewOptions& o) {
     sim_budget += std::chrono::duration<double>(now - last).count();
     last = now;
     if (v.reset) {
+      // A new trial has a new model: rebuild what was made from the old one.
       v.runner = std::make_unique<experiments::TrialRunner>(v.scenario);
+      mjr_freeContext(&v.context);
+      mjv_freeScene(&v.scene);
+      mjv_makeScene(v.runner->world().model(), &v.scene, 2000);
+      mjr_makeContext(v.runner->world().model(), &v.context, mjFONTSCALE_150);
       v.perturb.select = 0;
+      v.perturb.active = 0;
       v.reset = false;
+      status.clear();
     }
     sim::World& world = v.runner->world();
+    const mjModel* m = world.model();
     const double control_dt = 1.0 / v.scenario.controller.control_rate_hz;
     if (v.paused) sim_budget = 0.0;
     while ((!v.paused && sim_budget >= control_dt) || v.step_once) {
@@ -215,6 +222,11 @@ int run_view(const ViewOptions& o) {
     glfwSwapBuffers(window);
     glfwPollEvents();
   }
+  // What a script (or a test) needs to know about the session it drove.
+  const auto& samples_so_far = v.runner->outcome().samples;
+  std::printf("view: closed at simulated t = %.3f s after %zu control steps%s\n",
+              samples_so_far.empty() ? 0.0 : samples_so_far.back().time_s, samples_so_far.size(),
+              v.paused ? " (paused)" : "");
   mjr_freeContext(&v.context);
   mjv_freeScene(&v.scene);
   v.runner.reset();

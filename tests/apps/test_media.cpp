@@ -103,3 +103,28 @@ TEST(Media, ViewerOpensUnderXvfbAndShowsTheScene) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(Media, ViewerKeysPauseResetAndStep) {
+  const auto dir = make_temp_dir();
+  const auto out = dir / "view.txt";
+  // Pause, reset (the trial restarts, still paused), then two single steps:
+  // the viewer closes at exactly two control steps.
+  const auto script = dir / "keys.sh";
+  std::ofstream(script) << scarab() << " view --quit-after 6 > " << out.string() << " 2>&1 &\n"
+                        << "P=$!\n"
+                        << "sleep 2.5\n"
+                        << "W=$(xdotool search --sync --name 'scarab: ball rolling' | head -1)\n"
+                        << "xdotool windowfocus $W; sleep 0.2\n"
+                        << "xdotool key space; sleep 0.3\n"
+                        << "xdotool key BackSpace; sleep 1\n"
+                        << "xdotool key Right; sleep 0.2\n"
+                        << "xdotool key Right\n"
+                        << "wait $P\n";
+  ASSERT_EQ(shell("xvfb-run -a -s '-screen 0 1280x1024x24' sh " + script.string() + " >/dev/null 2>&1"), 0);
+  const std::string text = read_file(out);
+  EXPECT_NE(text.find("after 2 control steps (paused)"), std::string::npos) << text;
+}
+
+}  // namespace
