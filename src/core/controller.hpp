@@ -46,14 +46,12 @@ inline constexpr std::size_t kSignalCount =
 constexpr std::size_t global_signal_index(std::size_t k) {
   return kLegCount * kLegSignalNames.size() + k;
 }
-inline constexpr std::size_t kRollFilteredSignal = global_signal_index(0);
-inline constexpr std::size_t kPitchFilteredSignal = global_signal_index(1);
 inline constexpr std::size_t kMLeftSignal = global_signal_index(4);
 inline constexpr std::size_t kMRightSignal = global_signal_index(5);
 inline constexpr std::size_t kSfFrontSignal = global_signal_index(6);
 inline constexpr std::size_t kSfBackSignal = global_signal_index(7);
 inline constexpr std::size_t kRollInhibitionSignal = global_signal_index(8);
-inline constexpr std::size_t kImuFaultSignal = global_signal_index(9);
+
 
 struct ControllerState {
   long step_count = 0;

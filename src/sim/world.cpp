@@ -162,11 +162,6 @@ Vec3 World::torso_position() const {
   return {p[0], p[1], p[2]};
 }
 
-Vec3 World::torso_velocity() const {
-  const mjtNum* v = data_->qvel + model_->jnt_dofadr[model_->body_jntadr[torso_body_]];
-  return {v[0], v[1], v[2]};
-}
-
 double World::ball_radius() const { return model_->geom_size[3 * ball_geom_]; }
 
 std::array<FootContact, kLegCount> World::foot_contacts() const {

@@ -67,7 +67,6 @@ class World {
 
   Vec3 ball_position() const;
   Vec3 torso_position() const;
-  Vec3 torso_velocity() const;
   double ball_radius() const;
 
   /// Foot contacts from MuJoCo's contact list.
