@@ -209,8 +209,14 @@ EXPLANATIONS = {
                         "sprung tarsus and wide pad hold (in our model NL with rubber of friction 1.5 stays up "
                         "for 60 s)",
     "fell_sideways": "tip over sideways (roll beyond 50 degrees): a bump under one front foot rolls the body",
-    "pushed_in_place": "keep stepping while the ball barely moves (less than 0.15 m in 12 s): without ROC, "
-                       "or on bumps, the middle and hind feet slip over the ball instead of rolling it",
+    "pushed_in_place/flat": "stop making progress (less than 0.15 m in 12 s) because the pair's heading drifts: "
+                            "the robot turns around the ball and the ball comes back towards the start (soft/flat/"
+                            "FL/LCPG seed 1: 2.4 m out, then the robot's yaw reaches -140 degrees in 22 s); with "
+                            "ROC the heading drifts far less",
+    "pushed_in_place/uneven": "push the ball in place: on the bumps the front feet are off the ground much of the "
+                              "time, so the robot cannot walk backward and the ball barely moves (rigid/uneven/"
+                              "FL+SM seed 1: 0.56 m in 19 s)",
+    "pushed_in_place": "keep stepping while the ball barely moves (less than 0.15 m in 12 s)",
     "fell_off_pitch": "lose the ball in pitch: the ball outruns the robot or the robot climbs over it",
     "sim_unstable": "the simulation became unstable (a MuJoCo warning or an implausible ball speed)",
     "timeout": "still rolling but too slowly to reach 3 m within the time limit",
@@ -248,8 +254,9 @@ def markdown(summary, trials, figures, trial_figs):
         if v == "disagrees":
             main_failure = max(c["failures"].items(), key=lambda kv: kv[1])[0] if c["failures"] else None
             if ours < paper and main_failure:
-                legs = c["condition"].get("legs", "")
-                why = f"most trials {EXPLANATIONS.get(main_failure + '/' + legs, EXPLANATIONS[main_failure])}"
+                cond = c["condition"]
+                keys = [f"{main_failure}/{cond.get('legs', '')}", f"{main_failure}/{cond.get('terrain', '')}", main_failure]
+                why = "most trials " + next(EXPLANATIONS[k] for k in keys if k in EXPLANATIONS)
             elif "rigid" not in c["name"]:
                 why = "our robot succeeds more often than the paper's"
             else:
