@@ -22,6 +22,7 @@ test: build
 
 run: build
 	$(BUILD_DIR)/bin/scarab run --out out/run
+	$(BUILD_DIR)/bin/scarab plot out/run
 
 bench: build
 	$(BUILD_DIR)/bin/bench_controller
