@@ -76,8 +76,7 @@ void apply_override(Scenario& s, const std::string& assignment) {
 
 void check_scenario(const Scenario& s, const std::string& source) {
   config::check_controller_params(s.controller, source);
-  const auto& feet = s.world.feet;
-  const double legs = 18.0 * s.world.robot.segment_mass_kg + 2.0 * feet.tarsus_mass_kg + 0.03;
+  const double legs = sim::leg_mass_kg(s.world);
   if (s.world.robot.total_mass_kg <= legs + 0.1) {
     throw ConfigError(source + ": world.robot.total_mass_kg: " +
                       std::to_string(s.world.robot.total_mass_kg) +

@@ -75,6 +75,12 @@ std::string stop_range(const JointRange& range) {
 
 }  // namespace
 
+double leg_mass_kg(const WorldParams& p) {
+  // 18 segments, two front tarsi (rigid or fin-ray, their feet included)
+  // and the four other feet.
+  return 18.0 * p.robot.segment_mass_kg + 2.0 * p.feet.tarsus_mass_kg + 4.0 * kFootMassKg;
+}
+
 double terrain_elevation_range_m(const TerrainParams& t) {
   return 8.0 * t.bump_height_m + 1e-4;
 }
@@ -159,10 +165,7 @@ std::string build_world_mjcf(const WorldParams& p, const JointRanges& ranges) {
   const bool soft_hind = p.leg_setup == LegSetup::FLSM;
   const double ball_r = 0.5 * ball.diameter_m;
 
-  // Mass budget: 18 segments, two front tarsi (rigid or fin-ray, feet
-  // included), four other feet; the body takes the rest.
-  const double leg_mass = 18.0 * r.segment_mass_kg + 2.0 * feet.tarsus_mass_kg + 4.0 * kFootMassKg;
-  const double body_mass = r.total_mass_kg - leg_mass;
+  const double body_mass = r.total_mass_kg - leg_mass_kg(p);
   const auto seg = body_segments(r);
 
   std::ostringstream x;

@@ -35,4 +35,8 @@ std::string build_world_mjcf(const WorldParams& params, const JointRanges& range
 std::vector<float> terrain_elevations(const TerrainParams& terrain, std::uint64_t seed);
 double terrain_elevation_range_m(const TerrainParams& terrain);
 
+/// Mass of the six legs with their servos, front tarsi and feet, kg; the
+/// body gets the rest of the robot's total mass.
+double leg_mass_kg(const WorldParams& params);
+
 }  // namespace scarab::sim

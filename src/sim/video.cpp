@@ -2,17 +2,10 @@
 
 #include <sys/wait.h>
 
+#include "sim/shell.hpp"
 #include "sim/world.hpp"
 
 namespace scarab::sim {
-
-namespace {
-std::string shell_quote(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
-}  // namespace
 
 VideoWriter::VideoWriter(const std::string& path, int width, int height, int fps)
     : path_(path), width_(width), height_(height) {
