@@ -30,7 +30,8 @@ add_library(scarab_core
   src/core/pfn.cpp
   src/core/roc.cpp
   src/core/controller_params.cpp
-  src/core/controller.cpp)
+  src/core/controller.cpp
+  src/core/gait.cpp)
 target_include_directories(scarab_core PUBLIC src)
 
 # YAML reading/writing of typed parameter structs.
@@ -73,7 +74,8 @@ scarab_test(test_core
   tests/core/test_cpg.cpp
   tests/core/test_pfn.cpp
   tests/core/test_roc.cpp
-  tests/core/test_controller.cpp)
+  tests/core/test_controller.cpp
+  tests/core/test_gait.cpp)
 scarab_test(test_alloc tests/core/test_allocation.cpp)
 scarab_test(test_config tests/config/test_controller_yaml.cpp)
 scarab_test(test_sim tests/sim/test_world.cpp)

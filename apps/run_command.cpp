@@ -47,8 +47,8 @@ sim::CameraPose follow_camera(const experiments::TrialSample& sample) {
 /// --video or --frames-every renders nothing.
 class TrialRecorder {
  public:
-  TrialRecorder(const RunOptions& o, int width, int height, double pitch_active_below)
-      : o_(o), width_(width), height_(height), pitch_active_below_(pitch_active_below) {
+  TrialRecorder(const RunOptions& o, int width, int height)
+      : o_(o), width_(width), height_(height) {
     if (!o.video.empty()) frame_period_ = 1.0 / o.fps;
     if (o.frames_every_s > 0.0) std::filesystem::create_directories(o.out + "/frames");
   }
@@ -69,8 +69,7 @@ class TrialRecorder {
     char text[256];
     std::snprintf(text, sizeof(text), "t %.1f s   ball %.2f m   %.1f cm/s   roll control %s   pitch control %s",
                   sample.time_s, sample.ball_distance_m, 100.0 * speed,
-                  (sample.m_left > 0.0 || sample.m_right > 0.0 || sample.roll_inhibition) ? "ON" : "off",
-                  std::min(sample.sf_front, sample.sf_back) < pitch_active_below_ ? "ON" : "off");
+                  sample.roll_active ? "ON" : "off", sample.pitch_active ? "ON" : "off");
     const auto& rgb = renderer_->render(w.model(), w.data(), follow_camera(sample), text);
     if (video_due) {
       while (next_video_ <= sample.time_s + 1e-9) next_video_ += frame_period_;
@@ -94,7 +93,6 @@ class TrialRecorder {
  private:
   const RunOptions& o_;
   int width_, height_;
-  double pitch_active_below_;
   double frame_period_ = 0.0, next_video_ = 0.0, next_still_ = 0.0;
   int stills_ = 0;
   std::vector<std::pair<double, double>> history_;
@@ -138,7 +136,7 @@ int run_trial_command(const RunOptions& o) {
   if (!video_error.empty()) recorded.video.clear();
   std::unique_ptr<TrialRecorder> recorder;
   if (!recorded.video.empty() || recorded.frames_every_s > 0.0) {
-    recorder = std::make_unique<TrialRecorder>(recorded, width, height, scenario.trial.pitch_active_below);
+    recorder = std::make_unique<TrialRecorder>(recorded, width, height);
   }
   experiments::StepObserver observer;
   if (recorder) observer = [&](const sim::World& w, const experiments::TrialSample& s) { (*recorder)(w, s); };

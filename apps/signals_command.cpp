@@ -12,6 +12,7 @@
 #include "apps/commands.hpp"
 #include "config/controller_yaml.hpp"
 #include "core/controller.hpp"
+#include "core/gait.hpp"
 
 namespace scarab::app {
 namespace {
@@ -44,14 +45,8 @@ Observation synthetic_imu(const SignalsOptions& o, double t, double duration) {
 /// periods are start-up and not counted.
 class GaitSummary {
  public:
-  explicit GaitSummary(const ControllerParams& p) {
-    for (Leg leg : kAllLegs) {
-      const LegGroupParams& g = p.motor.groups[index(group_of(leg))];
-      lift_threshold_[index(leg)] =
-          deg_to_rad(g.cf_bias_deg) + 0.05 * p.motor.overall_amplitude_rad * g.cf_amplitude;
-    }
-    skip_ = p.tripod_delay_steps + 2 * static_cast<long>(cpg_period_steps(p.cpg));
-  }
+  explicit GaitSummary(const ControllerParams& p)
+      : skip_(p.tripod_delay_steps + 2 * static_cast<long>(cpg_period_steps(p.cpg))) {}
 
   void add(const BallRollingController& c) {
     const long k = c.step_count() - 1;
@@ -61,10 +56,10 @@ class GaitSummary {
       prev_l1_ = s.cpg[index(Leg::L1)].output[0];
       return;
     }
-    ++steps_;
+    StanceFlags stance{};
     for (Leg leg : kAllLegs) {
       const std::size_t l = index(leg);
-      stance_[l] += c.targets()[joint_index(leg, Joint::CF)] < lift_threshold_[l];
+      stance[l] = c.signal_by_index(leg_signal_index(leg, kSwingLegSignal)) == 0.0;
       const double bc = c.targets()[joint_index(leg, Joint::BC)];
       bc_min_[l] = std::min(bc_min_[l], bc);
       bc_max_[l] = std::max(bc_max_[l], bc);
@@ -84,13 +79,12 @@ class GaitSummary {
     }
     prev_r1_ = r1;
     prev_l1_ = l1;
-    roll_active_ += c.signal_by_index(kRollInhibitionSignal) > 0.0 ||
-                    c.signal_by_index(kMLeftSignal) > 0.0 || c.signal_by_index(kMRightSignal) > 0.0;
-    pitch_active_ += c.signal_by_index(kSfFrontSignal) < 0.999 || c.signal_by_index(kSfBackSignal) < 0.999;
+    gait_.add(stance, c.signal_by_index(kRollActiveSignal) > 0.0,
+              c.signal_by_index(kPitchActiveSignal) > 0.0);
   }
 
   void print(const ControllerParams& p) const {
-    if (steps_ == 0 || periods_ == 0) {
+    if (gait_.steps() == 0 || periods_ == 0) {
       std::printf("too few steps for a gait summary (need more than %ld)\n", skip_);
       return;
     }
@@ -99,24 +93,24 @@ class GaitSummary {
     std::printf("controller %s: CPG period %.1f steps (%.2f s), tripod phase L1-R1 %.2f rad (pi = 3.14)\n",
                 std::string(kControllerVariantNames[static_cast<std::size_t>(p.variant)]).c_str(),
                 period, period / p.control_rate_hz, phase);
-    std::printf("leg  duty  BC range (deg)\n");
+    std::printf("leg  duty  BC range (deg)   (duty: commanded stance, i.e. not swing)\n");
     for (Leg leg : kAllLegs) {
       const std::size_t l = index(leg);
-      std::printf("%s   %.2f  %6.1f .. %5.1f\n", std::string(name(leg)).c_str(),
-                  static_cast<double>(stance_[l]) / steps_, rad_to_deg(bc_min_[l]),
-                  rad_to_deg(bc_max_[l]));
+      std::printf("%s   %.2f  %6.1f .. %5.1f\n", std::string(name(leg)).c_str(), gait_.duty_factor(leg),
+                  rad_to_deg(bc_min_[l]), rad_to_deg(bc_max_[l]));
     }
-    std::printf("ROC active: roll %.0f %% of steps, pitch %.0f %%\n", 100.0 * roll_active_ / steps_,
-                100.0 * pitch_active_ / steps_);
+    std::printf("support: tripod %.0f %%, atypical tripod %.0f %%, other %.0f %%\n",
+                100.0 * gait_.share(SupportPattern::Tripod),
+                100.0 * gait_.share(SupportPattern::AtypicalTripod), 100.0 * gait_.share(SupportPattern::Other));
+    std::printf("ROC active: roll %.0f %% of steps, pitch %.0f %%\n", 100.0 * gait_.roll_activity(),
+                100.0 * gait_.pitch_activity());
   }
 
  private:
-  std::array<double, kLegCount> lift_threshold_{};
-  std::array<long, kLegCount> stance_{};
+  GaitCounter gait_;
   std::array<double, kLegCount> bc_min_{1e9, 1e9, 1e9, 1e9, 1e9, 1e9};
   std::array<double, kLegCount> bc_max_{-1e9, -1e9, -1e9, -1e9, -1e9, -1e9};
-  long skip_ = 0, steps_ = 0, last_r1_cross_ = -1, periods_ = 0, lags_ = 0;
-  long roll_active_ = 0, pitch_active_ = 0;
+  long skip_ = 0, last_r1_cross_ = -1, periods_ = 0, lags_ = 0;
   double prev_r1_ = 0.0, prev_l1_ = 0.0, period_sum_ = 0.0, lag_sum_ = 0.0;
 };
 

@@ -5,31 +5,48 @@ controller:
   variant: lcpg+roc          # lcpg | lcpg+roc | lcpg+roll | lcpg+pitch
   control_rate_hz: 60        # paper: 60 Hz
   tripod_delay_steps: 70     # tau (paper): second tripod starts 70 steps later
+  imu:                       # sensor axes -> roll right side down, pitch head up
+    roll_from: roll          # the real ALPHA's Phidget: roll_from: pitch
+    roll_sign: 1
+    pitch_from: pitch        # the real ALPHA's Phidget: pitch_from: roll, pitch_sign: -1
+    pitch_sign: 1
   cpg:
-    modulatory_input: 0.203  # MI; period 28.0 steps, so tau = 2.50 periods (anti-phase)
+    modulatory_input: 0.15   # MI while rolling (authors): period 34.3 steps
+    startup_modulatory_input: 0.01  # walking MI during the tau start-up (authors)
     self_weight: 1.4         # w00 = w11
     cross_weight: 0.18       # w01 = -w10 = 0.18 + MI
     initial_output: 0.1
   pfn:
-    pc1_threshold: 0.8       # protraction (swing) window
-    pc2_threshold: 0.5       # lift window, contains PC1's
-    max_up_steps: 20
-    max_down_steps: 70
+    pc1_threshold: 0.8       # PC1 step neuron on the CPG output o0
+    pc2_threshold: 0.5       # PC2 step neuron
+    max_up_steps: 20         # cap on the remembered high (rise) duration
+    max_down_steps: 70       # cap on the remembered low (fall) duration
+    pc2_delay_steps: 3       # PC2 ramp delayed (authors)
+    vrn_input_weight: 1.75   # ramp -> VRN (authors)
+    vrn_drive: 1.0
+    psn_input_weight: 0.5    # VRN -> P3..P6, +-0.5 and crossed (authors)
+    psn_gate_weight: -5
+    psn_shift_weight: 0.5
+    psn_shift_bias: 0.5
+    psn_output_weight: 3
+    psn_output_bias: -1.35
   motor:
     overall_amplitude_rad: 0.5
     front:
       walk_backward: true    # input neuron i = 1
+      bc_from_p12: false     # BC <- P11 (-PC2), CF/FT <- P12 (-PC1)
       bc_bias_deg: 10
       cf_bias_deg: -75
       ft_bias_deg: 10
       bc_amplitude: 0.5
-      cf_amplitude: 0.55
-      ft_amplitude: 0.7
+      cf_amplitude: -0.55    # negative: CF/FT follow -PC1, the foot rises in swing
+      ft_amplitude: -0.7
       bc_range_rad: {min: -0.35, max: 1.556}
       cf_range_rad: {min: -1.808, max: -0.549}
       ft_range_rad: {min: -1.556, max: 1.556}
     middle:
       walk_backward: false   # i = 0
+      bc_from_p12: true      # BC <- P12 (+PC2), CF/FT <- P11 (+PC1)
       bc_bias_deg: 10
       cf_bias_deg: -35
       ft_bias_deg: -5
@@ -41,6 +58,7 @@ controller:
       ft_range_rad: {min: -1.556, max: 1.556}
     hind:
       walk_backward: false
+      bc_from_p12: true
       bc_bias_deg: 0
       cf_bias_deg: -35
       ft_bias_deg: 0
@@ -53,9 +71,11 @@ controller:
   roc:
     imu_filter_alpha: 0.3    # weight of a new IMU sample
     roll_reference_deg: 0    # phi_r
-    roll_deadband_deg: 10    # b (Eq. 3-4)
-    k_cf_rad_per_deg: 0.03   # k_CF (Eq. 5-6)
-    k_ft_rad_per_deg: 0.06   # k_FT
+    roll_threshold_deg: 10   # b (Eq. 3-4)
+    inhibition_threshold_deg: 10  # |e_phi| beyond which middle/hind legs are held
+    k_cf_rad_per_deg: 0.1    # k_CF (Eq. 5-6): low-side front femur depression (authors)
+    k_ft_rad_per_deg: 0.2    # k_FT: tibia extension (authors)
     pitch_reference_deg: 0   # theta_r; a trial sets it from the settled posture
     pitch_range_deg: 10      # delta (Eq. 8-9)
     pitch_alpha: 0.5         # alpha (Eq. 8-9)
+    pitch_active_below: 0.8  # reporting: pitch control counts as active below this sf

@@ -1,8 +1,10 @@
 #include "core/controller.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 #include <vector>
 
+#include "core/gait.hpp"
 #include "core/neurons.hpp"
 
 namespace scarab {
@@ -48,11 +50,15 @@ JointArray BallRollingController::posture() const {
 
 const JointArray& BallRollingController::step(const Observation& observation) {
   ControllerState& s = state_;
-  const RocOutput roc =
-      roc_step(params_.roc, roll_control_enabled(params_.variant),
-               pitch_control_enabled(params_.variant), observation.roll_deg,
-               observation.pitch_deg, s.roc);
+  double roll = 0.0, pitch = 0.0;
+  map_imu(params_.imu, observation.roll_deg, observation.pitch_deg, roll, pitch);
+  const RocOutput roc = roc_step(params_.roc, roll_control_enabled(params_.variant),
+                                 pitch_control_enabled(params_.variant), roll, pitch, s.roc);
 
+  // Start-up: every CPG at the walking MI until the second tripod starts,
+  // then the rolling MI.
+  const bool starting = s.step_count < params_.tripod_delay_steps;
+  const double mi = starting ? params_.cpg.startup_modulatory_input : params_.cpg.modulatory_input;
   const double overall = params_.motor.overall_amplitude_rad;
   for (Leg leg : kAllLegs) {
     const std::size_t l = index(leg);
@@ -61,25 +67,27 @@ const JointArray& BallRollingController::step(const Observation& observation) {
 
     // Tripod by delayed activation: the second tripod's CPGs stay at their
     // initial outputs for tripod_delay_steps steps.
-    if (in_first_tripod(leg) || s.step_count >= params_.tripod_delay_steps) {
-      cpg_step(params_.cpg, s.cpg[l]);
-    }
+    const bool first_tripod =
+        std::find(kFirstTripod.begin(), kFirstTripod.end(), leg) != kFirstTripod.end();
+    if (first_tripod || !starting) cpg_step(params_.cpg, mi, s.cpg[l]);
     PfnState& pfn = s.pfn[l];
     pfn_step(params_.pfn, s.cpg[l].output[0], g.walk_backward, pfn);
 
-    // Motor neurons: bias + weight * PFN drive (ROC scales the BC amplitude,
-    // Eq. 10-11, and raises the front legs' CF and FT, Eq. 5-6).
+    // Motor neurons: bias + weight * PSN output (ROC scales the BC amplitude,
+    // Eq. 10-11, and stretches the low side's front leg, Eq. 5-6).
+    const double bc_drive = g.bc_from_p12 ? pfn.cf_drive : pfn.bc_drive;
+    const double cf_drive = g.bc_from_p12 ? pfn.bc_drive : pfn.cf_drive;
     const double bc_bias = deg_to_rad(g.bc_bias_deg);
     const double cf_bias = deg_to_rad(g.cf_bias_deg);
     const double ft_bias = deg_to_rad(g.ft_bias_deg);
     const double scale = group == LegGroup::Front ? roc.sf_front : roc.sf_back;
-    double bc = bc_bias + scale * overall * g.bc_amplitude * pfn.bc_drive;
-    double cf = cf_bias + overall * g.cf_amplitude * pfn.lift_drive;
-    double ft = ft_bias + overall * g.ft_amplitude * pfn.lift_drive;
+    double bc = bc_bias + scale * overall * g.bc_amplitude * bc_drive;
+    double cf = cf_bias + overall * g.cf_amplitude * cf_drive;
+    double ft = ft_bias + overall * g.ft_amplitude * cf_drive;
     if (group == LegGroup::Front) {
       const double m = is_left(leg) ? roc.m_left : roc.m_right;
-      cf += params_.roc.k_cf_rad_per_deg * m;
-      ft += params_.roc.k_ft_rad_per_deg * m;
+      cf -= params_.roc.k_cf_rad_per_deg * m;
+      ft -= params_.roc.k_ft_rad_per_deg * m;
     } else if (roc.roll_inhibition) {
       // Shunting inhibition: middle and hind legs held at their biases.
       bc = bc_bias;
@@ -90,17 +98,21 @@ const JointArray& BallRollingController::step(const Observation& observation) {
     s.targets[joint_index(leg, Joint::CF)] = clamp_to(cf, g.cf_range);
     s.targets[joint_index(leg, Joint::FT)] = clamp_to(ft, g.ft_range);
 
+    // The leg's commanded swing: the PC neuron whose ramp drives its CF is
+    // high (PC1 for every leg in the authors' wiring).
+    const bool swing = (g.bc_from_p12 == g.walk_backward ? pfn.pc2 : pfn.pc1) > 0.0;
     double* sig = s.signals.data() + l * kLegSignals;
     sig[0] = s.cpg[l].output[0];
     sig[1] = s.cpg[l].output[1];
     sig[2] = pfn.pc1;
     sig[3] = pfn.pc2;
-    sig[4] = pfn.protraction_ramp;
-    sig[5] = pfn.lift_ramp;
+    sig[4] = pfn.ramp1.value;
+    sig[5] = pfn.pc2_ramp_delayed;
     for (std::size_t k = 0; k < kPsnNeuronCount; ++k) sig[6 + k] = pfn.psn[k];
     sig[18] = bc;
     sig[19] = cf;
     sig[20] = ft;
+    sig[21] = swing ? 1.0 : 0.0;
   }
 
   double* glob = s.signals.data() + kGlobalBase;
@@ -114,6 +126,8 @@ const JointArray& BallRollingController::step(const Observation& observation) {
   glob[7] = roc.sf_back;
   glob[8] = roc.roll_inhibition ? 1.0 : 0.0;
   glob[9] = roc.imu_fault ? 1.0 : 0.0;
+  glob[10] = roll_control_active(roc) ? 1.0 : 0.0;
+  glob[11] = pitch_control_active(params_.roc, roc) ? 1.0 : 0.0;
 
   ++s.step_count;
   return s.targets;

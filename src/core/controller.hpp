@@ -18,9 +18,10 @@
 
 namespace scarab {
 
-/// What the controller senses: the IMU's roll and pitch, degrees (roll > 0
-/// with the right side down, pitch > 0 with the head up; x forward, y left,
-/// z up). In the head-down rolling posture the pitch is negative; when the
+/// What the controller senses: the IMU's roll and pitch, degrees, in the
+/// sensor's axes; ControllerParams::imu maps them to the controller's
+/// convention (roll > 0 with the right side down, pitch > 0 with the head
+/// up; x forward, y left, z up). In the head-down rolling posture the pitch is negative; when the
 /// ball runs away the body falls towards level, the pitch rises above
 /// theta_r, e_theta < 0 and the middle and hind legs stop pushing (sf_B),
 /// which is the paper's pitch response. Nothing else is sensed: the paper's
@@ -30,14 +31,20 @@ struct Observation {
   double pitch_deg = 0.0;
 };
 
-/// Per-leg signals, in this order, named "<leg>.<signal>".
-inline constexpr std::array<std::string_view, 21> kLegSignalNames = {
-    "cpg0", "cpg1", "pc1",  "pc2",  "ramp_bc", "ramp_lift", "P1",    "P2",    "P3",   "P4",  "P5",
-    "P6",   "P7",   "P8",   "P9",   "P10",     "P11",       "P12",   "mn_BC", "mn_CF", "mn_FT"};
-/// Whole-robot signals, after the per-leg ones.
-inline constexpr std::array<std::string_view, 10> kGlobalSignalNames = {
-    "roll_f_deg", "pitch_f_deg", "e_roll_deg", "e_pitch_deg",     "m_L",
-    "m_R",        "sf_F",        "sf_B",       "roll_inhibition", "imu_fault"};
+/// Per-leg signals, in this order, named "<leg>.<signal>": CPG outputs, PC
+/// step neurons, the PC1 ramp and the delayed PC2 ramp, the PSN P1..P12, the
+/// motor neurons (rad) and the commanded swing (1 while the PC neuron that
+/// drives the leg's CF is high).
+inline constexpr std::array<std::string_view, 22> kLegSignalNames = {
+    "cpg0", "cpg1", "pc1", "pc2", "ramp_pc1", "ramp_pc2", "P1",    "P2",    "P3",    "P4",    "P5",
+    "P6",   "P7",   "P8",  "P9",  "P10",      "P11",      "P12",   "mn_BC", "mn_CF", "mn_FT", "swing"};
+inline constexpr std::size_t kSwingLegSignal = 21;
+/// Whole-robot signals, after the per-leg ones. roll_active and pitch_active
+/// are roll_control_active() and pitch_control_active() (core/roc.hpp), the
+/// one definition every report uses.
+inline constexpr std::array<std::string_view, 12> kGlobalSignalNames = {
+    "roll_f_deg", "pitch_f_deg", "e_roll_deg",      "e_pitch_deg", "m_L",         "m_R",
+    "sf_F",       "sf_B",        "roll_inhibition", "imu_fault",   "roll_active", "pitch_active"};
 inline constexpr std::size_t kSignalCount =
     kLegCount * kLegSignalNames.size() + kGlobalSignalNames.size();
 
@@ -51,6 +58,12 @@ inline constexpr std::size_t kMRightSignal = global_signal_index(5);
 inline constexpr std::size_t kSfFrontSignal = global_signal_index(6);
 inline constexpr std::size_t kSfBackSignal = global_signal_index(7);
 inline constexpr std::size_t kRollInhibitionSignal = global_signal_index(8);
+inline constexpr std::size_t kRollActiveSignal = global_signal_index(10);
+inline constexpr std::size_t kPitchActiveSignal = global_signal_index(11);
+/// Index in signals() of a per-leg signal.
+constexpr std::size_t leg_signal_index(Leg leg, std::size_t k) {
+  return index(leg) * kLegSignalNames.size() + k;
+}
 
 
 struct ControllerState {

@@ -1,6 +1,7 @@
 #include "core/controller_params.hpp"
 
 #include <cmath>
+#include <numbers>
 #include <sstream>
 
 namespace scarab {
@@ -30,6 +31,20 @@ std::string validate(const ControllerParams& p) {
   }
   if (cpg_period_steps(p.cpg) <= 0.0) {
     return "cpg: these weights do not oscillate (self_weight too small for the cross weights)";
+  }
+  const double offset = tripod_phase_offset_rad(p.cpg, p.tripod_delay_steps);
+  if (std::abs(offset - std::numbers::pi) > kTripodPhaseToleranceRad) {
+    std::ostringstream msg;
+    msg << "tripod_delay_steps: " << p.tripod_delay_steps << " steps at cpg.startup_modulatory_input "
+        << p.cpg.startup_modulatory_input << " leave the tripods " << offset
+        << " rad apart (allowed: pi +- " << kTripodPhaseToleranceRad << ")";
+    return msg.str();
+  }
+  for (double sign : {p.imu.roll_sign, p.imu.pitch_sign}) {
+    if (std::abs(sign) != 1.0) return "imu: roll_sign and pitch_sign must be 1 or -1";
+  }
+  if (p.imu.roll_from == p.imu.pitch_from) {
+    return "imu.roll_from and imu.pitch_from: must name different axes (roll, pitch)";
   }
   for (std::size_t g = 0; g < kLegGroupCount; ++g) {
     const auto& group = p.motor.groups[g];

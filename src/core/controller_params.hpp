@@ -31,18 +31,27 @@ struct JointRange {
 };
 
 /// Motor-neuron weights and biases of one leg group (front, middle, hind).
-/// target = clamp(bias + overall * factor * drive, joint range), drive from
-/// the PFN (BC: [-1, 1], CF and FT: lift in [0, 1]).
+/// target = clamp(bias + overall * factor * drive, joint range), the drive a
+/// PSN output (P11 or P12, about -0.5 .. 0.5), as the authors' code maps it.
 struct LegGroupParams {
   /// Input neuron i of the PSN: true = walk backward (front legs on the
   /// ground), false = walk forward (middle and hind legs on the ball).
   bool walk_backward = false;
+  /// Which PSN output drives BC; CF and FT take the other. The authors' code
+  /// drives the front BC from P11 and the middle and hind BC from P12, so
+  /// that with either direction input BC follows the PC2 ramp and CF/FT the
+  /// PC1 ramp. true: BC from P12.
+  bool bc_from_p12 = false;
   /// Biases b_BC, b_CF, b_FT in degrees: the rolling posture (paper-facts).
   double bc_bias_deg = 0.0;
   double cf_bias_deg = 0.0;
   double ft_bias_deg = 0.0;
   /// Amplitude factors W_BC, W_CF, W_FT (paper-facts, simulation values),
-  /// dimensionless; multiplied by MotorParams::overall_amplitude_rad.
+  /// dimensionless; multiplied by MotorParams::overall_amplitude_rad. Their
+  /// magnitudes are the authors'; their signs are set for scarab's joint
+  /// convention so that the foot rises during the swing (the authors' joint
+  /// axes differ per leg): the front legs' CF/FT follow -PC1 and so take
+  /// negative factors.
   double bc_amplitude = 0.0;
   double cf_amplitude = 0.0;
   double ft_amplitude = 0.0;
@@ -60,11 +69,11 @@ struct MotorParams {
   /// the real ALPHA's where the facts give them, otherwise our choice (the
   /// hind leg's CF range for the middle CF, +-1.556 for every FT).
   std::array<LegGroupParams, kLegGroupCount> groups{
-      LegGroupParams{true, 10.0, -75.0, 10.0, 0.5, 0.55, 0.7,
+      LegGroupParams{true, false, 10.0, -75.0, 10.0, 0.5, -0.55, -0.7,
                      {-0.35, 1.556}, {-1.808, -0.549}, {-1.556, 1.556}},
-      LegGroupParams{false, 10.0, -35.0, -5.0, 0.4, 0.6, 0.7,
+      LegGroupParams{false, true, 10.0, -35.0, -5.0, 0.4, 0.6, 0.7,
                      {-0.212, 0.371}, {-1.556, -0.015}, {-1.556, 1.556}},
-      LegGroupParams{false, 0.0, -35.0, 0.0, 0.4, 0.55, 0.6,
+      LegGroupParams{false, true, 0.0, -35.0, 0.0, 0.4, 0.55, 0.6,
                      {-1.286, 0.157}, {-1.556, -0.015}, {-1.556, 1.556}}};
 };
 
@@ -75,8 +84,14 @@ struct ControllerParams {
   /// neurons are discrete. Range [1, 1000].
   double control_rate_hz = 60.0;
   /// tau, control steps: the CPGs of L1, R2, L3 start this many steps after
-  /// those of R1, L2, R3 (paper: 70). Range [0, 10000].
+  /// those of R1, L2, R3 (paper: 70), all CPGs at cpg.startup_modulatory_input
+  /// until then and at cpg.modulatory_input from then on. validate() rejects
+  /// a combination that does not leave the tripods in anti-phase. Range
+  /// [0, 10000].
   int tripod_delay_steps = 70;
+  /// Axes and signs of the IMU (roll right side down, pitch head up after
+  /// the mapping).
+  ImuMapping imu;
   CpgParams cpg;
   PfnParams pfn;
   MotorParams motor;
@@ -101,6 +116,7 @@ void visit_fields(V& v, JointRange& r, double lo, double hi) {
 template <class V>
 void visit_fields(V& v, LegGroupParams& g) {
   v.boolean("walk_backward", g.walk_backward);
+  v.boolean("bc_from_p12", g.bc_from_p12);
   v.number("bc_bias_deg", g.bc_bias_deg, -180.0, 180.0);
   v.number("cf_bias_deg", g.cf_bias_deg, -180.0, 180.0);
   v.number("ft_bias_deg", g.ft_bias_deg, -180.0, 180.0);
@@ -117,8 +133,15 @@ void visit_fields(V& v, ControllerParams& p) {
   v.choice("variant", p.variant, kControllerVariantNames);
   v.number("control_rate_hz", p.control_rate_hz, 1.0, 1000.0);
   v.integer("tripod_delay_steps", p.tripod_delay_steps, 0, 10000);
+  v.section("imu", [&] {
+    v.choice("roll_from", p.imu.roll_from, kImuAxisNames);
+    v.number("roll_sign", p.imu.roll_sign, -1.0, 1.0);
+    v.choice("pitch_from", p.imu.pitch_from, kImuAxisNames);
+    v.number("pitch_sign", p.imu.pitch_sign, -1.0, 1.0);
+  });
   v.section("cpg", [&] {
     v.number("modulatory_input", p.cpg.modulatory_input, 0.0, 0.5);
+    v.number("startup_modulatory_input", p.cpg.startup_modulatory_input, 0.0, 0.5);
     v.number("self_weight", p.cpg.self_weight, 1.0001, 3.0);
     v.number("cross_weight", p.cpg.cross_weight, 0.0001, 1.0);
     v.number("initial_output", p.cpg.initial_output, 0.0001, 0.9999);
@@ -128,6 +151,15 @@ void visit_fields(V& v, ControllerParams& p) {
     v.number("pc2_threshold", p.pfn.pc2_threshold, -0.9999, 0.9999);
     v.integer("max_up_steps", p.pfn.max_up_steps, 1, 1000);
     v.integer("max_down_steps", p.pfn.max_down_steps, 1, 1000);
+    v.integer("pc2_delay_steps", p.pfn.pc2_delay_steps, 0, static_cast<int>(kMaxPc2DelaySteps));
+    v.number("vrn_input_weight", p.pfn.vrn_input_weight, 0.0, 10.0);
+    v.number("vrn_drive", p.pfn.vrn_drive, 0.0, 5.0);
+    v.number("psn_input_weight", p.pfn.psn_input_weight, 0.0, 10.0);
+    v.number("psn_gate_weight", p.pfn.psn_gate_weight, -20.0, 0.0);
+    v.number("psn_shift_weight", p.pfn.psn_shift_weight, -10.0, 10.0);
+    v.number("psn_shift_bias", p.pfn.psn_shift_bias, -10.0, 10.0);
+    v.number("psn_output_weight", p.pfn.psn_output_weight, -10.0, 10.0);
+    v.number("psn_output_bias", p.pfn.psn_output_bias, -10.0, 10.0);
   });
   v.section("motor", [&] {
     v.number("overall_amplitude_rad", p.motor.overall_amplitude_rad, 0.0, 1.5);
@@ -138,14 +170,20 @@ void visit_fields(V& v, ControllerParams& p) {
   v.section("roc", [&] {
     v.number("imu_filter_alpha", p.roc.imu_filter_alpha, 0.0001, 1.0);
     v.number("roll_reference_deg", p.roc.roll_reference_deg, -45.0, 45.0);
-    v.number("roll_deadband_deg", p.roc.roll_deadband_deg, 0.0, 45.0);
-    v.number("k_cf_rad_per_deg", p.roc.k_cf_rad_per_deg, -0.2, 0.2);
-    v.number("k_ft_rad_per_deg", p.roc.k_ft_rad_per_deg, -0.4, 0.4);
+    v.number("roll_threshold_deg", p.roc.roll_threshold_deg, 0.0, 45.0);
+    v.number("inhibition_threshold_deg", p.roc.inhibition_threshold_deg, 0.0, 45.0);
+    v.number("k_cf_rad_per_deg", p.roc.k_cf_rad_per_deg, 0.0, 0.5);
+    v.number("k_ft_rad_per_deg", p.roc.k_ft_rad_per_deg, 0.0, 1.0);
     v.number("pitch_reference_deg", p.roc.pitch_reference_deg, -90.0, 90.0);
     v.number("pitch_range_deg", p.roc.pitch_range_deg, 0.0001, 90.0);
     v.number("pitch_alpha", p.roc.pitch_alpha, 0.0001, 1.0);
+    v.number("pitch_active_below", p.roc.pitch_active_below, 0.0001, 1.0);
   });
 }
+
+/// Largest distance from pi of the tripods' steady phase offset that
+/// validate() accepts, radians (an eighth of a cycle).
+inline constexpr double kTripodPhaseToleranceRad = 0.785;
 
 /// Checks that cross the fields' own ranges. Returns an empty string when the
 /// parameters are consistent, else "key: what is wrong (allowed ...)".

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 #include "core/neurons.hpp"
 
@@ -17,11 +18,35 @@ CpgState cpg_initial_state(const CpgParams& params) {
 }
 
 void cpg_step(const CpgParams& params, CpgState& state) {
-  const double w_cross = params.cross_weight + params.modulatory_input;
+  cpg_step(params, params.modulatory_input, state);
+}
+
+void cpg_step(const CpgParams& params, double modulatory_input, CpgState& state) {
+  const double w_cross = params.cross_weight + modulatory_input;
   const double o0 = state.output[0];
   const double o1 = state.output[1];
   state.output[0] = neuron::tanh_transfer(params.self_weight * o0 + w_cross * o1);
   state.output[1] = neuron::tanh_transfer(-w_cross * o0 + params.self_weight * o1);
+}
+
+double cpg_phase_rad(const CpgState& state) {
+  return std::atan2(state.output[1], state.output[0]);
+}
+
+double tripod_phase_offset_rad(const CpgParams& params, int tripod_delay_steps) {
+  // Long enough for both CPGs to reach the rolling limit cycle.
+  constexpr int kSettleSteps = 1200;
+  CpgState first = cpg_initial_state(params);
+  CpgState second = first;
+  for (int t = 0; t < tripod_delay_steps + kSettleSteps; ++t) {
+    const double mi = t < tripod_delay_steps ? params.startup_modulatory_input : params.modulatory_input;
+    cpg_step(params, mi, first);
+    if (t >= tripod_delay_steps) cpg_step(params, mi, second);
+  }
+  // The CPG turns clockwise in (o0, o1) (o1 lags o0), so the leader's phase is
+  // the smaller angle.
+  const double lead = cpg_phase_rad(second) - cpg_phase_rad(first);
+  return std::fmod(lead + 4.0 * std::numbers::pi, 2.0 * std::numbers::pi);
 }
 
 double cpg_period_steps(const CpgParams& params, int transient_steps, int measured_steps) {

@@ -10,14 +10,16 @@
 namespace scarab {
 
 struct CpgParams {
-  /// MI, dimensionless. Our choice for rolling (paper-facts give 0.15 for the
-  /// authors' setting): 0.203 gives a period of 28.0 steps (0.47 s at 60 Hz),
-  /// so the tripod delay of 70 steps is 2.50 periods, i.e. anti-phase. With
-  /// MI 0.15 (34.3 steps) the same delay would leave the tripods 0.25 rad
-  /// apart, nearly in phase; of the MIs that put 70 steps at an odd number
-  /// of half periods (0.092: 46.8 steps, 0.203: 28.0) we take the one
-  /// nearer the authors' stepping rate. Range [0, 0.5].
-  double modulatory_input = 0.203;
+  /// MI while rolling, dimensionless (authors' code: default_front_MI =
+  /// default_back_MI = 0.15, a period of 34.3 control steps, 0.57 s at
+  /// 60 Hz). Range [0, 0.5].
+  double modulatory_input = 0.15;
+  /// MI during the start-up, while the second tripod waits its tau steps
+  /// (authors' code: the walking default_MI 0.01, a period of about 144
+  /// steps, so tau = 70 is about half a period). The CPG map is odd-
+  /// symmetric, so the anti-phase survives the switch to the rolling MI.
+  /// Range [0, 0.5].
+  double startup_modulatory_input = 0.01;
   /// w00 = w11, dimensionless (paper-facts: 1.4). Range (1, 3].
   double self_weight = 1.4;
   /// Base of the cross weights w01 = -w10 = cross_weight + MI (paper-facts:
@@ -34,8 +36,20 @@ struct CpgState {
 /// Initial state of the CPG.
 CpgState cpg_initial_state(const CpgParams& params);
 
-/// One update of Eq. 1 for the two CPG neurons (no allocation).
+/// One update of Eq. 1 for the two CPG neurons at the rolling MI (no
+/// allocation).
 void cpg_step(const CpgParams& params, CpgState& state);
+/// The same at an explicit MI (the start-up runs at startup_modulatory_input).
+void cpg_step(const CpgParams& params, double modulatory_input, CpgState& state);
+
+/// Phase of the CPG, radians in (-pi, pi]: atan2(o1, o0).
+double cpg_phase_rad(const CpgState& state);
+
+/// Steady phase lead of the first tripod's CPG over the second's, radians in
+/// [0, 2 pi), after the start-up the controller runs (the second tripod
+/// starts tripod_delay_steps later, both at startup_mi until then, then at
+/// the rolling MI). Pi is anti-phase. Computed, not used in the loop.
+double tripod_phase_offset_rad(const CpgParams& params, int tripod_delay_steps);
 
 /// Period in control steps, measured from upward zero crossings of o0 after
 /// the transient (a tool for tests, documentation and start-up; not called in

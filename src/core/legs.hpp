@@ -42,11 +42,6 @@ constexpr LegGroup group_of(Leg leg) {
 }
 constexpr bool is_left(Leg leg) { return index(leg) < 3; }
 
-/// The tripod that starts first (paper: R1, L2, R3); the other tripod
-/// (L1, R2, L3) starts tau steps later.
-constexpr bool in_first_tripod(Leg leg) {
-  return leg == Leg::R1 || leg == Leg::L2 || leg == Leg::R3;
-}
 
 std::string_view name(Leg leg);
 std::string_view name(Joint joint);

@@ -1,39 +1,41 @@
 #pragma once
-// Pattern formation network (PFN) of one leg (paper section 4).
+// Pattern formation network (PFN) of one leg (paper section 4), wired as the
+// authors' public controller wires it (paper-facts, "Additions"):
 //
-// 1. Pre-processing. PC1 and PC2 are step neurons on the CPG output o0 with
-//    thresholds 0.8 and 0.5 (paper-facts). Their high phases are short (about
-//    22 % and 36 % of a period) and nested (PC1 inside PC2), so
-//    they mark the swing; the low phases mark the stance. From each step
-//    signal a ramp is rebuilt whose rise and fall last as long as the last
-//    measured high and low phases (capped at 20 and 70 steps, paper-facts):
-//      - PC1 gives the protraction ramp in [-1, 1]: it rises during the short
-//        swing and falls during the long stance (short swing, long stance);
-//      - PC2 gives the lift ramp in [-1, 1]: a triangle that goes up and down
-//        during PC2's high phase and rests at -1 during the stance. Because
-//        PC2's window contains PC1's, the foot is off the ground for all of
-//        the protraction.
-// 2. Phase switching network (PSN), neurons P1..P12 (= neurons 0..11 of the
-//    facts' weight list). Input neuron i selects the walking direction:
+// 1. Pre-processing (PCPG). PC1 and PC2 are step neurons on the CPG output
+//    o0 with thresholds 0.8 and 0.5. From each step signal a ramp is rebuilt
+//    from the durations of the last high and low phases (capped at 20 and 70
+//    steps), k counting the steps of the current phase from 1:
+//      high phase: y = min(1, 2 k / D_high - y_end)   (y_end: y at the end of
+//                  the last low phase, so with y_end = -1 the rise is done
+//                  in one control step; the servo's speed shapes the swing)
+//      low phase:  y = max(-1, 1 - 2 k / D_low)        (long, linear fall)
+//    Both PC outputs are such ramps: short rise, long fall. The PC2 ramp is
+//    delayed by pc2_delay_steps (3) control steps.
+// 2. Velocity regulating network (VRN, Manoonpong's 7-neuron multiplier;
+//    its fixed weights in pfn.cpp): x = tanh(w_x * ramp), y = tanh(drive),
+//    output ~ x * y. With drive 1 it passes a scaled copy of each ramp.
+// 3. Phase switching network (PSN), neurons P1..P12 (paper's numbering;
+//    facts list them 0..11). Input neuron i selects the walking direction:
 //    i = 0 forward (middle and hind legs on the ball), i = 1 backward (front
-//    legs on the ground).
-//      P1 = i, P2 = 1 - i                     (linear input neurons)
-//      P3 = tanh( ramp_bc   - 5 P1)   forward protraction channel
-//      P4 = tanh(-ramp_bc   - 5 P2)   backward channel: protraction reversed
-//      P5 = tanh( ramp_lift - 5 P1)   lift, forward channel
-//      P6 = tanh( ramp_lift - 5 P2)   lift, backward channel
-//      P7..P10 = tanh(0.5 P3..P6 + 0.5)       (a closed channel gives ~0)
-//      P11 = tanh(3 P7 + 3 P8 - 1.35)  BC drive
-//      P12 = tanh(3 P9 + 3 P10 - 1.35) lift drive (CF, FT)
-//    The weights -5, 0.5, 0.5 (bias), 3 and -1.35 (bias) are the facts'
-//    PSN weights; the unit weights from the ramps and the gating by i are
-//    our reading of the PSN's role (the paper names the neurons, not these
-//    connections). Reversing the protraction ramp while keeping the lift
-//    timing reverses the stepping direction: a forward-walking leg moves its
-//    BC backward during stance, a backward-walking leg forward.
-// 3. P11 and P12 are mapped back linearly onto [-1, 1] and [0, 1] (the PSN
-//    chain is monotone; its end points are computed once) and drive the
-//    motor neurons.
+//    legs on the ground). All neurons follow Eq. 1 (o = tanh(a)):
+//      P1 = tanh(i), P2 = tanh(1 - i)
+//      P3 = tanh( w_in V1 + w_gate P1)     V1 = VRN of the PC1 ramp
+//      P4 = tanh(-w_in V2 + w_gate P2)     V2 = VRN of the delayed PC2 ramp
+//      P5 = tanh( w_in V2 + w_gate P1)
+//      P6 = tanh(-w_in V1 + w_gate P2)
+//      P7..P10 = tanh(w_shift P3..P6 + b_shift)
+//      P11 = tanh(w_out (P7 + P8) + b_out)   -> BC motor neurons
+//      P12 = tanh(w_out (P9 + P10) + b_out)  -> CF and FT motor neurons
+//    w_in = 0.5, w_gate = -5, w_shift = 0.5, b_shift = 0.5, w_out = 3,
+//    b_out = -1.35. With i = 0, P2 = tanh(1) shuts P4 and P6: BC follows
+//    +PC1 and CF/FT follow +PC2. With i = 1, P1 shuts P3 and P5 and the
+//    crossed channels drive: BC follows -PC2 and CF/FT follow -PC1. Swapping
+//    which ramp drives which joint, and its sign, reverses the stepping
+//    direction. P11 and P12 drive the motor neurons unscaled (about
+//    -0.5 .. 0.5). The authors' network updates all neurons synchronously,
+//    which adds the same few steps of latency to every leg; here each
+//    layer reads the layer before it in the same step.
 #include <array>
 
 #include "core/cpg.hpp"
@@ -43,46 +45,80 @@ namespace scarab {
 struct PfnParams {
   /// PC1 threshold on the CPG output o0 (paper-facts: 0.8). Range (-1, 1).
   double pc1_threshold = 0.8;
-  /// PC2 threshold on o0 (paper-facts: 0.5); must be below PC1's so that the
-  /// lift window contains the protraction. Range (-1, 1).
+  /// PC2 threshold on o0 (paper-facts: 0.5). Range (-1, 1).
   double pc2_threshold = 0.5;
-  /// Cap on the remembered duration of a high (swing) phase, control steps
+  /// Cap on the remembered duration of a high phase, control steps
   /// (paper-facts: 20). Range [1, 1000].
   int max_up_steps = 20;
-  /// Cap on the remembered duration of a low (stance) phase, control steps
+  /// Cap on the remembered duration of a low phase, control steps
   /// (paper-facts: 70). Range [1, 1000].
   int max_down_steps = 70;
+  /// Delay of the PC2 ramp, control steps (authors' code: 3). Range [0, 15].
+  int pc2_delay_steps = 3;
+  /// Weight from a PC ramp into its VRN's x neuron (authors' code: 1.75).
+  /// Range [0, 10].
+  double vrn_input_weight = 1.75;
+  /// The VRN's second input, the drive (authors' rolling setting: 1).
+  /// Range [0, 5].
+  double vrn_drive = 1.0;
+  /// |w| from a VRN output into P3..P6 (authors' code: +-0.5, crossed).
+  /// Range [0, 10].
+  double psn_input_weight = 0.5;
+  /// w(P3,P1) = w(P4,P2) = w(P5,P1) = w(P6,P2): the direction gate
+  /// (paper-facts: -5). Range [-20, 0].
+  double psn_gate_weight = -5.0;
+  /// w(P7,P3) = w(P8,P4) = w(P9,P5) = w(P10,P6) (paper-facts: 0.5). Range [-10, 10].
+  double psn_shift_weight = 0.5;
+  /// b7..b10 (paper-facts: 0.5). Range [-10, 10].
+  double psn_shift_bias = 0.5;
+  /// w(P11,P7) = w(P11,P8) = w(P12,P9) = w(P12,P10) (paper-facts: 3). Range [-10, 10].
+  double psn_output_weight = 3.0;
+  /// b11, b12 (paper-facts: -1.35). Range [-10, 10].
+  double psn_output_bias = -1.35;
 };
 
 inline constexpr std::size_t kPsnNeuronCount = 12;
+inline constexpr std::size_t kMaxPc2DelaySteps = 15;
 
-/// Rebuilds a ramp from a step signal: counts the steps of the current phase
-/// and remembers how long the last high and low phases lasted.
+/// Rebuilds a ramp from a step signal (the authors' PCPG): counts the steps
+/// of the current phase and remembers how long the last high and low phases
+/// lasted and where the last low phase ended.
 struct PhaseRamp {
   bool high = false;
   int steps_in_phase = 0;
   int last_high_steps = 1;
   int last_low_steps = 1;
-  /// Progress through the current phase in [0, 1].
-  double progress = 0.0;
+  double low_end_value = -1.0;
+  double value = 1.0;  ///< the ramp, [-1, 1]
 };
 
 struct PfnState {
-  PhaseRamp protraction;  // from PC1
-  PhaseRamp lift;         // from PC2
+  PhaseRamp ramp1;  // from PC1
+  PhaseRamp ramp2;  // from PC2
   double pc1 = -1.0;
   double pc2 = -1.0;
-  double protraction_ramp = -1.0;  // [-1, 1]
-  double lift_ramp = -1.0;         // [-1, 1]
+  /// Ring buffer of the PC2 ramp for the delay.
+  std::array<double, kMaxPc2DelaySteps + 1> pc2_history{};
+  int history_head = 0;
+  double pc2_ramp_delayed = 1.0;
+  double vrn1 = 0.0;  // VRN output of the PC1 ramp
+  double vrn2 = 0.0;  // VRN output of the delayed PC2 ramp
   std::array<double, kPsnNeuronCount> psn{};
-  double bc_drive = 0.0;    // [-1, 1], +1 = most protracted (forward walking)
-  double lift_drive = 0.0;  // [0, 1], 1 = highest lift
+  double bc_drive = 0.0;  // P11
+  double cf_drive = 0.0;  // P12 (CF and FT)
 };
 
 /// Initial PFN state. The remembered phase durations are those of the CPG's
 /// limit cycle (measured here, once, by running a copy of the CPG), so the
-/// first steps already have the steady-state ramp shape.
+/// first steps already have the steady-state ramp shape; the ramps start at
+/// the top of a low phase (the start of a stance).
 PfnState pfn_initial_state(const PfnParams& params, const CpgParams& cpg);
+
+/// One update of the ramp of a step signal (high = at or above threshold).
+void ramp_step(PhaseRamp& ramp, bool high, int max_up_steps, int max_down_steps);
+
+/// Output (neuron 6) of the VRN for inputs x and y already weighted.
+double vrn_output(double x_input, double y_input);
 
 /// One update from the leg's CPG output o0 and the direction input i
 /// (true = walk backward). No allocation.

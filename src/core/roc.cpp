@@ -9,6 +9,21 @@ namespace scarab {
 
 RocState roc_initial_state() { return RocState{}; }
 
+void map_imu(const ImuMapping& mapping, double sensor_roll_deg, double sensor_pitch_deg,
+             double& roll_deg, double& pitch_deg) {
+  auto axis = [&](ImuAxis a) { return a == ImuAxis::Roll ? sensor_roll_deg : sensor_pitch_deg; };
+  roll_deg = mapping.roll_sign * axis(mapping.roll_from);
+  pitch_deg = mapping.pitch_sign * axis(mapping.pitch_from);
+}
+
+bool roll_control_active(const RocOutput& out) {
+  return out.m_left > 0.0 || out.m_right > 0.0 || out.roll_inhibition;
+}
+
+bool pitch_control_active(const RocParams& params, const RocOutput& out) {
+  return std::min(out.sf_front, out.sf_back) < params.pitch_active_below;
+}
+
 RocOutput roc_step(const RocParams& params, bool roll_enabled, bool pitch_enabled,
                    double roll_deg, double pitch_deg, RocState& state) {
   RocOutput out;
@@ -32,10 +47,10 @@ RocOutput roc_step(const RocParams& params, bool roll_enabled, bool pitch_enable
   out.pitch_error_deg = params.pitch_reference_deg - pitch_f;  // Eq. 7
 
   if (roll_enabled) {
-    const double b = params.roll_deadband_deg;
-    out.m_left = neuron::relu(-out.roll_error_deg - b);  // Eq. 3
-    out.m_right = neuron::relu(out.roll_error_deg - b);  // Eq. 4
-    out.roll_inhibition = std::abs(out.roll_error_deg) > b;
+    const double b = params.roll_threshold_deg;
+    out.m_left = neuron::relu(out.roll_error_deg - b);    // Eq. 3: left side low
+    out.m_right = neuron::relu(-out.roll_error_deg - b);  // Eq. 4: right side low
+    out.roll_inhibition = std::abs(out.roll_error_deg) > params.inhibition_threshold_deg;
   }
 
   if (pitch_enabled) {

@@ -1,56 +1,95 @@
 #pragma once
-// Robot orientation control (ROC), paper equations 2-11. Inputs are the IMU's
-// roll phi and pitch theta in degrees; nothing else is sensed.
+// Robot orientation control (ROC), paper equations 2-11. Inputs are roll phi
+// and pitch theta in degrees in the controller's convention (roll > 0 right
+// side down, pitch > 0 head up; ImuMapping turns a sensor's axes into it).
 //
-// Roll (Eq. 2-6):
+// Roll (Eq. 2-6). The paper's mechanism: the front leg on the LOW side
+// stretches to push against the ground and raise that side; while the body
+// is tilted, shunting inhibition holds the middle and hind legs at their
+// motor-neuron biases (no pushing while tilted).
 //   e_phi = phi_r - phi_f                                  (Eq. 2)
-//   m_L = ReLU(-e_phi - b),  m_R = ReLU(e_phi - b)         (Eq. 3, 4)
-//   CF_L1 += k_CF m_L, FT_L1 += k_FT m_L                    (Eq. 5)
-//   CF_R1 += k_CF m_R, FT_R1 += k_FT m_R                    (Eq. 6)
-//   and, when |e_phi| > b, shunting inhibition holds the middle and hind legs
-//   at their motor-neuron biases (no pushing while tilted).
+//   m_L = ReLU( e_phi - b)   left side low  (phi < phi_r - b)   (Eq. 3)
+//   m_R = ReLU(-e_phi - b)   right side low (phi > phi_r + b)   (Eq. 4)
+//   CF_L1 -= k_CF m_L, FT_L1 -= k_FT m_L                    (Eq. 5)
+//   CF_R1 -= k_CF m_R, FT_R1 -= k_FT m_R                    (Eq. 6)
+//   inhibition of middle and hind legs when |e_phi| > inhibition threshold.
+// The facts write m_L = ReLU(-e_phi - b) for a roll sign in which that is
+// the left side low; with our sign (right side down positive) the low side
+// is as above. "Stretch" is femur depression and tibia extension, which in
+// scarab's joint convention (CF, FT > 0 raise) lowers both angles: the
+// gains are positive rad per degree and subtracted. The authors add 0.1 rad
+// per degree on CF and twice that on FT (in their joint signs).
 // Pitch (Eq. 7-11):
 //   e_theta = theta_r - theta_f                            (Eq. 7)
 //   sf_F(t) = alpha * clip(1 - e_theta / delta) + (1 - alpha) sf_F(t-1)   (Eq. 8)
 //   sf_B(t) = alpha * clip(1 + e_theta / delta) + (1 - alpha) sf_B(t-1)   (Eq. 9)
 //   BC amplitude of the front legs *= sf_F, of middle and hind *= sf_B (Eq. 10, 11)
-// clip limits to [0, 1]. The facts write the targets as min(+-e/delta + 1, 1)
-// with the opposite signs, but state the behaviour as "e_theta = +10 zeroes
-// sf_F, -10 zeroes sf_B"; we implement the stated behaviour (a positive error
-// stops the front legs' BC swing).
+// clip limits to [0, 1]. The paper's min(+-e/delta + 1, 1) has the opposite
+// signs because its pitch is positive head down; with pitch head up
+// positive, when the ball runs away the body levels, theta rises above
+// theta_r, e_theta < 0 and the middle and hind legs stop pushing (sf_B -> 0)
+// while the front legs walk on: the paper's stated response.
 //
 // phi_f and theta_f are the IMU angles after a first-order low-pass filter.
 // A non-finite sample is ignored: the filter holds its last value and the
 // fault flag is raised for that step.
+#include <array>
+#include <string_view>
+
 namespace scarab {
+
+/// Which sensor axis and sign give the controller's roll and pitch. The
+/// simulated IMU already reports the controller's convention (identity);
+/// the real ALPHA's Phidget gives roll = IMU pitch and pitch = -IMU roll
+/// (paper-facts, the lab's ROS 2 node).
+enum class ImuAxis { Roll, Pitch };
+inline constexpr std::array<std::string_view, 2> kImuAxisNames = {"roll", "pitch"};
+
+struct ImuMapping {
+  ImuAxis roll_from = ImuAxis::Roll;
+  /// +1 or -1. Range [-1, 1], |value| = 1.
+  double roll_sign = 1.0;
+  ImuAxis pitch_from = ImuAxis::Pitch;
+  double pitch_sign = 1.0;  ///< +1 or -1.
+};
+
+/// A sensor's (roll, pitch) in the controller's convention.
+void map_imu(const ImuMapping& mapping, double sensor_roll_deg, double sensor_pitch_deg,
+             double& roll_deg, double& pitch_deg);
 
 struct RocParams {
   /// Weight of a new IMU sample in the low-pass filter, dimensionless
   /// (paper-facts: 0.3 on the robot, 0.05 in the authors' simulation; we use
-  /// the robot's value in both). Range (0, 1].
+  /// the robot's value, since our simulated IMU has the robot's noise).
+  /// Range (0, 1].
   double imu_filter_alpha = 0.3;
   /// phi_r, degrees: the roll to hold (level). Range [-45, 45].
   double roll_reference_deg = 0.0;
-  /// b, degrees: dead band of the roll pathway and threshold of the middle /
-  /// hind inhibition (paper Eq. 3-4: 10). Range [0, 45].
-  double roll_deadband_deg = 10.0;
-  /// k_CF, rad per degree of m: front CF raise per degree of roll beyond the
-  /// dead band. Our choice (the facts give 0.1 in an unnormalised unit):
-  /// 0.03 rad/deg, so 5 degrees beyond the band lift the femur 0.15 rad.
-  /// Range [-0.2, 0.2].
-  double k_cf_rad_per_deg = 0.03;
-  /// k_FT, rad per degree: twice k_CF as in the authors' simulation (facts).
-  /// Range [-0.4, 0.4].
-  double k_ft_rad_per_deg = 0.06;
+  /// b, degrees: threshold of the ReLU roll pathway (paper Eq. 3-4: 10).
+  /// Range [0, 45].
+  double roll_threshold_deg = 10.0;
+  /// Threshold of |e_phi| beyond which the middle and hind legs are held
+  /// (paper and authors' code: 10). Range [0, 45].
+  double inhibition_threshold_deg = 10.0;
+  /// k_CF, rad of femur depression per degree of m (authors' code: 0.1).
+  /// Range [0, 0.5].
+  double k_cf_rad_per_deg = 0.1;
+  /// k_FT, rad of tibia extension per degree of m (authors' code: twice
+  /// k_CF, 0.2). Range [0, 1].
+  double k_ft_rad_per_deg = 0.2;
   /// theta_r, degrees: pitch of the static initial rolling posture (paper);
   /// a trial measures it after settling and writes it here. Range [-90, 90].
   double pitch_reference_deg = 0.0;
-  /// delta, degrees: pitch error that zeroes a scale factor (facts: 10).
-  /// Range (0, 90].
+  /// delta, degrees: pitch error that zeroes a scale factor (authors' code:
+  /// gain 1 +- 0.5 e / 5, i.e. delta = 10). Range (0, 90].
   double pitch_range_deg = 10.0;
   /// alpha of Eq. 8-9, weight of the new target in the scale factors' low-pass
-  /// (facts: 0.5). Range (0, 1].
+  /// (authors' code: 0.5). Range (0, 1].
   double pitch_alpha = 0.5;
+  /// Not a control parameter: the pitch pathway counts as active in a step
+  /// when a scale factor is below this (it cuts a BC amplitude by more than
+  /// 20 %); see pitch_control_active(). Range (0, 1].
+  double pitch_active_below = 0.8;
 };
 
 struct RocState {
@@ -73,6 +112,16 @@ struct RocOutput {
 };
 
 RocState roc_initial_state();
+
+/// The one definition of "roll control active" (trial, signals, report): the
+/// roll pathway changes a motor command in this step (a front leg pushes or
+/// the middle and hind legs are inhibited). The fraction of control steps
+/// in which it holds is what scarab reports as roll-control activity, the
+/// counterpart of the paper's Fig. 6C-G activations.
+bool roll_control_active(const RocOutput& out);
+/// The one definition of "pitch control active": a scale factor below
+/// params.pitch_active_below.
+bool pitch_control_active(const RocParams& params, const RocOutput& out);
 
 /// One ROC update. roll_enabled / pitch_enabled select the pathways (the
 /// controller variants); a disabled pathway outputs its neutral values

@@ -77,7 +77,8 @@ void write_timeseries_csv(const std::string& path, const TrialOutcome& o) {
     }
   }
   for (Leg leg : kAllLegs) std::fprintf(f, ",contact.%s", std::string(name(leg)).c_str());
-  std::fputs(",m_L,m_R,sf_F,sf_B,roll_inhibition", f);
+  for (Leg leg : kAllLegs) std::fprintf(f, ",force_n.%s", std::string(name(leg)).c_str());
+  std::fputs(",body_on_ball,m_L,m_R,sf_F,sf_B,roll_inhibition,roll_active,pitch_active", f);
   for (Leg leg : kAllLegs) {
     for (const char* sig : {"cpg0", "cpg1", "P11", "P12"}) std::fprintf(f, ",%s.%s", std::string(name(leg)).c_str(), sig);
   }
@@ -89,8 +90,10 @@ void write_timeseries_csv(const std::string& path, const TrialOutcome& o) {
     for (double q : s.joint_angles) std::fprintf(f, ",%.5f", q);
     for (double q : s.targets) std::fprintf(f, ",%.5f", q);
     for (auto c : s.contacts) std::fprintf(f, ",%s", std::string(sim::kFootContactNames[static_cast<int>(c)]).c_str());
-    std::fprintf(f, ",%.4f,%.4f,%.4f,%.4f,%d", s.m_left, s.m_right, s.sf_front, s.sf_back,
-                 s.roll_inhibition ? 1 : 0);
+    for (double force : s.foot_normal_force_n) std::fprintf(f, ",%.3f", force);
+    std::fprintf(f, ",%d,%.4f,%.4f,%.4f,%.4f,%d,%d,%d", s.body_on_ball ? 1 : 0, s.m_left, s.m_right,
+                 s.sf_front, s.sf_back, s.roll_inhibition ? 1 : 0, s.roll_active ? 1 : 0,
+                 s.pitch_active ? 1 : 0);
     for (const auto& leg : s.neural) {
       for (double v : leg) std::fprintf(f, ",%.5f", v);
     }

@@ -41,11 +41,6 @@ struct TrialParams {
   /// Pushed in place: the ball moved less than this in the last window.
   double stall_distance_m = 0.15;  ///< Range [0, 10].
   double stall_window_s = 12.0;    ///< Range (0, 3600].
-  /// Metrics: pitch control counts as active on a control step when a scale
-  /// factor sf_F or sf_B is below this (0.8: a 20 % cut of a BC amplitude,
-  /// |e_theta| above 2 degrees, well above the IMU noise). Roll control is
-  /// active whenever m_L or m_R is non-zero or the inhibition is on.
-  double pitch_active_below = 0.8;  ///< Range (0, 1].
   /// Simulation sanity: a ball faster than this, m/s, means the contact
   /// solver released energy (a walking robot pushes at a few cm/s).
   double max_ball_speed_mps = 1.5;  ///< Range (0, 100].
@@ -165,7 +160,6 @@ void visit_fields(V& v, TrialParams& t) {
   v.number("lost_ball_time_s", t.lost_ball_time_s, 0.001, 60.0);
   v.number("stall_distance_m", t.stall_distance_m, 0.0, 10.0);
   v.number("stall_window_s", t.stall_window_s, 0.001, 3600.0);
-  v.number("pitch_active_below", t.pitch_active_below, 0.001, 1.0);
   v.number("max_ball_speed_mps", t.max_ball_speed_mps, 0.001, 100.0);
   v.number("parallel_tolerance_deg", t.parallel_tolerance_deg, 0.001, 90.0);
 }

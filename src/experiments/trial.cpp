@@ -183,6 +183,10 @@ const TrialSample& TrialRunner::step() {
   sample.sf_front = controller.signal_by_index(kSfFrontSignal);
   sample.sf_back = controller.signal_by_index(kSfBackSignal);
   sample.roll_inhibition = controller.signal_by_index(kRollInhibitionSignal) > 0.0;
+  sample.roll_active = controller.signal_by_index(kRollActiveSignal) > 0.0;
+  sample.pitch_active = controller.signal_by_index(kPitchActiveSignal) > 0.0;
+  sample.body_on_ball = world.body_touches_ball();
+  sample.foot_normal_force_n = world.foot_normal_forces_n();
   for (std::size_t l = 0; l < kLegCount; ++l) {
     const auto& st = controller.state();
     sample.neural[l] = {st.cpg[l].output[0], st.cpg[l].output[1], st.pfn[l].psn[10], st.pfn[l].psn[11]};
@@ -190,28 +194,15 @@ const TrialSample& TrialRunner::step() {
   sample.ball_distance_m = horizontal_distance(sample.ball, ball_start_);
 
   // Support pattern: stance = front leg on the ground, middle/hind on the ball.
-  std::array<bool, kLegCount> in_stance{};
-  bool any_ball = world.body_touches_ball();
+  StanceFlags in_stance{};
+  bool any_ball = false;
   for (Leg leg : kAllLegs) {
     const auto c = sample.contacts[index(leg)];
-    in_stance[index(leg)] = group_of(leg) == LegGroup::Front ? c == sim::FootContact::Ground
-                                                             : c == sim::FootContact::Ball;
-    if (group_of(leg) != LegGroup::Front && c == sim::FootContact::Ball) any_ball = true;
-    stance_[index(leg)] += in_stance[index(leg)];
+    const bool on_ball = c == sim::FootContact::Ball;
+    in_stance[index(leg)] = group_of(leg) == LegGroup::Front ? c == sim::FootContact::Ground : on_ball;
+    if (group_of(leg) != LegGroup::Front && on_ball) any_ball = true;
   }
-  auto all = [&](std::initializer_list<Leg> legs) {
-    return std::all_of(legs.begin(), legs.end(), [&](Leg l) { return in_stance[index(l)]; });
-  };
-  const bool t1 = all({Leg::L1, Leg::R2, Leg::L3}), t2 = all({Leg::R1, Leg::L2, Leg::R3});
-  if (t1 != t2) {
-    ++tripod_;
-  } else if (!t1 && (all({Leg::L1, Leg::L2, Leg::R3}) || all({Leg::R1, Leg::R2, Leg::L3}))) {
-    ++atypical_;
-  } else {
-    ++other_;
-  }
-  roll_active_ += sample.m_left > 0.0 || sample.m_right > 0.0 || sample.roll_inhibition;
-  pitch_active_ += std::min(sample.sf_front, sample.sf_back) < s.trial.pitch_active_below;
+  gait_.add(in_stance, sample.roll_active, sample.pitch_active);
   samples_.push_back(sample);
 
   // Monitors.
@@ -256,7 +247,6 @@ TrialOutcome TrialRunner::outcome() const {
   res = result_;
   if (!res.success && res.failure == Failure::None) res.failure = Failure::Timeout;
   const double g = s.world.gravity_mps2;
-  const long n = std::max<long>(1, static_cast<long>(samples_.size()));
   res.duration_s = samples_.empty() ? 0.0 : samples_.back().time_s;
   res.ball_distance_m = samples_.empty() ? 0.0 : samples_.back().ball_distance_m;
   res.mean_speed_mps = res.duration_s > 0.0 ? res.ball_distance_m / res.duration_s : 0.0;
@@ -270,11 +260,11 @@ TrialOutcome TrialRunner::outcome() const {
   res.cost_of_transport =
       res.ball_distance_m > 1e-6 ? positive_work_ / (res.robot_mass_kg * g * res.ball_distance_m) : 0.0;
   res.froude = g > 0.0 ? res.mean_speed_mps * res.mean_speed_mps / (g * res.leg_length_m) : 0.0;
-  res.support = {static_cast<double>(tripod_) / n, static_cast<double>(atypical_) / n,
-                 static_cast<double>(other_) / n};
-  res.roll_activation = static_cast<double>(roll_active_) / n;
-  res.pitch_activation = static_cast<double>(pitch_active_) / n;
-  for (std::size_t l = 0; l < kLegCount; ++l) res.duty_factor[l] = static_cast<double>(stance_[l]) / n;
+  res.support = {gait_.share(SupportPattern::Tripod), gait_.share(SupportPattern::AtypicalTripod),
+                 gait_.share(SupportPattern::Other)};
+  res.roll_activation = gait_.roll_activity();
+  res.pitch_activation = gait_.pitch_activity();
+  for (Leg leg : kAllLegs) res.duty_factor[index(leg)] = gait_.duty_factor(leg);
   if (s.world.terrain_kind == sim::TerrainKind::Wall && !samples_.empty()) {
     // The wall's face runs along the world y axis turned by the wall angle;
     // parallel means the robot's body axis along that direction (either way).

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "core/controller.hpp"
+#include "core/gait.hpp"
 #include "experiments/scenario.hpp"
 #include "sim/world.hpp"
 
@@ -67,6 +68,13 @@ struct TrialSample {
   /// Per leg: CPG outputs o0, o1 and the PSN's BC and lift drives (P11, P12).
   std::array<std::array<double, 4>, kLegCount> neural;
   bool roll_inhibition;
+  /// roll_control_active() / pitch_control_active() of this step.
+  bool roll_active, pitch_active;
+  /// The robot's body (thorax, head, abdomen) touches the ball: part of the
+  /// paper's strategy, logged so that it can be measured.
+  bool body_on_ball;
+  /// Normal force of each foot's contacts (ground and ball), N.
+  std::array<double, kLegCount> foot_normal_force_n;
   double ball_distance_m;
 };
 
@@ -116,8 +124,7 @@ class TrialRunner {
   int warnings_after_settle_ = 0;
   double positive_work_ = 0.0;
   double last_ball_contact_ = 0.0;
-  long tripod_ = 0, atypical_ = 0, other_ = 0, roll_active_ = 0, pitch_active_ = 0;
-  std::array<long, kLegCount> stance_{};
+  GaitCounter gait_;
   std::deque<std::pair<double, double>> progress_;  // (time, distance)
 };
 

@@ -184,6 +184,20 @@ std::array<FootContact, kLegCount> World::foot_contacts() const {
   return out;
 }
 
+std::array<double, kLegCount> World::foot_normal_forces_n() const {
+  std::array<double, kLegCount> out{};
+  mjtNum force[6];
+  for (int c = 0; c < data_->ncon; ++c) {
+    const mjContact& con = data_->contact[c];
+    for (std::size_t leg = 0; leg < kLegCount; ++leg) {
+      if (con.geom1 != foot_geom_[leg] && con.geom2 != foot_geom_[leg]) continue;
+      mj_contactForce(model_, data_, c, force);  // force[0]: normal, contact frame
+      out[leg] += force[0];
+    }
+  }
+  return out;
+}
+
 bool World::body_touches_ground() const {
   for (int c = 0; c < data_->ncon; ++c) {
     const mjContact& con = data_->contact[c];

@@ -71,6 +71,8 @@ class World {
 
   /// Foot contacts from MuJoCo's contact list.
   std::array<FootContact, kLegCount> foot_contacts() const;
+  /// Normal force of each foot geom's contacts (ground and ball), N.
+  std::array<double, kLegCount> foot_normal_forces_n() const;
   /// True if a robot geom other than a foot or a leg touches the floor.
   bool body_touches_ground() const;
   /// True if the torso (thorax, head, abdomen) touches the ball.

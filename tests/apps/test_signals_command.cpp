@@ -43,15 +43,16 @@ TEST(SignalsCommand, WritesOneRowPerStepWithNamedColumns) {
     EXPECT_NE(std::find(cols.begin(), cols.end(), c), cols.end()) << c;
   }
   int rows = 0;
-  std::size_t m_r = std::find(cols.begin(), cols.end(), "m_R") - cols.begin();
+  std::size_t m_l = std::find(cols.begin(), cols.end(), "m_L") - cols.begin();
   std::string last;
   for (std::string line; std::getline(in, line); ++rows) {
     EXPECT_EQ(split(line).size(), cols.size());
     last = line;
   }
   EXPECT_EQ(rows, 120);
-  // Constant -15 degrees roll: the filtered error settles at 15, m_R = 5.
-  EXPECT_NEAR(std::stod(split(last)[m_r]), 5.0, 1e-6);
+  // Constant -15 degrees roll (left side low): the filtered error settles at
+  // 15, m_L = 5 (Eq. 3).
+  EXPECT_NEAR(std::stod(split(last)[m_l]), 5.0, 1e-6);
 }
 
 TEST(SignalsCommand, SineProfileAndConfigFileAreAccepted) {

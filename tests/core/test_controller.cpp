@@ -77,43 +77,63 @@ TEST(Controller, SecondTripodWaitsTauSteps) {
   EXPECT_NE(c.signal("L1.cpg0"), p.cpg.initial_output);
 }
 
-/// Stance: CF at its bias (foot not lifted); swing: CF lifted.
+/// Stance and swing as the controller commands them (the "swing" signal),
+/// and the BC motion in each.
 struct GaitStats {
   double duty_factor;
   double bc_motion_in_stance;  // rad summed over stance steps
+  double cf_mean_swing_minus_stance;  // rad: the foot is higher in swing
 };
 
-GaitStats gait_stats(const ControllerParams& p, const std::vector<JointArray>& q, Leg leg) {
-  const LegGroupParams& g = p.motor.groups[index(group_of(leg))];
-  const double lift_threshold =
-      deg_to_rad(g.cf_bias_deg) + 0.05 * p.motor.overall_amplitude_rad * g.cf_amplitude;
-  int stance = 0, n = 0;
-  double bc_motion = 0.0;
-  for (std::size_t t = kStartup; t < q.size(); ++t) {
-    const bool in_stance = q[t][joint_index(leg, Joint::CF)] < lift_threshold;
-    stance += in_stance;
-    ++n;
-    if (in_stance) {
-      bc_motion += q[t][joint_index(leg, Joint::BC)] - q[t - 1][joint_index(leg, Joint::BC)];
+std::array<GaitStats, kLegCount> gait_stats(BallRollingController& c, int steps) {
+  std::array<GaitStats, kLegCount> out{};
+  std::array<double, kLegCount> cf_swing{}, cf_stance{};
+  std::array<int, kLegCount> n_swing{}, n_stance{};
+  JointArray previous = c.targets();
+  for (int t = 0; t < steps; ++t) {
+    const JointArray q = c.step({});
+    if (t < kStartup) {
+      previous = q;
+      continue;
     }
+    for (Leg leg : kAllLegs) {
+      const std::size_t l = index(leg);
+      const bool swing = c.signal_by_index(leg_signal_index(leg, kSwingLegSignal)) > 0.0;
+      const double cf = q[joint_index(leg, Joint::CF)];
+      if (swing) {
+        cf_swing[l] += cf;
+        ++n_swing[l];
+      } else {
+        cf_stance[l] += cf;
+        ++n_stance[l];
+        out[l].bc_motion_in_stance += q[joint_index(leg, Joint::BC)] - previous[joint_index(leg, Joint::BC)];
+      }
+    }
+    previous = q;
   }
-  return {static_cast<double>(stance) / n, bc_motion};
+  for (std::size_t l = 0; l < kLegCount; ++l) {
+    out[l].duty_factor = static_cast<double>(n_stance[l]) / (n_stance[l] + n_swing[l]);
+    out[l].cf_mean_swing_minus_stance = cf_swing[l] / n_swing[l] - cf_stance[l] / n_stance[l];
+  }
+  return out;
 }
 
 TEST(Controller, StanceIsLongerThanSwingAndFrontLegsWalkBackward) {
   const ControllerParams p;
   BallRollingController c{p};
-  const auto q = run(c, kStartup + 20 * 48);
+  const auto stats = gait_stats(c, kStartup + 20 * 34);
   for (Leg leg : kAllLegs) {
-    const GaitStats s = gait_stats(p, q, leg);
-    EXPECT_GT(s.duty_factor, 0.5) << name(leg);
-    EXPECT_LT(s.duty_factor, 0.8) << name(leg);
+    const GaitStats& s = stats[index(leg)];
+    EXPECT_GT(s.duty_factor, 0.6) << name(leg);
+    EXPECT_LT(s.duty_factor, 0.9) << name(leg);
+    // The foot is raised while it swings.
+    EXPECT_GT(s.cf_mean_swing_minus_stance, 0.02) << name(leg);
     if (group_of(leg) == LegGroup::Front) {
       // Backward walking: the foot moves backward relative to the body on the
       // ground, i.e. the leg swings forward (BC rises) during stance.
-      EXPECT_GT(s.bc_motion_in_stance, 1.0) << name(leg);
+      EXPECT_GT(s.bc_motion_in_stance, 0.5) << name(leg);
     } else {
-      EXPECT_LT(s.bc_motion_in_stance, -1.0) << name(leg);
+      EXPECT_LT(s.bc_motion_in_stance, -0.5) << name(leg);
     }
   }
 }
@@ -130,7 +150,7 @@ TEST(Controller, RollWithinTheDeadBandChangesNothing) {
   }
 }
 
-TEST(Controller, RollErrorRaisesThatSidesFrontLegAndHoldsTheOthers) {
+TEST(Controller, RollStretchesTheLowSidesFrontLegAndHoldsTheOthers) {
   ControllerParams p;
   p.roc.imu_filter_alpha = 1.0;
   p.roc.k_cf_rad_per_deg = 0.02;
@@ -139,18 +159,20 @@ TEST(Controller, RollErrorRaisesThatSidesFrontLegAndHoldsTheOthers) {
   BallRollingController lcpg{with_variant(ControllerVariant::Lcpg)};
   const JointArray bias = lcpg.posture();
   for (int t = 0; t < 400; ++t) {
-    // Left side down 15 degrees: e_phi = 0 - (-15) = 15, m_R = 5.
+    // Left side down 15 degrees: e_phi = 0 - (-15) = 15, m_L = 5 (Eq. 3);
+    // the left front leg stretches: CF and FT lowered by k m (Eq. 5).
     const JointArray q = roc.step({-15.0, 0.0});
     const JointArray free = lcpg.step({});
-    EXPECT_DOUBLE_EQ(roc.signal("m_R"), 5.0);
-    EXPECT_EQ(roc.signal("m_L"), 0.0);
+    EXPECT_DOUBLE_EQ(roc.signal("m_L"), 5.0);
+    EXPECT_EQ(roc.signal("m_R"), 0.0);
     EXPECT_EQ(roc.signal("roll_inhibition"), 1.0);
+    EXPECT_EQ(roc.signal("roll_active"), 1.0);
     const auto cf = [](Leg l) { return joint_index(l, Joint::CF); };
     const auto ft = [](Leg l) { return joint_index(l, Joint::FT); };
-    EXPECT_NEAR(q[cf(Leg::R1)], free[cf(Leg::R1)] + 0.02 * 5.0, 1e-12);
-    EXPECT_NEAR(q[ft(Leg::R1)], free[ft(Leg::R1)] + 0.04 * 5.0, 1e-12);
-    EXPECT_EQ(q[cf(Leg::L1)], free[cf(Leg::L1)]);
-    EXPECT_EQ(q[ft(Leg::L1)], free[ft(Leg::L1)]);
+    EXPECT_NEAR(q[cf(Leg::L1)], free[cf(Leg::L1)] - 0.02 * 5.0, 1e-12);
+    EXPECT_NEAR(q[ft(Leg::L1)], free[ft(Leg::L1)] - 0.04 * 5.0, 1e-12);
+    EXPECT_EQ(q[cf(Leg::R1)], free[cf(Leg::R1)]);
+    EXPECT_EQ(q[ft(Leg::R1)], free[ft(Leg::R1)]);
     for (Leg leg : {Leg::L2, Leg::L3, Leg::R2, Leg::R3}) {
       for (Joint j : kAllJoints) {
         EXPECT_EQ(q[joint_index(leg, j)], bias[joint_index(leg, j)]) << name(leg) << name(j);
@@ -225,10 +247,10 @@ TEST(Controller, AblationsRunOnlyTheirPathway) {
     r.step({-20.0, -20.0});
     q.step({-20.0, -20.0});
   }
-  EXPECT_EQ(r.signal("m_R"), 10.0);
+  EXPECT_EQ(r.signal("m_L"), 10.0);  // left side 20 degrees down
   EXPECT_EQ(r.signal("sf_B"), 1.0);
   EXPECT_EQ(r.signal("sf_F"), 1.0);
-  EXPECT_EQ(q.signal("m_R"), 0.0);
+  EXPECT_EQ(q.signal("m_L"), 0.0);
   EXPECT_EQ(q.signal("roll_inhibition"), 0.0);
   // e_theta = 0 - (-20) = +20: the front legs' BC swing stops, the others' stays.
   EXPECT_LT(q.signal("sf_F"), 1e-6);

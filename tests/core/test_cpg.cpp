@@ -31,7 +31,7 @@ TEST(Cpg, OscillatesWithLargeAmplitude) {
   }
   EXPECT_GT(hi, 0.85);
   EXPECT_LT(lo, -0.85);
-  EXPECT_GE(sign_changes, 2 * 24);  // about 700 / 28 periods, two crossings each
+  EXPECT_GE(sign_changes, 2 * 19);  // about 700 / 34.3 periods, two crossings each
 }
 
 TEST(Cpg, PeriodFallsAsModulatoryInputRises) {
@@ -44,9 +44,22 @@ TEST(Cpg, PeriodFallsAsModulatoryInputRises) {
   }
 }
 
-TEST(Cpg, DefaultRollingPeriodIsTheDocumentedOne) {
-  // Documented in cpg.hpp and ARCHITECTURE.md: MI 0.203 -> 28.0 steps.
-  EXPECT_NEAR(cpg_period_steps(CpgParams{}), 28.0, 2.0);
+TEST(Cpg, DefaultRollingPeriodIsTheAuthors) {
+  // The authors' rolling MI 0.15 -> 34 +- 2 control steps.
+  EXPECT_NEAR(cpg_period_steps(CpgParams{}), 34.0, 2.0);
+}
+
+TEST(Cpg, StartUpAtTheWalkingMiLeavesTheTripodsInAntiPhase) {
+  // tau = 70 at MI 0.01 (a period of ~144 steps) is about half a period;
+  // the switch to MI 0.15 keeps the offset.
+  const double offset = tripod_phase_offset_rad(CpgParams{}, 70);
+  EXPECT_NEAR(offset, 3.14159, 0.3);
+  // Without the walking start-up (tau = 70 at MI 0.15 = 2.04 periods) the
+  // tripods would be almost in phase.
+  CpgParams rolling_only;
+  rolling_only.startup_modulatory_input = rolling_only.modulatory_input;
+  const double bad = tripod_phase_offset_rad(rolling_only, 70);
+  EXPECT_GT(std::abs(bad - 3.14159), 2.0);
 }
 
 TEST(Cpg, PeriodsMatchThePublishedOnesOfTheFamily) {

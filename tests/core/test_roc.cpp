@@ -25,21 +25,60 @@ TEST(Roc, RollWithinTheDeadBandChangesNothing) {
   }
 }
 
-TEST(Roc, RollErrorOfFifteenGivesFiveOnThatSide) {
+TEST(Roc, RollOfFifteenGivesFiveOnTheLowSide) {
   const RocParams p = unfiltered();
   RocState s = roc_initial_state();
-  // e_phi = phi_r - phi = 0 - (-15) = +15 -> m_R = 15 - 10 = 5 (Eq. 4).
+  // Left side down (phi = -15): e_phi = 0 - (-15) = +15 -> m_L = 15 - 10 = 5
+  // (Eq. 3): the low side's front leg pushes.
   RocOutput out = roc_step(p, true, true, -15.0, 0.0, s);
   EXPECT_DOUBLE_EQ(out.roll_error_deg, 15.0);
-  EXPECT_DOUBLE_EQ(out.m_right, 5.0);
-  EXPECT_EQ(out.m_left, 0.0);
-  EXPECT_TRUE(out.roll_inhibition);
-  // e_phi = -15 -> m_L = 5 (Eq. 3).
-  s = roc_initial_state();
-  out = roc_step(p, true, true, 15.0, 0.0, s);
   EXPECT_DOUBLE_EQ(out.m_left, 5.0);
   EXPECT_EQ(out.m_right, 0.0);
   EXPECT_TRUE(out.roll_inhibition);
+  EXPECT_TRUE(roll_control_active(out));
+  // Right side down (phi = +15): e_phi = -15 -> m_R = 5 (Eq. 4).
+  s = roc_initial_state();
+  out = roc_step(p, true, true, 15.0, 0.0, s);
+  EXPECT_DOUBLE_EQ(out.m_right, 5.0);
+  EXPECT_EQ(out.m_left, 0.0);
+  EXPECT_TRUE(out.roll_inhibition);
+}
+
+TEST(Roc, ReluThresholdAndInhibitionThresholdAreSeparate) {
+  RocParams p = unfiltered();
+  p.roll_threshold_deg = 5.0;
+  p.inhibition_threshold_deg = 12.0;
+  RocState s = roc_initial_state();
+  RocOutput out = roc_step(p, true, true, -8.0, 0.0, s);  // left low by 8
+  EXPECT_DOUBLE_EQ(out.m_left, 3.0);
+  EXPECT_FALSE(out.roll_inhibition);
+  EXPECT_TRUE(roll_control_active(out));
+  s = roc_initial_state();
+  out = roc_step(p, true, true, -13.0, 0.0, s);
+  EXPECT_DOUBLE_EQ(out.m_left, 8.0);
+  EXPECT_TRUE(out.roll_inhibition);
+}
+
+TEST(Roc, ImuMappingOfTheRealAlpha) {
+  // Real ALPHA (paper-facts): robot roll = IMU pitch, robot pitch = -IMU roll.
+  ImuMapping real{ImuAxis::Pitch, 1.0, ImuAxis::Roll, -1.0};
+  double roll = 0.0, pitch = 0.0;
+  map_imu(real, 3.0, 7.0, roll, pitch);
+  EXPECT_DOUBLE_EQ(roll, 7.0);
+  EXPECT_DOUBLE_EQ(pitch, -3.0);
+  map_imu(ImuMapping{}, 3.0, 7.0, roll, pitch);
+  EXPECT_DOUBLE_EQ(roll, 3.0);
+  EXPECT_DOUBLE_EQ(pitch, 7.0);
+}
+
+TEST(Roc, PitchActivityIsOneDefinition) {
+  RocParams p;
+  RocOutput out;
+  out.sf_front = 1.0;
+  out.sf_back = 0.85;
+  EXPECT_FALSE(pitch_control_active(p, out));
+  out.sf_back = 0.79;
+  EXPECT_TRUE(pitch_control_active(p, out));
 }
 
 TEST(Roc, PositivePitchErrorDecaysTheFrontScaleGeometrically) {
