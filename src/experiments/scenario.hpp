@@ -61,9 +61,38 @@ struct Scenario {
 template <class V>
 void visit_fields(V& v, sim::ServoParams& s) {
   v.number("torque_limit_nm", s.torque_limit_nm, 0.001, 4.1);
+  v.number("no_load_speed_radps", s.no_load_speed_radps, 0.1, 50.0);
   v.number("kp_nm_per_rad", s.kp_nm_per_rad, 0.001, 200.0);
-  v.number("damping_nms_per_rad", s.damping_nms_per_rad, 0.0, 10.0);
   v.number("armature_kgm2", s.armature_kgm2, 0.0, 1.0);
+  v.number("frictionloss_nm", s.frictionloss_nm, 0.0, 1.0);
+}
+
+template <class V>
+void visit_fields(V& v, sim::SurfaceFriction& f) {
+  v.number("laminate", f.laminate, 0.0, 3.0);
+  v.number("soil", f.soil, 0.0, 3.0);
+  v.number("pvc_ball", f.pvc_ball, 0.0, 3.0);
+  v.number("fibreglass_ball", f.fibreglass_ball, 0.0, 3.0);
+  v.number("wall", f.wall, 0.0, 3.0);
+}
+
+template <class V>
+void visit_fields(V& v, sim::FrictionTable& t) {
+  v.section("rubber", [&] { visit_fields(v, t.rubber); });
+  v.section("fin_ray", [&] { visit_fields(v, t.fin_ray); });
+  v.section("silicone", [&] { visit_fields(v, t.silicone); });
+  v.section("shell", [&] { visit_fields(v, t.shell); });
+  v.number("pvc_ball_laminate", t.pvc_ball_laminate, 0.0, 3.0);
+  v.number("pvc_ball_soil", t.pvc_ball_soil, 0.0, 3.0);
+  v.number("pvc_ball_wall", t.pvc_ball_wall, 0.0, 3.0);
+  v.number("fibreglass_ball_laminate", t.fibreglass_ball_laminate, 0.0, 3.0);
+  v.number("fibreglass_ball_soil", t.fibreglass_ball_soil, 0.0, 3.0);
+  v.number("fibreglass_ball_wall", t.fibreglass_ball_wall, 0.0, 3.0);
+  v.number("shell_shell", t.shell_shell, 0.0, 3.0);
+  v.number("pvc_ball_rolling_laminate", t.pvc_ball_rolling_laminate, 0.0, 0.5);
+  v.number("pvc_ball_rolling_soil", t.pvc_ball_rolling_soil, 0.0, 0.5);
+  v.number("fibreglass_ball_rolling_laminate", t.fibreglass_ball_rolling_laminate, 0.0, 0.5);
+  v.number("fibreglass_ball_rolling_soil", t.fibreglass_ball_rolling_soil, 0.0, 0.5);
 }
 
 template <class V>
@@ -99,36 +128,30 @@ template <class V>
 void visit_fields(V& v, sim::BallParams& b) {
   v.number("diameter_m", b.diameter_m, 0.05, 3.0);
   v.number("mass_kg", b.mass_kg, 0.01, 100.0);
-  v.number("friction", b.friction, 0.0, 3.0);
   v.number("contact_timeconst_s", b.contact_timeconst_s, 0.002, 1.0);
   v.number("contact_dampratio", b.contact_dampratio, 0.05, 5.0);
+  v.number("contact_impedance", b.contact_impedance, 0.5, 0.9999);
 }
 
 template <class V>
 void visit_fields(V& v, sim::TerrainParams& t) {
-  v.number("floor_friction", t.floor_friction, 0.0, 3.0);
-  v.number("soil_friction", t.soil_friction, 0.0, 3.0);
   v.number("bump_height_m", t.bump_height_m, 0.0, 0.2);
   v.number("bump_scale_m", t.bump_scale_m, 0.01, 5.0);
   v.number("field_size_m", t.field_size_m, 1.0, 100.0);
   v.integer("field_cells", t.field_cells, 16, 2048);
   v.number("wall_distance_m", t.wall_distance_m, 0.35, 20.0);
   v.number("wall_angle_deg", t.wall_angle_deg, -80.0, 80.0);
-  v.number("wall_friction", t.wall_friction, 0.0, 3.0);
 }
 
 template <class V>
 void visit_fields(V& v, sim::FeetParams& f) {
-  v.number("rubber_friction", f.rubber_friction, 0.0, 3.0);
   v.number("tarsus_length_m", f.tarsus_length_m, 0.005, 0.3);
   v.number("tarsus_pad_width_m", f.tarsus_pad_width_m, 0.005, 0.3);
   v.number("tarsus_stiffness_nm_per_rad", f.tarsus_stiffness_nm_per_rad, 0.001, 100.0);
   v.number("tarsus_damping_nms_per_rad", f.tarsus_damping_nms_per_rad, 0.0, 10.0);
   v.number("tarsus_range_deg", f.tarsus_range_deg, 1.0, 90.0);
   v.number("tarsus_mass_kg", f.tarsus_mass_kg, 0.001, 1.0);
-  v.number("tarsus_friction", f.tarsus_friction, 0.0, 3.0);
   v.number("soft_pad_radius_m", f.soft_pad_radius_m, 0.003, 0.1);
-  v.number("soft_pad_friction", f.soft_pad_friction, 0.0, 3.0);
   v.number("soft_pad_timeconst_s", f.soft_pad_timeconst_s, 0.002, 1.0);
 }
 
@@ -144,6 +167,7 @@ void visit_fields(V& v, sim::WorldParams& w) {
   v.section("ball_params", [&] { visit_fields(v, w.ball); });
   v.section("terrain_params", [&] { visit_fields(v, w.terrain); });
   v.section("feet", [&] { visit_fields(v, w.feet); });
+  v.section("friction", [&] { visit_fields(v, w.friction); });
 }
 
 template <class V>

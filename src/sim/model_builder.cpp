@@ -6,6 +6,7 @@
 #include <vector>
 #include <numbers>
 #include <sstream>
+#include <stdexcept>
 
 namespace scarab::sim {
 namespace {
@@ -49,14 +50,33 @@ Quat multiply(const Quat& a, const Quat& b) {
 
 /// Leg root orientation: yaw about z, then tilt about the new y, then twist
 /// about the new x (the coxa's own axis).
-std::string leg_mount_quat(double yaw, double tilt, double twist) {
+/// Then turned by bc_ref about the BC axis (0, 0, bc_axis_z) of the coxa frame.
+std::string leg_mount_quat(double yaw, double tilt, double twist, double bc_axis_z, double bc_ref) {
   const Quat qy{std::cos(0.5 * yaw), 0, 0, std::sin(0.5 * yaw)};
   const Quat qt{std::cos(0.5 * tilt), 0, std::sin(0.5 * tilt), 0};
   const Quat qx{std::cos(0.5 * twist), std::sin(0.5 * twist), 0, 0};
-  const Quat q = multiply(multiply(qy, qt), qx);
+  const Quat qb{std::cos(0.5 * bc_ref), 0, 0, bc_axis_z * std::sin(0.5 * bc_ref)};
+  const Quat q = multiply(multiply(multiply(qy, qt), qx), qb);
   std::ostringstream s;
   s.precision(12);
   s << q.w << " " << q.x << " " << q.y << " " << q.z;
+  return s.str();
+}
+
+/// A robot geom that can touch the world, with its material; the contact
+/// pairs are generated from this list.
+struct RobotGeom {
+  std::string name;
+  Material material;
+  Leg leg;
+  int segment;  // 0 body, 1 coxa, 2 femur, 3 tibia, 4 tarsus or foot
+  bool soft_pad = false;
+};
+
+std::string friction5(double sliding, double rolling = 0.0001) {
+  std::ostringstream s;
+  s.precision(6);
+  s << sliding << " " << sliding << " 0.005 " << rolling << " " << rolling;
   return s.str();
 }
 
@@ -89,11 +109,31 @@ BallParams ball_preset(BallKind kind) {
   BallParams b;
   if (kind == BallKind::Rigid) {
     b.mass_kg = 4.6;
-    b.friction = 0.4;
-    b.contact_timeconst_s = 0.005;
+    b.contact_timeconst_s = 0.004;
     b.contact_dampratio = 1.0;
+    b.contact_impedance = 0.95;
   }
   return b;
+}
+
+double friction_between(const FrictionTable& t, Material robot, Material surface) {
+  const SurfaceFriction* f = nullptr;
+  switch (robot) {
+    case Material::Rubber: f = &t.rubber; break;
+    case Material::FinRay: f = &t.fin_ray; break;
+    case Material::Silicone: f = &t.silicone; break;
+    case Material::Shell: f = &t.shell; break;
+    default: throw std::invalid_argument("friction_between: not a robot material");
+  }
+  switch (surface) {
+    case Material::Laminate: return f->laminate;
+    case Material::Soil: return f->soil;
+    case Material::PvcBall: return f->pvc_ball;
+    case Material::FibreglassBall: return f->fibreglass_ball;
+    case Material::Wall: return f->wall;
+    case Material::Shell: return t.shell_shell;
+    default: throw std::invalid_argument("friction_between: not a surface material");
+  }
 }
 
 LegSegments leg_segments(const RobotParams& robot, LegGroup group) {
@@ -156,6 +196,82 @@ std::string joint_name(Leg leg, Joint joint) {
 
 std::string foot_geom_name(Leg leg) { return std::string(name(leg)) + "_foot"; }
 
+namespace {
+
+/// One explicit contact pair.
+void pair(std::ostringstream& x, const std::string& g1, const std::string& g2, double friction,
+          int condim = 3, double rolling = 0.0001, const std::string& solref = "",
+          const std::string& solimp = "") {
+  x << "    <pair geom1=\"" << g1 << "\" geom2=\"" << g2 << "\" condim=\"" << condim
+    << "\" friction=\"" << friction5(friction, rolling) << "\"";
+  if (!solref.empty()) x << " solref=\"" << solref << "\"";
+  if (!solimp.empty()) x << " solimp=\"" << solimp << "\"";
+  x << "/>\n";
+}
+
+/// Legs that can touch each other: neighbours on the same side.
+bool neighbours(Leg a, Leg b) {
+  if (is_left(a) != is_left(b)) return false;
+  const int ga = static_cast<int>(index(group_of(a))), gb = static_cast<int>(index(group_of(b)));
+  return std::abs(ga - gb) == 1;
+}
+
+}  // namespace
+
+std::string contact_pairs(const WorldParams& p, const std::vector<RobotGeom>& geoms) {
+  const FrictionTable& t = p.friction;
+  const bool rigid = p.ball_kind == BallKind::Rigid;
+  const Material ball = rigid ? Material::FibreglassBall : Material::PvcBall;
+  const bool uneven = p.terrain_kind == TerrainKind::Uneven;
+  const Material ground = uneven ? Material::Soil : Material::Laminate;
+  std::ostringstream x;
+  x.precision(9);
+  std::ostringstream ball_ref, ball_imp;
+  ball_ref.precision(6);
+  ball_ref << p.ball.contact_timeconst_s << " " << p.ball.contact_dampratio;
+  ball_imp << p.ball.contact_impedance << " " << p.ball.contact_impedance << " 0.001";
+  // A silicone pad adds its own compliance: the slower of the two.
+  std::ostringstream pad_ref;
+  pad_ref << std::max(p.feet.soft_pad_timeconst_s, p.ball.contact_timeconst_s) << " 1";
+  std::ostringstream pad_ground;
+  pad_ground << p.feet.soft_pad_timeconst_s << " 1";
+  x << "  <contact>\n";
+  // The ball on the ground (rolling resistance, condim 6) and at the wall.
+  const double r = 0.5 * p.ball.diameter_m;
+  const double c_rr = rigid ? (uneven ? t.fibreglass_ball_rolling_soil : t.fibreglass_ball_rolling_laminate)
+                            : (uneven ? t.pvc_ball_rolling_soil : t.pvc_ball_rolling_laminate);
+  const double ball_ground = rigid ? (uneven ? t.fibreglass_ball_soil : t.fibreglass_ball_laminate)
+                                   : (uneven ? t.pvc_ball_soil : t.pvc_ball_laminate);
+  pair(x, kBallGeom, kFloorGeom, ball_ground, 6, c_rr * r, ball_ref.str(), ball_imp.str());
+  const bool wall = p.terrain_kind == TerrainKind::Wall;
+  if (wall) {
+    pair(x, kBallGeom, kWallGeom, rigid ? t.fibreglass_ball_wall : t.pvc_ball_wall, 3, 0.0001,
+         ball_ref.str(), ball_imp.str());
+  }
+  // Every robot geom with the ground, the ball and the wall.
+  for (const RobotGeom& g : geoms) {
+    pair(x, g.name, kFloorGeom, friction_between(t, g.material, ground), 3, 0.0001,
+         g.soft_pad ? pad_ground.str() : "");
+    pair(x, g.name, kBallGeom, friction_between(t, g.material, ball), 3, 0.0001,
+         g.soft_pad ? pad_ref.str() : ball_ref.str(), ball_imp.str());
+    if (wall) pair(x, g.name, kWallGeom, friction_between(t, g.material, Material::Wall));
+  }
+  // Self-collision: the distal segments (femur, tibia, tarsus, foot) of
+  // neighbouring legs with each other, and with the body's boxes.
+  for (const RobotGeom& a : geoms) {
+    if (a.segment < 2) continue;
+    for (const RobotGeom& b : geoms) {
+      if (b.segment == 0) {
+        pair(x, a.name, b.name, t.shell_shell);
+      } else if (b.segment >= 2 && index(a.leg) < index(b.leg) && neighbours(a.leg, b.leg)) {
+        pair(x, a.name, b.name, t.shell_shell);
+      }
+    }
+  }
+  x << "  </contact>\n";
+  return x.str();
+}
+
 std::string build_world_mjcf(const WorldParams& p, const JointRanges& ranges) {
   const RobotParams& r = p.robot;
   const ServoParams& servo = r.servo;
@@ -173,7 +289,7 @@ std::string build_world_mjcf(const WorldParams& p, const JointRanges& ranges) {
   x << "<mujoco model=\"scarab_alpha\">\n"
     << "  <compiler angle=\"radian\" autolimits=\"true\"/>\n"
     << "  <option timestep=\"" << p.timestep_s << "\" gravity=\"0 0 " << -p.gravity_mps2
-    << "\" integrator=\"Euler\" cone=\"pyramidal\"/>\n"
+    << "\" integrator=\"Euler\" cone=\"elliptic\"/>\n"
     << "  <size nconmax=\"400\" njmax=\"2400\"/>\n"
     << "  <visual><global offwidth=\"1920\" offheight=\"1080\"/>"
        "<quality shadowsize=\"1024\" offsamples=\"2\"/><map znear=\"0.01\"/></visual>\n"
@@ -200,13 +316,13 @@ std::string build_world_mjcf(const WorldParams& p, const JointRanges& ranges) {
   }
   x << "  </asset>\n";
 
-  // Collision groups: the robot does not collide with itself (its links are
-  // close at the hips); everything collides with the world and the ball.
+  // No contact comes from contype/conaffinity: every pair that can touch is
+  // listed in <contact> with the friction of its two materials.
   x << "  <default>\n"
     << "    <joint armature=\"" << servo.armature_kgm2 << "\" damping=\""
-    << servo.damping_nms_per_rad << "\"/>\n"
-    << "    <geom contype=\"1\" conaffinity=\"1\" condim=\"3\" friction=\""
-    << feet.rubber_friction << " 0.005 0.0001\"/>\n"
+    << servo.torque_limit_nm / servo.no_load_speed_radps << "\" frictionloss=\""
+    << servo.frictionloss_nm << "\"/>\n"
+    << "    <geom contype=\"0\" conaffinity=\"0\" condim=\"3\"/>\n"
     << "    <position kp=\"" << servo.kp_nm_per_rad << "\" forcelimited=\"true\" forcerange=\""
     << -servo.torque_limit_nm << " " << servo.torque_limit_nm << "\"/>\n"
     << "    <default class=\"robot\"><geom contype=\"2\" conaffinity=\"1\" material=\"leg\"/></default>\n"
@@ -222,11 +338,10 @@ std::string build_world_mjcf(const WorldParams& p, const JointRanges& ranges) {
     // Elevations are stored in [0, 1] over 8 bump deviations; lowered by half
     // of that so the mean surface lies at z = 0.
     x << "    <geom name=\"" << kFloorGeom << "\" type=\"hfield\" hfield=\"" << kTerrainField
-      << "\" pos=\"" << vec(0, 0, -4.0 * p.terrain.bump_height_m) << "\" material=\"floor\" friction=\"" << p.terrain.soil_friction
-      << " 0.005 0.0001\" rgba=\"0.6 0.5 0.38 1\"/>\n";
+      << "\" pos=\"" << vec(0, 0, -4.0 * p.terrain.bump_height_m)
+      << "\" material=\"floor\" rgba=\"0.6 0.5 0.38 1\"/>\n";
   } else {
-    x << "    <geom name=\"" << kFloorGeom << "\" type=\"plane\" size=\"0 0 0.05\" material=\"floor\" "
-      << "friction=\"" << p.terrain.floor_friction << " 0.005 0.0001\"/>\n";
+    x << "    <geom name=\"" << kFloorGeom << "\" type=\"plane\" size=\"0 0 0.05\" material=\"floor\"/>\n";
   }
   if (p.terrain_kind == TerrainKind::Wall) {
     // The pair rolls towards -x. Wall face at distance d from the ball's
@@ -237,21 +352,18 @@ std::string build_world_mjcf(const WorldParams& p, const JointRanges& ranges) {
     // Wall centre along the rolling direction (-x) at distance d, the face normal pointing +x (rotated).
     x << "    <geom name=\"" << kWallGeom << "\" type=\"box\" size=\"" << vec(0.5 * thick, 3.0, 0.4)
       << "\" pos=\"" << vec(-d, 0.0, 0.4) << "\" quat=\"" << axis_angle_quat(0, 0, 1, a)
-      << "\" rgba=\"0.75 0.75 0.8 1\" friction=\"" << p.terrain.wall_friction
-      << " 0.005 0.0001\"/>\n";
+      << "\" rgba=\"0.75 0.75 0.8 1\"/>\n";
   }
 
-  // The ball: a free body with a thin shell's inertia, compliant contact
-  // (solmix makes its solref/solimp win against the feet's and the floor's).
+  // The ball: a free body with a thin shell's inertia; its compliance is set
+  // on its contact pairs.
   const double shell_inertia = 2.0 / 3.0 * ball.mass_kg * ball_r * ball_r;
   x << "    <body name=\"" << kBallBody << "\" pos=\"" << vec(0, 0, ball_r) << "\">\n"
     << "      <freejoint name=\"ball_free\"/>\n"
     << "      <inertial pos=\"0 0 0\" mass=\"" << ball.mass_kg << "\" diaginertia=\""
     << vec(shell_inertia, shell_inertia, shell_inertia) << "\"/>\n"
     << "      <geom name=\"" << kBallGeom << "\" type=\"sphere\" size=\"" << ball_r
-    << "\" material=\"ball\" mass=\"0\" friction=\"" << ball.friction
-    << " 0.005 0.0001\" solref=\"" << ball.contact_timeconst_s << " " << ball.contact_dampratio
-    << "\" solimp=\"0.9 0.97 0.01\" solmix=\"1000\"/>\n"
+    << "\" material=\"ball\" mass=\"0\"/>\n"
     << "    </body>\n";
 
   // The robot. Body frame: x towards the head, y left, z dorsal. Origin at
@@ -260,6 +372,9 @@ std::string build_world_mjcf(const WorldParams& p, const JointRanges& ranges) {
   const double head = seg[0], thorax = seg[1], abdomen = seg[2];
   const double h = r.body_height_m;
   const double ta = rad(r.abdomen_angle_deg);
+  std::vector<RobotGeom> geoms = {{"thorax", Material::Shell, Leg::L1, 0},
+                                  {"head", Material::Shell, Leg::L1, 0},
+                                  {"abdomen", Material::Shell, Leg::L1, 0}};
   x << "    <body name=\"" << kTorsoBody << "\" pos=\"" << vec(ball_r + 0.25, 0, 0.4)
     << "\" childclass=\"robot\">\n"
     << "      <freejoint name=\"torso_free\"/>\n"
@@ -300,22 +415,36 @@ std::string build_world_mjcf(const WorldParams& p, const JointRanges& ranges) {
     // BC about the dorsal axis; sign so that a positive angle swings the
     // leg towards the head on either side. CF and FT about -y of the leg
     // frame: a positive angle raises the distal segment.
+    const double bc_axis_z = is_left(leg) ? -1.0 : 1.0;
     const std::string bc_axis = is_left(leg) ? "0 0 -1" : "0 0 1";
+    // Each joint's reference angle (qpos0) is the rolling posture's, so the
+    // model as built (and as mj_resetData leaves it) has every joint inside
+    // its range; the bodies are turned by that angle so that q keeps its
+    // meaning (q = 0: the segment straight along its parent).
+    const LegGroupParams& posture = ranges[g];
+    const double bc_ref = std::clamp(rad(posture.bc_bias_deg), posture.bc_range.min_rad, posture.bc_range.max_rad);
+    const double cf_ref = std::clamp(rad(posture.cf_bias_deg), posture.cf_range.min_rad, posture.cf_range.max_rad);
+    const double ft_ref = std::clamp(rad(posture.ft_bias_deg), posture.ft_range.min_rad, posture.ft_range.max_rad);
+    geoms.push_back({n + "_coxa", Material::Shell, leg, 1});
+    geoms.push_back({n + "_femur", Material::Shell, leg, 2});
+    geoms.push_back({n + "_tibia", Material::Shell, leg, 3});
     x << "      <body name=\"" << n << "_coxa\" pos=\"" << vec(r.hip_x_m[g], side * r.hip_y_m, r.hip_z_m)
-      << "\" quat=\"" << leg_mount_quat(yaw, dep, twist) << "\">\n"
+      << "\" quat=\"" << leg_mount_quat(yaw, dep, twist, bc_axis_z, bc_ref) << "\">\n"
       << "        <joint name=\"" << joint_name(leg, Joint::BC) << "\" type=\"hinge\" axis=\""
-      << bc_axis << "\" range=\"" << stop_range(ranges[g].bc_range) << "\"/>\n"
-      << "        <geom type=\"capsule\" fromto=\"0 0 0 " << s.coxa_m << " 0 0\" size=\"" << rs
+      << bc_axis << "\" ref=\"" << bc_ref << "\" range=\"" << stop_range(ranges[g].bc_range) << "\"/>\n"
+      << "        <geom name=\"" << n << "_coxa\" type=\"capsule\" fromto=\"0 0 0 " << s.coxa_m << " 0 0\" size=\"" << rs
       << "\" mass=\"" << r.segment_mass_kg << "\"/>\n"
-      << "        <body name=\"" << n << "_femur\" pos=\"" << s.coxa_m << " 0 0\">\n"
+      << "        <body name=\"" << n << "_femur\" pos=\"" << s.coxa_m << " 0 0\" quat=\""
+      << axis_angle_quat(0, -1, 0, cf_ref) << "\">\n"
       << "          <joint name=\"" << joint_name(leg, Joint::CF)
-      << "\" type=\"hinge\" axis=\"0 -1 0\" range=\"" << stop_range(ranges[g].cf_range) << "\"/>\n"
-      << "          <geom type=\"capsule\" fromto=\"0 0 0 " << s.femur_m << " 0 0\" size=\"" << rs
+      << "\" type=\"hinge\" axis=\"0 -1 0\" ref=\"" << cf_ref << "\" range=\"" << stop_range(ranges[g].cf_range) << "\"/>\n"
+      << "          <geom name=\"" << n << "_femur\" type=\"capsule\" fromto=\"0 0 0 " << s.femur_m << " 0 0\" size=\"" << rs
       << "\" mass=\"" << r.segment_mass_kg << "\"/>\n"
-      << "          <body name=\"" << n << "_tibia\" pos=\"" << s.femur_m << " 0 0\">\n"
+      << "          <body name=\"" << n << "_tibia\" pos=\"" << s.femur_m << " 0 0\" quat=\""
+      << axis_angle_quat(0, -1, 0, ft_ref) << "\">\n"
       << "            <joint name=\"" << joint_name(leg, Joint::FT)
-      << "\" type=\"hinge\" axis=\"0 -1 0\" range=\"" << stop_range(ranges[g].ft_range) << "\"/>\n"
-      << "            <geom type=\"capsule\" fromto=\"0 0 0 " << s.tibia_m << " 0 0\" size=\""
+      << "\" type=\"hinge\" axis=\"0 -1 0\" ref=\"" << ft_ref << "\" range=\"" << stop_range(ranges[g].ft_range) << "\"/>\n"
+      << "            <geom name=\"" << n << "_tibia\" type=\"capsule\" fromto=\"0 0 0 " << s.tibia_m << " 0 0\" size=\""
       << 0.8 * rs << "\" mass=\"" << r.segment_mass_kg << "\"/>\n";
     if (group == LegGroup::Front && fin_ray) {
       // Fin-ray tarsus: a passive, sprung hinge (compliance in the pitch of
@@ -326,38 +455,44 @@ std::string build_world_mjcf(const WorldParams& p, const JointRanges& ranges) {
         << "stiffness=\"" << feet.tarsus_stiffness_nm_per_rad << "\" damping=\""
         << feet.tarsus_damping_nms_per_rad << "\" armature=\"0.0001\" range=\"" << -range << " "
         << range << "\"/>\n"
-        << "              <geom type=\"capsule\" fromto=\"0 0 0 " << feet.tarsus_length_m
+        << "              <geom name=\"" << n << "_tarsus\" type=\"capsule\" fromto=\"0 0 0 " << feet.tarsus_length_m
         << " 0 0\" size=\"" << 0.6 * rs << "\" mass=\"" << 0.5 * feet.tarsus_mass_kg
         << "\" material=\"tarsus\"/>\n"
         << "              <geom name=\"" << foot_geom_name(leg) << "\" type=\"capsule\" fromto=\""
         << vec(feet.tarsus_length_m, -0.5 * feet.tarsus_pad_width_m, 0) << " "
         << vec(feet.tarsus_length_m, 0.5 * feet.tarsus_pad_width_m, 0) << "\" size=\""
         << r.foot_radius_m * 0.8 << "\" mass=\"" << 0.5 * feet.tarsus_mass_kg
-        << "\" material=\"tarsus\" friction=\"" << feet.tarsus_friction << " 0.005 0.0001\"/>\n"
+        << "\" material=\"tarsus\"/>\n"
         << "            </body>\n";
+      geoms.push_back({n + "_tarsus", Material::FinRay, leg, 4});
+      geoms.push_back({foot_geom_name(leg), Material::FinRay, leg, 4});
     } else if (group == LegGroup::Front) {
       // NL: the normal front leg ends in a rigid tarsus of the same length
       // with a textured rubber cap, so that NL and FL differ only in the
       // tarsus' compliance, its pad and its grip.
-      x << "            <geom type=\"capsule\" fromto=\"" << s.tibia_m << " 0 0 "
+      x << "            <geom name=\"" << n << "_tarsus\" type=\"capsule\" fromto=\"" << s.tibia_m << " 0 0 "
         << s.tibia_m + feet.tarsus_length_m << " 0 0\" size=\"" << 0.6 * rs << "\" mass=\""
         << feet.tarsus_mass_kg - kFootMassKg << "\"/>\n"
         << "            <geom name=\"" << foot_geom_name(leg) << "\" type=\"sphere\" pos=\""
         << s.tibia_m + feet.tarsus_length_m << " 0 0\" size=\"" << r.foot_radius_m
         << "\" mass=\"" << kFootMassKg << "\" material=\"foot\"/>\n";
+      geoms.push_back({n + "_tarsus", Material::Shell, leg, 4});
+      geoms.push_back({foot_geom_name(leg), Material::Rubber, leg, 4});
     } else if (group == LegGroup::Hind && soft_hind) {
       x << "            <geom name=\"" << foot_geom_name(leg) << "\" type=\"sphere\" pos=\""
         << s.tibia_m << " 0 0\" size=\"" << feet.soft_pad_radius_m
-        << "\" mass=\"" << kFootMassKg << "\" material=\"softpad\" friction=\"" << feet.soft_pad_friction
-        << " 0.005 0.0001\" solref=\"" << feet.soft_pad_timeconst_s << " 1\" solmix=\"1e6\"/>\n";
+        << "\" mass=\"" << kFootMassKg << "\" material=\"softpad\"/>\n";
+      geoms.push_back({foot_geom_name(leg), Material::Silicone, leg, 4, true});
     } else {
       x << "            <geom name=\"" << foot_geom_name(leg) << "\" type=\"sphere\" pos=\""
         << s.tibia_m << " 0 0\" size=\"" << r.foot_radius_m
         << "\" mass=\"" << kFootMassKg << "\" material=\"foot\"/>\n";
+      geoms.push_back({foot_geom_name(leg), Material::Rubber, leg, 4});
     }
     x << "          </body>\n        </body>\n      </body>\n";
   }
   x << "    </body>\n  </worldbody>\n";
+  x << contact_pairs(p, geoms);
 
   x << "  <actuator>\n";
   for (Leg leg : kAllLegs) {

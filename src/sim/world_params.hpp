@@ -16,20 +16,73 @@
 
 namespace scarab::sim {
 
-/// Position servo of one joint (Dynamixel XM430-W350 class).
+/// Position servo of one joint: a Dynamixel XM430-W350 at 12 V. A DC
+/// servo's torque falls linearly with speed, tau <= tau_stall (1 - w / w0);
+/// MuJoCo gets exactly that from an actuator force saturated at the stall
+/// torque plus a joint damping of tau_stall / w0 (the motor's back-EMF):
+/// at full command the joint settles at w0.
 struct ServoParams {
-  /// Stall torque limit, N m (XM430-W350: 4.1 N m at 12 V; the authors'
-  /// code caps at 4.0). Range (0, 4.1].
-  double torque_limit_nm = 4.0;
-  /// Proportional gain, N m per rad of error. Our choice: 4 N m at 0.2 rad,
-  /// about what the servo's default position P gain gives. Range (0, 200].
-  double kp_nm_per_rad = 20.0;
-  /// Viscous damping of the joint (servo's D term and gear friction),
-  /// N m s / rad. Range [0, 10].
-  double damping_nms_per_rad = 0.3;
-  /// Reflected rotor inertia, kg m^2 (rotor ~1e-7 kg m^2 x gear 353^2).
+  /// Stall torque, N m (XM430-W350 data sheet: 4.1 N m at 12 V). Range (0, 4.1].
+  double torque_limit_nm = 4.1;
+  /// No-load speed w0, rad/s (data sheet: 46 rpm = 4.8 rad/s at 12 V). The
+  /// joint damping is torque_limit_nm / no_load_speed (0.854 N m s/rad).
+  /// Range [0.1, 50].
+  double no_load_speed_radps = 4.8;
+  /// Proportional gain of the servo's position controller, N m per rad
+  /// (MuJoCo Menagerie's identified XM430 model, ROBOTIS OP3: kp 21.1).
+  /// Range (0, 200].
+  double kp_nm_per_rad = 21.1;
+  /// Reflected rotor inertia, kg m^2 (Menagerie OP3, identified: 0.045).
   /// Range [0, 1].
-  double armature_kgm2 = 0.01;
+  double armature_kgm2 = 0.045;
+  /// Dry friction of the gear train, N m (Menagerie OP3: 0.03). Range [0, 1].
+  double frictionloss_nm = 0.03;
+};
+
+/// The materials that can touch (paper section 2.2 and our robot model).
+enum class Material { Rubber, FinRay, Silicone, Shell, Laminate, Soil, PvcBall, FibreglassBall, Wall };
+
+/// Sliding friction of every pair of materials that can touch, and the
+/// balls' rolling resistance, each set on an explicit contact pair (never
+/// MuJoCo's "larger of the two"). Values: dry friction of the material
+/// classes from handbook ranges, our estimates where no measurement exists;
+/// the argument for each is in ARCHITECTURE.md ("Materials").
+struct SurfaceFriction {
+  double laminate = 0.8;
+  double soil = 0.55;
+  double pvc_ball = 0.7;
+  double fibreglass_ball = 0.4;
+  double wall = 0.5;
+};
+
+struct FrictionTable {
+  /// Textured rubber caps (NL feet, FL middle feet).
+  SurfaceFriction rubber{0.8, 0.55, 0.7, 0.4, 0.5};
+  /// Compliant fin-ray tarsus (FL front legs): its rays catch the ground,
+  /// more grip than the rubber cap on every surface.
+  SurfaceFriction fin_ray{1.0, 0.75, 0.8, 0.5, 0.6};
+  /// Silicone pads (FL+SM hind feet): the grippiest on smooth surfaces.
+  SurfaceFriction silicone{1.1, 0.6, 1.0, 0.8, 0.7};
+  /// The robot's printed shell and leg links (PLA).
+  SurfaceFriction shell{0.3, 0.4, 0.4, 0.25, 0.3};
+  /// The PVC fitness ball on the floors and the wall.
+  double pvc_ball_laminate = 0.6;
+  double pvc_ball_soil = 0.6;
+  double pvc_ball_wall = 0.5;
+  /// The fibreglass ball.
+  double fibreglass_ball_laminate = 0.35;
+  double fibreglass_ball_soil = 0.5;
+  double fibreglass_ball_wall = 0.3;
+  /// Shell on shell (self-collision of legs and body).
+  double shell_shell = 0.3;
+  /// Rolling resistance coefficients c_rr (dimensionless; MuJoCo's rolling
+  /// friction is c_rr times the radius): an inflated ball on laminate about
+  /// 0.01, on soil with sand 0.05; the stiff fibreglass shell 0.002 and 0.04
+  /// (it sinks into the sand, not the sand into it).
+  double pvc_ball_rolling_laminate = 0.01;
+  double pvc_ball_rolling_soil = 0.05;
+  double fibreglass_ball_rolling_laminate = 0.002;
+  double fibreglass_ball_rolling_soil = 0.04;
 };
 
 struct RobotParams {
@@ -91,15 +144,17 @@ struct BallParams {
   /// Mass, kg (paper: soft 2.0, rigid 4.6). Inertia is a thin shell's,
   /// I = 2/3 m r^2. Range (0, 100].
   double mass_kg = 2.0;
-  /// Sliding friction of the ball's surface. MuJoCo takes the larger of the
-  /// two geoms' coefficients, so this acts against surfaces less grippy
-  /// than the ball. Soft rubber ~0.8; fibreglass gel coat ~0.4. Range [0, 3].
-  double friction = 0.8;
-  /// Contact time constant, s, and damping ratio (MuJoCo solref): the soft
-  /// inflated ball deforms several cm under the robot (0.03 s); the
-  /// fibreglass shell is stiff (0.005 s, the least a 2 ms step resolves).
-  double contact_timeconst_s = 0.03;  ///< Range [0.002, 1].
-  double contact_dampratio = 0.6;     ///< Range [0.05, 5].
+  /// Contact of the ball with anything (MuJoCo solref time constant, s, and
+  /// damping ratio; solimp impedance). An inflated ball is a linear spring of
+  /// k = 2 pi p R (contact area F / p, patch radius sqrt(2 R x)): p = 3 kPa
+  /// gives 5.7 kN/m for the 0.6 m fitness ball, so it sinks about 3.5 mm
+  /// under its own weight and about 8 mm (a patch of 7 cm radius) under the
+  /// robot too. In MuJoCo the static sag is (1 - d) g / (d k_ref), k_ref =
+  /// d / (d^2 T^2 zeta^2); T = 0.06 s, zeta = 1, d = 0.9 give 3.5 mm. The
+  /// fibreglass shell barely deforms: T = 0.004 s (twice the step), d = 0.95.
+  double contact_timeconst_s = 0.06;  ///< Range [0.002, 1].
+  double contact_dampratio = 1.0;     ///< Range [0.05, 5].
+  double contact_impedance = 0.9;     ///< solimp d. Range [0.5, 0.9999].
 };
 
 /// The preset of a ball kind (paper section 2.2).
@@ -109,12 +164,12 @@ enum class TerrainKind { Flat, Uneven, Wall };
 inline constexpr std::array<std::string_view, 3> kTerrainKindNames = {"flat", "uneven", "wall"};
 
 struct TerrainParams {
-  /// Laminate floor friction (rubber on laminate ~0.7). Range [0, 3].
-  double floor_friction = 0.7;
   /// Uneven hard soil with some sand: a heightfield of random bumps,
-  /// generated from the trial's seed. Friction of packed soil and sand
-  /// (~0.6, less than laminate under rubber). Range [0, 3].
-  double soil_friction = 0.6;
+  /// generated from the trial's seed. The sand's effect is in the friction
+  /// table (less grip, more rolling resistance). Roughness as the paper
+  /// states it, relative to the leg length: the bumps' standard deviation is
+  /// 12 mm = 3.4 % of L, their typical peak-to-valley (4 sigma) 14 % of L;
+  /// with a 0.15 m correlation length the rms slope is about 6 degrees.
   /// Standard deviation of the bump height, m. Range [0, 0.2].
   double bump_height_m = 0.012;
   /// Spatial correlation length of the bumps, m (a few times a foot). Range
@@ -128,7 +183,6 @@ struct TerrainParams {
   /// rolling direction, degrees (0 = head on).
   double wall_distance_m = 1.2;   ///< Range [0.35, 20].
   double wall_angle_deg = 30.0;   ///< Range [-80, 80].
-  double wall_friction = 0.5;     ///< Painted wall. Range [0, 3].
 };
 
 enum class LegSetup { NL, FL, FLSM };
@@ -136,8 +190,7 @@ inline constexpr std::array<std::string_view, 3> kLegSetupNames = {"NL", "FL", "
 
 /// Foot mechanics of the leg setups (paper section 2.2).
 struct FeetParams {
-  /// NL: textured rubber caps on every foot (rubber ~0.9).
-  double rubber_friction = 0.9;
+  /// NL: textured rubber caps on every foot (friction in FrictionTable).
   /// FL: a compliant fin-ray tarsus on each front leg: a passive hinge with
   /// a spring at the tibia's end, a short tarsus and a wide pad lying across
   /// the leg (lateral support) of grippy TPU.
@@ -147,11 +200,9 @@ struct FeetParams {
   double tarsus_damping_nms_per_rad = 0.05;   ///< Range [0, 10].
   double tarsus_range_deg = 35.0;        ///< passive range +-. Range [1, 90].
   double tarsus_mass_kg = 0.03;          ///< Range (0, 1].
-  double tarsus_friction = 1.1;          ///< Range [0, 3].
-  /// FL+SM: soft high-friction material on the hind feet: a larger, softer
-  /// pad (contact time constant) with silicone-like friction.
+  /// FL+SM: soft silicone on the hind feet: a larger, softer pad (contact
+  /// time constant; friction in FrictionTable).
   double soft_pad_radius_m = 0.025;      ///< Range [0.003, 0.1].
-  double soft_pad_friction = 1.3;        ///< Range [0, 3].
   double soft_pad_timeconst_s = 0.02;    ///< Range [0.002, 1].
 };
 
@@ -170,6 +221,7 @@ struct WorldParams {
   BallParams ball;
   TerrainParams terrain;
   FeetParams feet;
+  FrictionTable friction;
 };
 
 /// Lengths of one leg's segments, m.
