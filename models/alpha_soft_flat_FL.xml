@@ -1,16 +1,17 @@
 <mujoco model="scarab_alpha">
   <compiler angle="radian" autolimits="true"/>
+  <option cone="elliptic"/>
   <size njmax="2400" nconmax="400"/>
   <visual>
     <global offwidth="1920" offheight="1080"/>
     <quality shadowsize="1024" offsamples="2"/>
   </visual>
   <default class="main">
-    <joint armature="0.01" damping="0.3"/>
-    <geom friction="0.9 0.005 0.0001"/>
-    <general forcelimited="true" forcerange="-4 4" biastype="affine" gainprm="20 0 0 0 0 0 0 0 0 0" biasprm="0 -20 0 0 0 0 0 0 0 0"/>
+    <joint armature="0.045" damping="0.854167" frictionloss="0.03"/>
+    <geom contype="0" conaffinity="0"/>
+    <general forcelimited="true" forcerange="-4.1 4.1" biastype="affine" gainprm="21.1 0 0 0 0 0 0 0 0 0" biasprm="0 -21.1 0 0 0 0 0 0 0 0"/>
     <default class="robot">
-      <geom contype="2" material="leg"/>
+      <geom contype="2" conaffinity="1" material="leg"/>
     </default>
   </default>
   <asset>
@@ -26,108 +27,271 @@
     <material name="softpad" rgba="0.9 0.5 0.1 1"/>
   </asset>
   <worldbody>
-    <geom name="floor" size="0 0 0.05" type="plane" friction="0.7 0.005 0.0001" material="floor"/>
+    <geom name="floor" size="0 0 0.05" type="plane" material="floor"/>
     <light pos="0 0 6" dir="0.188144 0.282216 -0.940721" directional="true" diffuse="0.8 0.8 0.8"/>
     <light pos="0 0 6" dir="-0.282216 -0.188144 -0.940721" directional="true" castshadow="false" diffuse="0.3 0.3 0.3"/>
     <body name="ball" pos="0 0 0.3">
       <inertial pos="0 0 0" mass="2" diaginertia="0.12 0.12 0.12"/>
-      <joint name="ball_free" type="free" armature="0" damping="0"/>
-      <geom name="ball" size="0.3" friction="0.8 0.005 0.0001" solmix="1000" solref="0.03 0.6" solimp="0.9 0.97 0.01 0.5 2" mass="0" material="ball"/>
+      <joint name="ball_free" type="free" armature="0" damping="0" frictionloss="0"/>
+      <geom name="ball" size="0.3" mass="0" material="ball"/>
     </body>
     <body name="torso" childclass="robot" pos="0.55 0 0.4">
-      <joint name="torso_free" type="free" armature="0" damping="0"/>
+      <joint name="torso_free" type="free" armature="0" damping="0" frictionloss="0"/>
       <geom name="thorax" size="0.068777 0.08 0.035" type="box" mass="1.551" material="shell"/>
       <geom name="head" size="0.028311 0.056 0.028" pos="0.097088 0 0" type="box" mass="0.282" material="shell"/>
       <geom name="abdomen" size="0.077912 0.09 0.035" pos="-0.139389 0 -0.032927" quat="0.976296 0 -0.21644 0" type="box" mass="0.987" material="shell"/>
       <site name="imu" pos="0 0 0" size="0.01"/>
-      <body name="L1_coxa" pos="0.087 0.082 -0.017" quat="0.889393 -0.0540106 -0.259324 0.372578">
-        <joint name="L1_BC" pos="0 0 0" axis="0 0 -1" range="-0.4 1.606"/>
-        <geom size="0.012 0.037219" pos="0.037219 0 0" quat="0.707107 0 -0.707107 0" type="capsule" mass="0.1"/>
-        <body name="L1_femur" pos="0.074438 0 0">
-          <joint name="L1_CF" pos="0 0 0" axis="0 -1 0" range="-1.858 -0.499"/>
-          <geom size="0.012 0.0490202" pos="0.0490202 0 0" quat="0.707107 0 -0.707107 0" type="capsule" mass="0.1"/>
-          <body name="L1_tibia" pos="0.0980403 0 0">
-            <joint name="L1_FT" pos="0 0 0" axis="0 -1 0" range="-1.606 1.606"/>
-            <geom size="0.0096 0.0709582" pos="0.0709582 0 0" quat="0.707107 0 -0.707107 0" type="capsule" mass="0.1"/>
+      <body name="L1_coxa" pos="0.087 0.082 -0.017" quat="0.918481 -0.0312034 -0.263045 0.293644">
+        <joint name="L1_BC" pos="0 0 0" axis="0 0 -1" ref="0.174533" range="-0.4 1.606"/>
+        <geom name="L1_coxa" size="0.012 0.037219" pos="0.037219 0 0" quat="0.707107 0 -0.707107 0" type="capsule" mass="0.1"/>
+        <body name="L1_femur" pos="0.074438 0 0" quat="0.793353 0 0.608761 0">
+          <joint name="L1_CF" pos="0 0 0" axis="0 -1 0" ref="-1.309" range="-1.858 -0.499"/>
+          <geom name="L1_femur" size="0.012 0.0490202" pos="0.0490202 0 0" quat="0.707107 0 -0.707107 0" type="capsule" mass="0.1"/>
+          <body name="L1_tibia" pos="0.0980403 0 0" quat="0.996195 0 -0.0871557 0">
+            <joint name="L1_FT" pos="0 0 0" axis="0 -1 0" ref="0.174533" range="-1.606 1.606"/>
+            <geom name="L1_tibia" size="0.0096 0.0709582" pos="0.0709582 0 0" quat="0.707107 0 -0.707107 0" type="capsule" mass="0.1"/>
             <body name="L1_tarsus" pos="0.141916 0 0">
               <joint name="L1_tarsus_passive" pos="0 0 0" axis="0 -1 0" stiffness="1.5" range="-0.610865 0.610865" armature="0.0001" damping="0.05"/>
-              <geom size="0.0072 0.025" pos="0.025 0 0" quat="0.707107 0 -0.707107 0" type="capsule" mass="0.015" material="tarsus"/>
-              <geom name="L1_foot" size="0.0144 0.035" pos="0.05 0 0" quat="0.707107 0.707107 0 0" type="capsule" friction="1.1 0.005 0.0001" mass="0.015" material="tarsus"/>
+              <geom name="L1_tarsus" size="0.0072 0.025" pos="0.025 0 0" quat="0.707107 0 -0.707107 0" type="capsule" mass="0.015" material="tarsus"/>
+              <geom name="L1_foot" size="0.0144 0.035" pos="0.05 0 0" quat="0.707107 0.707107 0 0" type="capsule" mass="0.015" material="tarsus"/>
             </body>
           </body>
         </body>
       </body>
-      <body name="L2_coxa" pos="-0.003 0.082 -0.017" quat="0.70507 0.346584 0.616344 0.0536333">
-        <joint name="L2_BC" pos="0 0 0" axis="0 0 -1" range="-0.262 0.421"/>
-        <geom size="0.012 0.0320749" pos="0.0320749 0 0" quat="0.707107 0 -0.707107 0" type="capsule" mass="0.1"/>
-        <body name="L2_femur" pos="0.0641499 0 0">
-          <joint name="L2_CF" pos="0 0 0" axis="0 -1 0" range="-1.606 0.035"/>
-          <geom size="0.012 0.0639986" pos="0.0639986 0 0" quat="0.707107 0 -0.707107 0" type="capsule" mass="0.1"/>
-          <body name="L2_tibia" pos="0.127997 0 0">
-            <joint name="L2_FT" pos="0 0 0" axis="0 -1 0" range="-1.606 1.606"/>
-            <geom size="0.0096 0.0562824" pos="0.0562824 0 0" quat="0.707107 0 -0.707107 0" type="capsule" mass="0.1"/>
+      <body name="L2_coxa" pos="-0.003 0.082 -0.017" quat="0.707061 0.291547 0.644205 -0.0080217">
+        <joint name="L2_BC" pos="0 0 0" axis="0 0 -1" ref="0.174533" range="-0.262 0.421"/>
+        <geom name="L2_coxa" size="0.012 0.0320749" pos="0.0320749 0 0" quat="0.707107 0 -0.707107 0" type="capsule" mass="0.1"/>
+        <body name="L2_femur" pos="0.0641499 0 0" quat="0.953717 0 0.300706 0">
+          <joint name="L2_CF" pos="0 0 0" axis="0 -1 0" ref="-0.610865" range="-1.606 0.035"/>
+          <geom name="L2_femur" size="0.012 0.0639986" pos="0.0639986 0 0" quat="0.707107 0 -0.707107 0" type="capsule" mass="0.1"/>
+          <body name="L2_tibia" pos="0.127997 0 0" quat="0.999048 0 0.0436194 0">
+            <joint name="L2_FT" pos="0 0 0" axis="0 -1 0" ref="-0.0872665" range="-1.606 1.606"/>
+            <geom name="L2_tibia" size="0.0096 0.0562824" pos="0.0562824 0 0" quat="0.707107 0 -0.707107 0" type="capsule" mass="0.1"/>
             <geom name="L2_foot" size="0.018" pos="0.112565 0 0" mass="0.005" material="foot"/>
           </body>
         </body>
       </body>
       <body name="L3_coxa" pos="-0.087 0.082 -0.017" quat="0.461283 -0.0505564 0.531603 0.708562">
         <joint name="L3_BC" pos="0 0 0" axis="0 0 -1" range="-1.336 0.207"/>
-        <geom size="0.012 0.0614265" pos="0.0614265 0 0" quat="0.707107 0 -0.707107 0" type="capsule" mass="0.1"/>
-        <body name="L3_femur" pos="0.122853 0 0">
-          <joint name="L3_CF" pos="0 0 0" axis="0 -1 0" range="-1.606 0.035"/>
-          <geom size="0.012 0.0700504" pos="0.0700504 0 0" quat="0.707107 0 -0.707107 0" type="capsule" mass="0.1"/>
+        <geom name="L3_coxa" size="0.012 0.0614265" pos="0.0614265 0 0" quat="0.707107 0 -0.707107 0" type="capsule" mass="0.1"/>
+        <body name="L3_femur" pos="0.122853 0 0" quat="0.953717 0 0.300706 0">
+          <joint name="L3_CF" pos="0 0 0" axis="0 -1 0" ref="-0.610865" range="-1.606 0.035"/>
+          <geom name="L3_femur" size="0.012 0.0700504" pos="0.0700504 0 0" quat="0.707107 0 -0.707107 0" type="capsule" mass="0.1"/>
           <body name="L3_tibia" pos="0.140101 0 0">
             <joint name="L3_FT" pos="0 0 0" axis="0 -1 0" range="-1.606 1.606"/>
-            <geom size="0.0096 0.0839697" pos="0.0839697 0 0" quat="0.707107 0 -0.707107 0" type="capsule" mass="0.1"/>
+            <geom name="L3_tibia" size="0.0096 0.0839697" pos="0.0839697 0 0" quat="0.707107 0 -0.707107 0" type="capsule" mass="0.1"/>
             <geom name="L3_foot" size="0.018" pos="0.167939 0 0" mass="0.005" material="foot"/>
           </body>
         </body>
       </body>
-      <body name="R1_coxa" pos="0.087 -0.082 -0.017" quat="0.889393 0.0540106 -0.259324 -0.372578">
-        <joint name="R1_BC" pos="0 0 0" axis="0 0 1" range="-0.4 1.606"/>
-        <geom size="0.012 0.037219" pos="0.037219 0 0" quat="0.707107 0 -0.707107 0" type="capsule" mass="0.1"/>
-        <body name="R1_femur" pos="0.074438 0 0">
-          <joint name="R1_CF" pos="0 0 0" axis="0 -1 0" range="-1.858 -0.499"/>
-          <geom size="0.012 0.0490202" pos="0.0490202 0 0" quat="0.707107 0 -0.707107 0" type="capsule" mass="0.1"/>
-          <body name="R1_tibia" pos="0.0980403 0 0">
-            <joint name="R1_FT" pos="0 0 0" axis="0 -1 0" range="-1.606 1.606"/>
-            <geom size="0.0096 0.0709582" pos="0.0709582 0 0" quat="0.707107 0 -0.707107 0" type="capsule" mass="0.1"/>
+      <body name="R1_coxa" pos="0.087 -0.082 -0.017" quat="0.918481 0.0312034 -0.263045 -0.293644">
+        <joint name="R1_BC" pos="0 0 0" axis="0 0 1" ref="0.174533" range="-0.4 1.606"/>
+        <geom name="R1_coxa" size="0.012 0.037219" pos="0.037219 0 0" quat="0.707107 0 -0.707107 0" type="capsule" mass="0.1"/>
+        <body name="R1_femur" pos="0.074438 0 0" quat="0.793353 0 0.608761 0">
+          <joint name="R1_CF" pos="0 0 0" axis="0 -1 0" ref="-1.309" range="-1.858 -0.499"/>
+          <geom name="R1_femur" size="0.012 0.0490202" pos="0.0490202 0 0" quat="0.707107 0 -0.707107 0" type="capsule" mass="0.1"/>
+          <body name="R1_tibia" pos="0.0980403 0 0" quat="0.996195 0 -0.0871557 0">
+            <joint name="R1_FT" pos="0 0 0" axis="0 -1 0" ref="0.174533" range="-1.606 1.606"/>
+            <geom name="R1_tibia" size="0.0096 0.0709582" pos="0.0709582 0 0" quat="0.707107 0 -0.707107 0" type="capsule" mass="0.1"/>
             <body name="R1_tarsus" pos="0.141916 0 0">
               <joint name="R1_tarsus_passive" pos="0 0 0" axis="0 -1 0" stiffness="1.5" range="-0.610865 0.610865" armature="0.0001" damping="0.05"/>
-              <geom size="0.0072 0.025" pos="0.025 0 0" quat="0.707107 0 -0.707107 0" type="capsule" mass="0.015" material="tarsus"/>
-              <geom name="R1_foot" size="0.0144 0.035" pos="0.05 0 0" quat="0.707107 0.707107 0 0" type="capsule" friction="1.1 0.005 0.0001" mass="0.015" material="tarsus"/>
+              <geom name="R1_tarsus" size="0.0072 0.025" pos="0.025 0 0" quat="0.707107 0 -0.707107 0" type="capsule" mass="0.015" material="tarsus"/>
+              <geom name="R1_foot" size="0.0144 0.035" pos="0.05 0 0" quat="0.707107 0.707107 0 0" type="capsule" mass="0.015" material="tarsus"/>
             </body>
           </body>
         </body>
       </body>
-      <body name="R2_coxa" pos="-0.003 -0.082 -0.017" quat="0.70507 -0.346584 0.616344 -0.0536333">
-        <joint name="R2_BC" pos="0 0 0" axis="0 0 1" range="-0.262 0.421"/>
-        <geom size="0.012 0.0320749" pos="0.0320749 0 0" quat="0.707107 0 -0.707107 0" type="capsule" mass="0.1"/>
-        <body name="R2_femur" pos="0.0641499 0 0">
-          <joint name="R2_CF" pos="0 0 0" axis="0 -1 0" range="-1.606 0.035"/>
-          <geom size="0.012 0.0639986" pos="0.0639986 0 0" quat="0.707107 0 -0.707107 0" type="capsule" mass="0.1"/>
-          <body name="R2_tibia" pos="0.127997 0 0">
-            <joint name="R2_FT" pos="0 0 0" axis="0 -1 0" range="-1.606 1.606"/>
-            <geom size="0.0096 0.0562824" pos="0.0562824 0 0" quat="0.707107 0 -0.707107 0" type="capsule" mass="0.1"/>
+      <body name="R2_coxa" pos="-0.003 -0.082 -0.017" quat="0.707061 -0.291547 0.644205 0.0080217">
+        <joint name="R2_BC" pos="0 0 0" axis="0 0 1" ref="0.174533" range="-0.262 0.421"/>
+        <geom name="R2_coxa" size="0.012 0.0320749" pos="0.0320749 0 0" quat="0.707107 0 -0.707107 0" type="capsule" mass="0.1"/>
+        <body name="R2_femur" pos="0.0641499 0 0" quat="0.953717 0 0.300706 0">
+          <joint name="R2_CF" pos="0 0 0" axis="0 -1 0" ref="-0.610865" range="-1.606 0.035"/>
+          <geom name="R2_femur" size="0.012 0.0639986" pos="0.0639986 0 0" quat="0.707107 0 -0.707107 0" type="capsule" mass="0.1"/>
+          <body name="R2_tibia" pos="0.127997 0 0" quat="0.999048 0 0.0436194 0">
+            <joint name="R2_FT" pos="0 0 0" axis="0 -1 0" ref="-0.0872665" range="-1.606 1.606"/>
+            <geom name="R2_tibia" size="0.0096 0.0562824" pos="0.0562824 0 0" quat="0.707107 0 -0.707107 0" type="capsule" mass="0.1"/>
             <geom name="R2_foot" size="0.018" pos="0.112565 0 0" mass="0.005" material="foot"/>
           </body>
         </body>
       </body>
       <body name="R3_coxa" pos="-0.087 -0.082 -0.017" quat="0.461283 0.0505564 0.531603 -0.708562">
         <joint name="R3_BC" pos="0 0 0" axis="0 0 1" range="-1.336 0.207"/>
-        <geom size="0.012 0.0614265" pos="0.0614265 0 0" quat="0.707107 0 -0.707107 0" type="capsule" mass="0.1"/>
-        <body name="R3_femur" pos="0.122853 0 0">
-          <joint name="R3_CF" pos="0 0 0" axis="0 -1 0" range="-1.606 0.035"/>
-          <geom size="0.012 0.0700504" pos="0.0700504 0 0" quat="0.707107 0 -0.707107 0" type="capsule" mass="0.1"/>
+        <geom name="R3_coxa" size="0.012 0.0614265" pos="0.0614265 0 0" quat="0.707107 0 -0.707107 0" type="capsule" mass="0.1"/>
+        <body name="R3_femur" pos="0.122853 0 0" quat="0.953717 0 0.300706 0">
+          <joint name="R3_CF" pos="0 0 0" axis="0 -1 0" ref="-0.610865" range="-1.606 0.035"/>
+          <geom name="R3_femur" size="0.012 0.0700504" pos="0.0700504 0 0" quat="0.707107 0 -0.707107 0" type="capsule" mass="0.1"/>
           <body name="R3_tibia" pos="0.140101 0 0">
             <joint name="R3_FT" pos="0 0 0" axis="0 -1 0" range="-1.606 1.606"/>
-            <geom size="0.0096 0.0839697" pos="0.0839697 0 0" quat="0.707107 0 -0.707107 0" type="capsule" mass="0.1"/>
+            <geom name="R3_tibia" size="0.0096 0.0839697" pos="0.0839697 0 0" quat="0.707107 0 -0.707107 0" type="capsule" mass="0.1"/>
             <geom name="R3_foot" size="0.018" pos="0.167939 0 0" mass="0.005" material="foot"/>
           </body>
         </body>
       </body>
     </body>
   </worldbody>
+  <contact>
+    <pair geom1="floor" geom2="ball" condim="6" solref="0.06 1" solimp="0.9 0.9 0.001 0.5 2" friction="0.6 0.6 0.005 0.003 0.003"/>
+    <pair geom1="floor" geom2="thorax" friction="0.3 0.3 0.005 0.0001 0.0001"/>
+    <pair geom1="floor" geom2="head" friction="0.3 0.3 0.005 0.0001 0.0001"/>
+    <pair geom1="floor" geom2="abdomen" friction="0.3 0.3 0.005 0.0001 0.0001"/>
+    <pair geom1="floor" geom2="L1_coxa" friction="0.3 0.3 0.005 0.0001 0.0001"/>
+    <pair geom1="floor" geom2="L1_femur" friction="0.3 0.3 0.005 0.0001 0.0001"/>
+    <pair geom1="floor" geom2="L1_tibia" friction="0.3 0.3 0.005 0.0001 0.0001"/>
+    <pair geom1="floor" geom2="L1_foot"/>
+    <pair geom1="floor" geom2="L1_tarsus"/>
+    <pair geom1="floor" geom2="L2_coxa" friction="0.3 0.3 0.005 0.0001 0.0001"/>
+    <pair geom1="floor" geom2="L2_femur" friction="0.3 0.3 0.005 0.0001 0.0001"/>
+    <pair geom1="floor" geom2="L2_foot" friction="0.8 0.8 0.005 0.0001 0.0001"/>
+    <pair geom1="floor" geom2="L2_tibia" friction="0.3 0.3 0.005 0.0001 0.0001"/>
+    <pair geom1="floor" geom2="L3_coxa" friction="0.3 0.3 0.005 0.0001 0.0001"/>
+    <pair geom1="floor" geom2="L3_femur" friction="0.3 0.3 0.005 0.0001 0.0001"/>
+    <pair geom1="floor" geom2="L3_foot" friction="0.8 0.8 0.005 0.0001 0.0001"/>
+    <pair geom1="floor" geom2="L3_tibia" friction="0.3 0.3 0.005 0.0001 0.0001"/>
+    <pair geom1="floor" geom2="R1_coxa" friction="0.3 0.3 0.005 0.0001 0.0001"/>
+    <pair geom1="floor" geom2="R1_femur" friction="0.3 0.3 0.005 0.0001 0.0001"/>
+    <pair geom1="floor" geom2="R1_tibia" friction="0.3 0.3 0.005 0.0001 0.0001"/>
+    <pair geom1="floor" geom2="R1_tarsus"/>
+    <pair geom1="floor" geom2="R1_foot"/>
+    <pair geom1="floor" geom2="R2_coxa" friction="0.3 0.3 0.005 0.0001 0.0001"/>
+    <pair geom1="floor" geom2="R2_femur" friction="0.3 0.3 0.005 0.0001 0.0001"/>
+    <pair geom1="floor" geom2="R2_foot" friction="0.8 0.8 0.005 0.0001 0.0001"/>
+    <pair geom1="floor" geom2="R2_tibia" friction="0.3 0.3 0.005 0.0001 0.0001"/>
+    <pair geom1="floor" geom2="R3_coxa" friction="0.3 0.3 0.005 0.0001 0.0001"/>
+    <pair geom1="floor" geom2="R3_femur" friction="0.3 0.3 0.005 0.0001 0.0001"/>
+    <pair geom1="floor" geom2="R3_foot" friction="0.8 0.8 0.005 0.0001 0.0001"/>
+    <pair geom1="floor" geom2="R3_tibia" friction="0.3 0.3 0.005 0.0001 0.0001"/>
+    <pair geom1="ball" geom2="head" solref="0.06 1" solimp="0.9 0.9 0.001 0.5 2" friction="0.4 0.4 0.005 0.0001 0.0001"/>
+    <pair geom1="ball" geom2="abdomen" solref="0.06 1" solimp="0.9 0.9 0.001 0.5 2" friction="0.4 0.4 0.005 0.0001 0.0001"/>
+    <pair geom1="ball" geom2="thorax" solref="0.06 1" solimp="0.9 0.9 0.001 0.5 2" friction="0.4 0.4 0.005 0.0001 0.0001"/>
+    <pair geom1="ball" geom2="L1_coxa" solref="0.06 1" solimp="0.9 0.9 0.001 0.5 2" friction="0.4 0.4 0.005 0.0001 0.0001"/>
+    <pair geom1="ball" geom2="L1_femur" solref="0.06 1" solimp="0.9 0.9 0.001 0.5 2" friction="0.4 0.4 0.005 0.0001 0.0001"/>
+    <pair geom1="ball" geom2="L1_tibia" solref="0.06 1" solimp="0.9 0.9 0.001 0.5 2" friction="0.4 0.4 0.005 0.0001 0.0001"/>
+    <pair geom1="ball" geom2="L1_foot" solref="0.06 1" solimp="0.9 0.9 0.001 0.5 2" friction="0.8 0.8 0.005 0.0001 0.0001"/>
+    <pair geom1="ball" geom2="L1_tarsus" solref="0.06 1" solimp="0.9 0.9 0.001 0.5 2" friction="0.8 0.8 0.005 0.0001 0.0001"/>
+    <pair geom1="ball" geom2="L2_coxa" solref="0.06 1" solimp="0.9 0.9 0.001 0.5 2" friction="0.4 0.4 0.005 0.0001 0.0001"/>
+    <pair geom1="ball" geom2="L2_femur" solref="0.06 1" solimp="0.9 0.9 0.001 0.5 2" friction="0.4 0.4 0.005 0.0001 0.0001"/>
+    <pair geom1="ball" geom2="L2_tibia" solref="0.06 1" solimp="0.9 0.9 0.001 0.5 2" friction="0.4 0.4 0.005 0.0001 0.0001"/>
+    <pair geom1="ball" geom2="L2_foot" solref="0.06 1" solimp="0.9 0.9 0.001 0.5 2" friction="0.7 0.7 0.005 0.0001 0.0001"/>
+    <pair geom1="ball" geom2="L3_coxa" solref="0.06 1" solimp="0.9 0.9 0.001 0.5 2" friction="0.4 0.4 0.005 0.0001 0.0001"/>
+    <pair geom1="ball" geom2="L3_femur" solref="0.06 1" solimp="0.9 0.9 0.001 0.5 2" friction="0.4 0.4 0.005 0.0001 0.0001"/>
+    <pair geom1="ball" geom2="L3_tibia" solref="0.06 1" solimp="0.9 0.9 0.001 0.5 2" friction="0.4 0.4 0.005 0.0001 0.0001"/>
+    <pair geom1="ball" geom2="L3_foot" solref="0.06 1" solimp="0.9 0.9 0.001 0.5 2" friction="0.7 0.7 0.005 0.0001 0.0001"/>
+    <pair geom1="ball" geom2="R1_coxa" solref="0.06 1" solimp="0.9 0.9 0.001 0.5 2" friction="0.4 0.4 0.005 0.0001 0.0001"/>
+    <pair geom1="ball" geom2="R1_femur" solref="0.06 1" solimp="0.9 0.9 0.001 0.5 2" friction="0.4 0.4 0.005 0.0001 0.0001"/>
+    <pair geom1="ball" geom2="R1_tibia" solref="0.06 1" solimp="0.9 0.9 0.001 0.5 2" friction="0.4 0.4 0.005 0.0001 0.0001"/>
+    <pair geom1="ball" geom2="R1_foot" solref="0.06 1" solimp="0.9 0.9 0.001 0.5 2" friction="0.8 0.8 0.005 0.0001 0.0001"/>
+    <pair geom1="ball" geom2="R1_tarsus" solref="0.06 1" solimp="0.9 0.9 0.001 0.5 2" friction="0.8 0.8 0.005 0.0001 0.0001"/>
+    <pair geom1="ball" geom2="R2_coxa" solref="0.06 1" solimp="0.9 0.9 0.001 0.5 2" friction="0.4 0.4 0.005 0.0001 0.0001"/>
+    <pair geom1="ball" geom2="R2_femur" solref="0.06 1" solimp="0.9 0.9 0.001 0.5 2" friction="0.4 0.4 0.005 0.0001 0.0001"/>
+    <pair geom1="ball" geom2="R2_tibia" solref="0.06 1" solimp="0.9 0.9 0.001 0.5 2" friction="0.4 0.4 0.005 0.0001 0.0001"/>
+    <pair geom1="ball" geom2="R2_foot" solref="0.06 1" solimp="0.9 0.9 0.001 0.5 2" friction="0.7 0.7 0.005 0.0001 0.0001"/>
+    <pair geom1="ball" geom2="R3_coxa" solref="0.06 1" solimp="0.9 0.9 0.001 0.5 2" friction="0.4 0.4 0.005 0.0001 0.0001"/>
+    <pair geom1="ball" geom2="R3_femur" solref="0.06 1" solimp="0.9 0.9 0.001 0.5 2" friction="0.4 0.4 0.005 0.0001 0.0001"/>
+    <pair geom1="ball" geom2="R3_tibia" solref="0.06 1" solimp="0.9 0.9 0.001 0.5 2" friction="0.4 0.4 0.005 0.0001 0.0001"/>
+    <pair geom1="ball" geom2="R3_foot" solref="0.06 1" solimp="0.9 0.9 0.001 0.5 2" friction="0.7 0.7 0.005 0.0001 0.0001"/>
+    <pair geom1="thorax" geom2="L1_femur" friction="0.3 0.3 0.005 0.0001 0.0001"/>
+    <pair geom1="abdomen" geom2="L1_femur" friction="0.3 0.3 0.005 0.0001 0.0001"/>
+    <pair geom1="head" geom2="L1_femur" friction="0.3 0.3 0.005 0.0001 0.0001"/>
+    <pair geom1="thorax" geom2="L1_tibia" friction="0.3 0.3 0.005 0.0001 0.0001"/>
+    <pair geom1="head" geom2="L1_tibia" friction="0.3 0.3 0.005 0.0001 0.0001"/>
+    <pair geom1="abdomen" geom2="L1_tibia" friction="0.3 0.3 0.005 0.0001 0.0001"/>
+    <pair geom1="head" geom2="L1_foot" friction="0.3 0.3 0.005 0.0001 0.0001"/>
+    <pair geom1="abdomen" geom2="L1_foot" friction="0.3 0.3 0.005 0.0001 0.0001"/>
+    <pair geom1="thorax" geom2="L1_foot" friction="0.3 0.3 0.005 0.0001 0.0001"/>
+    <pair geom1="abdomen" geom2="L1_tarsus" friction="0.3 0.3 0.005 0.0001 0.0001"/>
+    <pair geom1="head" geom2="L1_tarsus" friction="0.3 0.3 0.005 0.0001 0.0001"/>
+    <pair geom1="thorax" geom2="L1_tarsus" friction="0.3 0.3 0.005 0.0001 0.0001"/>
+    <pair geom1="abdomen" geom2="L2_femur" friction="0.3 0.3 0.005 0.0001 0.0001"/>
+    <pair geom1="head" geom2="L2_femur" friction="0.3 0.3 0.005 0.0001 0.0001"/>
+    <pair geom1="thorax" geom2="L2_femur" friction="0.3 0.3 0.005 0.0001 0.0001"/>
+    <pair geom1="thorax" geom2="L2_foot" friction="0.3 0.3 0.005 0.0001 0.0001"/>
+    <pair geom1="head" geom2="L2_foot" friction="0.3 0.3 0.005 0.0001 0.0001"/>
+    <pair geom1="abdomen" geom2="L2_foot" friction="0.3 0.3 0.005 0.0001 0.0001"/>
+    <pair geom1="abdomen" geom2="L2_tibia" friction="0.3 0.3 0.005 0.0001 0.0001"/>
+    <pair geom1="head" geom2="L2_tibia" friction="0.3 0.3 0.005 0.0001 0.0001"/>
+    <pair geom1="thorax" geom2="L2_tibia" friction="0.3 0.3 0.005 0.0001 0.0001"/>
+    <pair geom1="abdomen" geom2="L3_femur" friction="0.3 0.3 0.005 0.0001 0.0001"/>
+    <pair geom1="head" geom2="L3_femur" friction="0.3 0.3 0.005 0.0001 0.0001"/>
+    <pair geom1="thorax" geom2="L3_femur" friction="0.3 0.3 0.005 0.0001 0.0001"/>
+    <pair geom1="abdomen" geom2="L3_tibia" friction="0.3 0.3 0.005 0.0001 0.0001"/>
+    <pair geom1="head" geom2="L3_tibia" friction="0.3 0.3 0.005 0.0001 0.0001"/>
+    <pair geom1="thorax" geom2="L3_tibia" friction="0.3 0.3 0.005 0.0001 0.0001"/>
+    <pair geom1="thorax" geom2="L3_foot" friction="0.3 0.3 0.005 0.0001 0.0001"/>
+    <pair geom1="head" geom2="L3_foot" friction="0.3 0.3 0.005 0.0001 0.0001"/>
+    <pair geom1="abdomen" geom2="L3_foot" friction="0.3 0.3 0.005 0.0001 0.0001"/>
+    <pair geom1="abdomen" geom2="R1_femur" friction="0.3 0.3 0.005 0.0001 0.0001"/>
+    <pair geom1="head" geom2="R1_femur" friction="0.3 0.3 0.005 0.0001 0.0001"/>
+    <pair geom1="thorax" geom2="R1_femur" friction="0.3 0.3 0.005 0.0001 0.0001"/>
+    <pair geom1="head" geom2="R1_tibia" friction="0.3 0.3 0.005 0.0001 0.0001"/>
+    <pair geom1="abdomen" geom2="R1_tibia" friction="0.3 0.3 0.005 0.0001 0.0001"/>
+    <pair geom1="thorax" geom2="R1_tibia" friction="0.3 0.3 0.005 0.0001 0.0001"/>
+    <pair geom1="abdomen" geom2="R1_foot" friction="0.3 0.3 0.005 0.0001 0.0001"/>
+    <pair geom1="head" geom2="R1_foot" friction="0.3 0.3 0.005 0.0001 0.0001"/>
+    <pair geom1="thorax" geom2="R1_foot" friction="0.3 0.3 0.005 0.0001 0.0001"/>
+    <pair geom1="thorax" geom2="R1_tarsus" friction="0.3 0.3 0.005 0.0001 0.0001"/>
+    <pair geom1="head" geom2="R1_tarsus" friction="0.3 0.3 0.005 0.0001 0.0001"/>
+    <pair geom1="abdomen" geom2="R1_tarsus" friction="0.3 0.3 0.005 0.0001 0.0001"/>
+    <pair geom1="head" geom2="R2_femur" friction="0.3 0.3 0.005 0.0001 0.0001"/>
+    <pair geom1="abdomen" geom2="R2_femur" friction="0.3 0.3 0.005 0.0001 0.0001"/>
+    <pair geom1="thorax" geom2="R2_femur" friction="0.3 0.3 0.005 0.0001 0.0001"/>
+    <pair geom1="thorax" geom2="R2_tibia" friction="0.3 0.3 0.005 0.0001 0.0001"/>
+    <pair geom1="head" geom2="R2_tibia" friction="0.3 0.3 0.005 0.0001 0.0001"/>
+    <pair geom1="abdomen" geom2="R2_tibia" friction="0.3 0.3 0.005 0.0001 0.0001"/>
+    <pair geom1="thorax" geom2="R2_foot" friction="0.3 0.3 0.005 0.0001 0.0001"/>
+    <pair geom1="head" geom2="R2_foot" friction="0.3 0.3 0.005 0.0001 0.0001"/>
+    <pair geom1="abdomen" geom2="R2_foot" friction="0.3 0.3 0.005 0.0001 0.0001"/>
+    <pair geom1="thorax" geom2="R3_femur" friction="0.3 0.3 0.005 0.0001 0.0001"/>
+    <pair geom1="abdomen" geom2="R3_femur" friction="0.3 0.3 0.005 0.0001 0.0001"/>
+    <pair geom1="head" geom2="R3_femur" friction="0.3 0.3 0.005 0.0001 0.0001"/>
+    <pair geom1="head" geom2="R3_tibia" friction="0.3 0.3 0.005 0.0001 0.0001"/>
+    <pair geom1="abdomen" geom2="R3_tibia" friction="0.3 0.3 0.005 0.0001 0.0001"/>
+    <pair geom1="thorax" geom2="R3_tibia" friction="0.3 0.3 0.005 0.0001 0.0001"/>
+    <pair geom1="thorax" geom2="R3_foot" friction="0.3 0.3 0.005 0.0001 0.0001"/>
+    <pair geom1="head" geom2="R3_foot" friction="0.3 0.3 0.005 0.0001 0.0001"/>
+    <pair geom1="abdomen" geom2="R3_foot" friction="0.3 0.3 0.005 0.0001 0.0001"/>
+    <pair geom1="L1_femur" geom2="L2_femur" friction="0.3 0.3 0.005 0.0001 0.0001"/>
+    <pair geom1="L1_femur" geom2="L2_tibia" friction="0.3 0.3 0.005 0.0001 0.0001"/>
+    <pair geom1="L1_femur" geom2="L2_foot" friction="0.3 0.3 0.005 0.0001 0.0001"/>
+    <pair geom1="L1_tibia" geom2="L2_femur" friction="0.3 0.3 0.005 0.0001 0.0001"/>
+    <pair geom1="L1_tibia" geom2="L2_tibia" friction="0.3 0.3 0.005 0.0001 0.0001"/>
+    <pair geom1="L1_tibia" geom2="L2_foot" friction="0.3 0.3 0.005 0.0001 0.0001"/>
+    <pair geom1="L1_tarsus" geom2="L2_femur" friction="0.3 0.3 0.005 0.0001 0.0001"/>
+    <pair geom1="L1_foot" geom2="L2_femur" friction="0.3 0.3 0.005 0.0001 0.0001"/>
+    <pair geom1="L1_tarsus" geom2="L2_tibia" friction="0.3 0.3 0.005 0.0001 0.0001"/>
+    <pair geom1="L1_tarsus" geom2="L2_foot" friction="0.3 0.3 0.005 0.0001 0.0001"/>
+    <pair geom1="L1_foot" geom2="L2_tibia" friction="0.3 0.3 0.005 0.0001 0.0001"/>
+    <pair geom1="L1_foot" geom2="L2_foot" friction="0.3 0.3 0.005 0.0001 0.0001"/>
+    <pair geom1="L2_femur" geom2="L3_femur" friction="0.3 0.3 0.005 0.0001 0.0001"/>
+    <pair geom1="L2_femur" geom2="L3_foot" friction="0.3 0.3 0.005 0.0001 0.0001"/>
+    <pair geom1="L2_femur" geom2="L3_tibia" friction="0.3 0.3 0.005 0.0001 0.0001"/>
+    <pair geom1="L2_tibia" geom2="L3_femur" friction="0.3 0.3 0.005 0.0001 0.0001"/>
+    <pair geom1="L2_foot" geom2="L3_femur" friction="0.3 0.3 0.005 0.0001 0.0001"/>
+    <pair geom1="L2_tibia" geom2="L3_tibia" friction="0.3 0.3 0.005 0.0001 0.0001"/>
+    <pair geom1="L2_foot" geom2="L3_foot" friction="0.3 0.3 0.005 0.0001 0.0001"/>
+    <pair geom1="L2_foot" geom2="L3_tibia" friction="0.3 0.3 0.005 0.0001 0.0001"/>
+    <pair geom1="L2_tibia" geom2="L3_foot" friction="0.3 0.3 0.005 0.0001 0.0001"/>
+    <pair geom1="R1_femur" geom2="R2_femur" friction="0.3 0.3 0.005 0.0001 0.0001"/>
+    <pair geom1="R1_femur" geom2="R2_foot" friction="0.3 0.3 0.005 0.0001 0.0001"/>
+    <pair geom1="R1_femur" geom2="R2_tibia" friction="0.3 0.3 0.005 0.0001 0.0001"/>
+    <pair geom1="R1_tibia" geom2="R2_femur" friction="0.3 0.3 0.005 0.0001 0.0001"/>
+    <pair geom1="R1_tibia" geom2="R2_tibia" friction="0.3 0.3 0.005 0.0001 0.0001"/>
+    <pair geom1="R1_tibia" geom2="R2_foot" friction="0.3 0.3 0.005 0.0001 0.0001"/>
+    <pair geom1="R1_foot" geom2="R2_femur" friction="0.3 0.3 0.005 0.0001 0.0001"/>
+    <pair geom1="R1_tarsus" geom2="R2_femur" friction="0.3 0.3 0.005 0.0001 0.0001"/>
+    <pair geom1="R1_tarsus" geom2="R2_foot" friction="0.3 0.3 0.005 0.0001 0.0001"/>
+    <pair geom1="R1_tarsus" geom2="R2_tibia" friction="0.3 0.3 0.005 0.0001 0.0001"/>
+    <pair geom1="R1_foot" geom2="R2_tibia" friction="0.3 0.3 0.005 0.0001 0.0001"/>
+    <pair geom1="R1_foot" geom2="R2_foot" friction="0.3 0.3 0.005 0.0001 0.0001"/>
+    <pair geom1="R2_femur" geom2="R3_femur" friction="0.3 0.3 0.005 0.0001 0.0001"/>
+    <pair geom1="R2_femur" geom2="R3_tibia" friction="0.3 0.3 0.005 0.0001 0.0001"/>
+    <pair geom1="R2_femur" geom2="R3_foot" friction="0.3 0.3 0.005 0.0001 0.0001"/>
+    <pair geom1="R2_foot" geom2="R3_femur" friction="0.3 0.3 0.005 0.0001 0.0001"/>
+    <pair geom1="R2_tibia" geom2="R3_femur" friction="0.3 0.3 0.005 0.0001 0.0001"/>
+    <pair geom1="R2_foot" geom2="R3_tibia" friction="0.3 0.3 0.005 0.0001 0.0001"/>
+    <pair geom1="R2_foot" geom2="R3_foot" friction="0.3 0.3 0.005 0.0001 0.0001"/>
+    <pair geom1="R2_tibia" geom2="R3_foot" friction="0.3 0.3 0.005 0.0001 0.0001"/>
+    <pair geom1="R2_tibia" geom2="R3_tibia" friction="0.3 0.3 0.005 0.0001 0.0001"/>
+  </contact>
   <actuator>
     <general name="L1_BC" joint="L1_BC" ctrlrange="-0.35 1.556"/>
     <general name="L1_CF" joint="L1_CF" ctrlrange="-1.808 -0.549"/>
