@@ -11,7 +11,7 @@
     <geom contype="0" conaffinity="0"/>
     <general forcelimited="true" forcerange="-4.1 4.1" biastype="affine" gainprm="21.1 0 0 0 0 0 0 0 0 0" biasprm="0 -21.1 0 0 0 0 0 0 0 0"/>
     <default class="robot">
-      <geom contype="2" conaffinity="1" material="leg"/>
+      <geom material="leg"/>
     </default>
   </default>
   <asset>

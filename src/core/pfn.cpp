@@ -129,8 +129,9 @@ void pfn_step(const PfnParams& params, double cpg_output0, bool walk_backward, P
   }
   n[10] = neuron::tanh_transfer(params.psn_output_weight * (n[6] + n[7]) + params.psn_output_bias);
   n[11] = neuron::tanh_transfer(params.psn_output_weight * (n[8] + n[9]) + params.psn_output_bias);
-  state.bc_drive = n[10];
-  state.cf_drive = n[11];
+  // Premotor neurons (the authors' PMN, Eq. 1): tanh of P11 and P12.
+  state.bc_drive = neuron::tanh_transfer(n[10]);
+  state.cf_drive = neuron::tanh_transfer(n[11]);
 }
 
 }  // namespace scarab

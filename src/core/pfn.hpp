@@ -32,8 +32,9 @@
 //    +PC1 and CF/FT follow +PC2. With i = 1, P1 shuts P3 and P5 and the
 //    crossed channels drive: BC follows -PC2 and CF/FT follow -PC1. Swapping
 //    which ramp drives which joint, and its sign, reverses the stepping
-//    direction. P11 and P12 drive the motor neurons unscaled (about
-//    -0.5 .. 0.5). The authors' network updates all neurons synchronously,
+//    direction.
+// 4. Premotor neurons (the authors' PMN): tanh(P11) and tanh(P12) drive the
+//    motor neurons unscaled (about -0.32 .. 0.33). The authors' network updates all neurons synchronously,
 //    which adds the same few steps of latency to every leg; here each
 //    layer reads the layer before it in the same step.
 #include <array>
@@ -104,8 +105,8 @@ struct PfnState {
   double vrn1 = 0.0;  // VRN output of the PC1 ramp
   double vrn2 = 0.0;  // VRN output of the delayed PC2 ramp
   std::array<double, kPsnNeuronCount> psn{};
-  double bc_drive = 0.0;  // P11
-  double cf_drive = 0.0;  // P12 (CF and FT)
+  double bc_drive = 0.0;  // premotor tanh(P11)
+  double cf_drive = 0.0;  // premotor tanh(P12)
 };
 
 /// Initial PFN state. The remembered phase durations are those of the CPG's

@@ -325,7 +325,7 @@ std::string build_world_mjcf(const WorldParams& p, const JointRanges& ranges) {
     << "    <geom contype=\"0\" conaffinity=\"0\" condim=\"3\"/>\n"
     << "    <position kp=\"" << servo.kp_nm_per_rad << "\" forcelimited=\"true\" forcerange=\""
     << -servo.torque_limit_nm << " " << servo.torque_limit_nm << "\"/>\n"
-    << "    <default class=\"robot\"><geom contype=\"2\" conaffinity=\"1\" material=\"leg\"/></default>\n"
+    << "    <default class=\"robot\"><geom material=\"leg\"/></default>\n"
     << "  </default>\n";
 
   x << "  <worldbody>\n"

@@ -90,8 +90,10 @@ TEST(Pfn, PsnOutputsMatchTheEquationsByHand) {
     ASSERT_DOUBLE_EQ(s.pc2_ramp_delayed, -0.25);
     EXPECT_NEAR(s.psn[0], std::tanh(backward ? 1.0 : 0.0), 1e-12);
     EXPECT_NEAR(s.psn[1], std::tanh(backward ? 0.0 : 1.0), 1e-12);
-    EXPECT_NEAR(s.bc_drive, backward ? 0.18162687 : 0.28663107, 1e-7);   // P11
-    EXPECT_NEAR(s.cf_drive, backward ? -0.24287118 : -0.11588178, 1e-7);  // P12
+    EXPECT_NEAR(s.psn[10], backward ? 0.18162687 : 0.28663107, 1e-7);   // P11
+    EXPECT_NEAR(s.psn[11], backward ? -0.24287118 : -0.11588178, 1e-7);  // P12
+    EXPECT_DOUBLE_EQ(s.bc_drive, std::tanh(s.psn[10]));  // premotor neurons
+    EXPECT_DOUBLE_EQ(s.cf_drive, std::tanh(s.psn[11]));
   }
 }
 

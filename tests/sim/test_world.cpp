@@ -1,6 +1,7 @@
 // The compiled model obeys the project's physics rules, for every variant.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <iterator>
@@ -86,10 +87,16 @@ TEST(WorldModel, ObeysThePhysicsRulesInEveryVariant) {
       EXPECT_GE(m->actuator_forcerange[2 * a], -4.1);
       EXPECT_LE(m->actuator_forcerange[2 * a + 1], 4.1);
     }
-    // Frictions within the range of real materials.
+    // No contact from contype/conaffinity ("larger of the two"): every pair
+    // is explicit, with a friction within the range of real materials.
     for (int g = 0; g < m->ngeom; ++g) {
-      EXPECT_GE(m->geom_friction[3 * g], 0.2) << mj_id2name(m, mjOBJ_GEOM, g);
-      EXPECT_LE(m->geom_friction[3 * g], 1.5) << mj_id2name(m, mjOBJ_GEOM, g);
+      EXPECT_EQ(m->geom_contype[g], 0) << mj_id2name(m, mjOBJ_GEOM, g);
+      EXPECT_EQ(m->geom_conaffinity[g], 0) << mj_id2name(m, mjOBJ_GEOM, g);
+    }
+    EXPECT_GT(m->npair, 100);
+    for (int k = 0; k < m->npair; ++k) {
+      EXPECT_GE(m->pair_friction[5 * k], 0.2) << k;
+      EXPECT_LE(m->pair_friction[5 * k], 1.5) << k;
     }
     // Nothing is applied: the external force buffers stay zero while stepping.
     for (int k = 0; k < 200; ++k) world.step();
@@ -97,6 +104,111 @@ TEST(WorldModel, ObeysThePhysicsRulesInEveryVariant) {
     for (int k = 0; k < m->nv; ++k) EXPECT_EQ(world.data()->qfrc_applied[k], 0.0);
     EXPECT_EQ(world.warning_count(), 0) << world.first_warning();
   }
+}
+
+/// Friction and rolling coefficients of the explicit pair of two named geoms.
+const mjtNum* pair_friction(const mjModel* m, const char* a, const char* b) {
+  const int ga = mj_name2id(m, mjOBJ_GEOM, a), gb = mj_name2id(m, mjOBJ_GEOM, b);
+  for (int k = 0; k < m->npair; ++k) {
+    if ((m->pair_geom1[k] == ga && m->pair_geom2[k] == gb) || (m->pair_geom1[k] == gb && m->pair_geom2[k] == ga)) {
+      return m->pair_friction + 5 * k;
+    }
+  }
+  return nullptr;
+}
+
+World make(BallKind ball, TerrainKind terrain, LegSetup legs) {
+  const experiments::Scenario s = scenario_for({ball, terrain, legs});
+  return World(s.world, s.controller.motor.groups, 7);
+}
+
+TEST(WorldModel, FootFrictionDependsOnWhatItTouches) {
+  World soft = make(BallKind::Soft, TerrainKind::Flat, LegSetup::FLSM);
+  World rigid = make(BallKind::Rigid, TerrainKind::Uneven, LegSetup::FLSM);
+  for (const char* foot : {"L2_foot", "L3_foot", "L1_foot"}) {
+    SCOPED_TRACE(foot);
+    const mjtNum* laminate = pair_friction(soft.model(), foot, kFloorGeom);
+    const mjtNum* soft_ball = pair_friction(soft.model(), foot, kBallGeom);
+    const mjtNum* rigid_ball = pair_friction(rigid.model(), foot, kBallGeom);
+    const mjtNum* soil = pair_friction(rigid.model(), foot, kFloorGeom);
+    ASSERT_TRUE(laminate && soft_ball && rigid_ball && soil);
+    EXPECT_NE(laminate[0], soft_ball[0]);
+    EXPECT_NE(laminate[0], rigid_ball[0]);
+    EXPECT_NE(soft_ball[0], rigid_ball[0]);
+    EXPECT_LT(rigid_ball[0], soft_ball[0]);  // the fibreglass ball is more slippery
+    EXPECT_LT(soil[0], laminate[0]);         // sand: less grip
+  }
+  // Rolling resistance on the ball-ground pair: more on soil with sand.
+  const mjtNum* on_laminate = pair_friction(soft.model(), kBallGeom, kFloorGeom);
+  World soft_soil = make(BallKind::Soft, TerrainKind::Uneven, LegSetup::FL);
+  const mjtNum* on_soil = pair_friction(soft_soil.model(), kBallGeom, kFloorGeom);
+  ASSERT_TRUE(on_laminate && on_soil);
+  EXPECT_NEAR(on_laminate[3], 0.01 * 0.3, 1e-12);  // c_rr x radius
+  EXPECT_GT(on_soil[3], 4.0 * on_laminate[3]);
+}
+
+TEST(WorldModel, NeighbouringLegsAndTheBodyCollide) {
+  World w = make(BallKind::Soft, TerrainKind::Flat, LegSetup::FL);
+  EXPECT_NE(pair_friction(w.model(), "L1_tibia", "L2_tibia"), nullptr);
+  EXPECT_NE(pair_friction(w.model(), "R2_femur", "R3_foot"), nullptr);
+  EXPECT_NE(pair_friction(w.model(), "L3_tibia", "abdomen"), nullptr);
+  EXPECT_EQ(pair_friction(w.model(), "L1_tibia", "R1_tibia"), nullptr);  // across the body: cannot meet
+}
+
+/// Largest joint speed when each servo in turn is commanded from the model's
+/// reference posture to the far end of its range, gravity off and the robot
+/// lifted clear (as ../shared/tools/physics_check speed does).
+double fastest_commanded_joint(World& w) {
+  mjModel* m = w.model();
+  mjData* d = w.data();
+  m->opt.gravity[2] = 0.0;
+  double fastest = 0.0;
+  for (int a = 0; a < m->nu; ++a) {
+    mj_resetData(m, d);
+    d->qpos[w.torso_qpos() + 2] += 3.0;
+    d->qpos[w.ball_qpos()] += 20.0;
+    mj_forward(m, d);
+    for (int k = 0; k < m->nu; ++k) d->ctrl[k] = d->qpos[m->jnt_qposadr[m->actuator_trnid[2 * k]]];
+    const int j = m->actuator_trnid[2 * a];
+    const double q0 = d->qpos[m->jnt_qposadr[j]];
+    const double lo = m->actuator_ctrlrange[2 * a], hi = m->actuator_ctrlrange[2 * a + 1];
+    d->ctrl[a] = std::abs(hi - q0) > std::abs(q0 - lo) ? hi : lo;
+    for (int k = 0; k < 200; ++k) {
+      mj_step(m, d);
+      fastest = std::max(fastest, std::abs(d->qvel[m->jnt_dofadr[j]]));
+    }
+  }
+  return fastest;
+}
+
+TEST(WorldModel, ServosKeepTheXm430TorqueSpeedLimit) {
+  World w = make(BallKind::Soft, TerrainKind::Flat, LegSetup::FL);
+  const double fastest = fastest_commanded_joint(w);
+  EXPECT_LT(fastest, 6.0);  // XM430-W350: 4.8 rad/s unloaded at 12 V
+  EXPECT_GT(fastest, 4.0);
+}
+
+/// How far the ball alone sinks into the floor after 2 s, m.
+double ball_sag_m(World& w) {
+  mjModel* m = w.model();
+  mjData* d = w.data();
+  mj_resetData(m, d);
+  d->qpos[w.torso_qpos()] += 20.0;
+  d->qpos[w.torso_qpos() + 2] += 3.0;
+  d->qpos[w.ball_qpos() + 2] = w.ball_radius() + 0.002;
+  for (int k = 0; k < m->nu; ++k) d->ctrl[k] = d->qpos[m->jnt_qposadr[m->actuator_trnid[2 * k]]];
+  for (int k = 0; k < 1000; ++k) mj_step(m, d);
+  return w.ball_radius() - d->qpos[w.ball_qpos() + 2];
+}
+
+TEST(WorldModel, SoftBallFlattensAndFibreglassBarely) {
+  World soft = make(BallKind::Soft, TerrainKind::Flat, LegSetup::FL);
+  World rigid = make(BallKind::Rigid, TerrainKind::Flat, LegSetup::FL);
+  const double soft_sag = ball_sag_m(soft);
+  const double rigid_sag = ball_sag_m(rigid);
+  // Inflated ball: k = 2 pi p R = 5.7 kN/m at 3 kPa -> 3.5 mm under 19.6 N.
+  EXPECT_NEAR(soft_sag, 0.0035, 0.001);
+  EXPECT_LT(rigid_sag, 0.0005);
 }
 
 TEST(WorldModel, UnevenTerrainComesFromTheSeed) {
