@@ -37,9 +37,14 @@ RANGES = {
     "world.robot.hip_x_m.front": (0.06, 0.11),
     "world.robot.hip_x_m.middle": (-0.03, 0.03),
     "world.robot.hip_x_m.hind": (-0.11, -0.06),
+    "world.robot.hip_y_m": (0.06, 0.10),
+    "world.robot.hip_z_m": (-0.04, 0.0),
+    "world.robot.body_length_m": (0.30, 0.45),
     "trial.initial_pitch_deg": (45.0, 75.0),
 }
-TIME_LIMIT_S = 30.0
+TIME_LIMIT_S = 20.0
+# A candidate is tried on the later seeds only if the first rolled this far.
+PROMISING_M = 0.4
 
 
 def trial(binary, setting, seed):
@@ -70,11 +75,20 @@ def main():
     assert all(1 <= s <= 500 for s in seeds), "calibration uses development seeds 1-500 only"
     rng = random.Random(int(sys.argv[5]) if len(sys.argv) > 5 else 20261213)
     candidates = [{k: rng.uniform(*r) for k, r in RANGES.items()} for _ in range(n)]
+    def evaluate(c):
+        # Later seeds only for a candidate that rolled the ball on the first.
+        res = [trial(binary, c, seeds[0])]
+        if res[0]["ball_distance_m"] >= PROMISING_M and score(res)[1] != 0:
+            res += [trial(binary, c, s) for s in seeds[1:]]
+        else:
+            res += [res[0]] * (len(seeds) - 1)  # counted as equally bad
+        return res
+
     with ThreadPoolExecutor(jobs) as pool:
-        futures = [[pool.submit(trial, binary, c, s) for s in seeds] for c in candidates]
+        futures = [pool.submit(evaluate, c) for c in candidates]
         scored = []
-        for c, fs in zip(candidates, futures):
-            res = [f.result() for f in fs]
+        for c, f in zip(candidates, futures):
+            res = f.result()
             scored.append((score(res), c, res))
             print(score(res), [round(r["ball_distance_m"], 2) for r in res],
                   " ".join(f"--set {k}={v:.4f}" for k, v in c.items()), flush=True)

@@ -26,8 +26,8 @@ std::string check_range(const std::string& key, const JointRange& range, double 
 
 std::string validate(const ControllerParams& p) {
   if (!(p.pfn.pc2_threshold < p.pfn.pc1_threshold)) {
-    return "pfn.pc2_threshold: must be below pfn.pc1_threshold (the lift window must contain "
-           "the protraction)";
+    return "pfn.pc2_threshold: must be below pfn.pc1_threshold (PC2's wider window, which "
+           "times the BC swing, must overlap PC1's, which times the lift)";
   }
   if (cpg_period_steps(p.cpg) <= 0.0) {
     return "cpg: these weights do not oscillate (self_weight too small for the cross weights)";

@@ -328,5 +328,36 @@ TEST(Controller, RejectsInconsistentParameters) {
   EXPECT_THROW(BallRollingController{p}, std::invalid_argument);
 }
 
+TEST(Controller, RejectsAStartUpThatDoesNotGiveAntiPhase) {
+  ControllerParams p;
+  EXPECT_EQ(validate(p), "");
+  p.cpg.startup_modulatory_input = p.cpg.modulatory_input;  // tau = 2.04 periods at 0.15
+  EXPECT_NE(validate(p).find("tripod_delay_steps"), std::string::npos) << validate(p);
+  p = ControllerParams{};
+  p.tripod_delay_steps = 140;  // a whole walking period: in phase
+  EXPECT_NE(validate(p), "");
+}
+
+TEST(Controller, RejectsABadImuMapping) {
+  ControllerParams p;
+  p.imu.roll_sign = 0.5;
+  EXPECT_NE(validate(p).find("imu"), std::string::npos);
+  p = ControllerParams{};
+  p.imu.pitch_from = ImuAxis::Roll;  // both from the same axis
+  EXPECT_NE(validate(p).find("imu"), std::string::npos);
+}
+
+TEST(Controller, RealAlphaImuMappingGivesTheSameTargetsAsTheSimulatedImu) {
+  ControllerParams sim;
+  ControllerParams real;
+  real.imu = {ImuAxis::Pitch, 1.0, ImuAxis::Roll, -1.0};
+  BallRollingController a{sim}, b{real};
+  for (int t = 0; t < 300; ++t) {
+    const double roll = 15.0 * std::sin(0.02 * t), pitch = 8.0 * std::cos(0.03 * t);
+    // The real IMU reports (its roll, its pitch) = (-robot pitch, robot roll).
+    EXPECT_EQ(a.step({roll, pitch}), b.step({-pitch, roll})) << t;
+  }
+}
+
 }  // namespace
 }  // namespace scarab
