@@ -37,11 +37,11 @@
     </body>
     <body name="torso" childclass="robot" pos="0.55 0 0.4">
       <joint name="torso_free" type="free" armature="0" damping="0" frictionloss="0"/>
-      <geom name="thorax" size="0.068777 0.08 0.035" type="box" mass="1.551" material="shell"/>
-      <geom name="head" size="0.028311 0.056 0.028" pos="0.097088 0 0" type="box" mass="0.282" material="shell"/>
-      <geom name="abdomen" size="0.077912 0.09 0.035" pos="-0.139389 0 -0.032927" quat="0.976296 0 -0.21644 0" type="box" mass="0.987" material="shell"/>
+      <geom name="thorax" size="0.0826896 0.08 0.035" type="box" mass="1.551" material="shell"/>
+      <geom name="head" size="0.034038 0.056 0.028" pos="0.116728 0 0" type="box" mass="0.282" material="shell"/>
+      <geom name="abdomen" size="0.0936725 0.09 0.035" pos="-0.167586 0 -0.0395877" quat="0.976296 0 -0.21644 0" type="box" mass="0.987" material="shell"/>
       <site name="imu" pos="0 0 0" size="0.01"/>
-      <body name="L1_coxa" pos="0.087 0.082 -0.017" quat="0.918481 -0.0312034 -0.263045 0.293644">
+      <body name="L1_coxa" pos="0.0764 0.0928 -0.0194" quat="0.878495 -0.0672245 -0.445785 0.158127">
         <joint name="L1_BC" pos="0 0 0" axis="0 0 -1" ref="0.174533" range="-0.4 1.606"/>
         <geom name="L1_coxa" size="0.012 0.037219" pos="0.037219 0 0" quat="0.707107 0 -0.707107 0" type="capsule" mass="0.1"/>
         <body name="L1_femur" pos="0.074438 0 0" quat="0.793353 0 0.608761 0">
@@ -58,7 +58,7 @@
           </body>
         </body>
       </body>
-      <body name="L2_coxa" pos="-0.003 0.082 -0.017" quat="0.707061 0.291547 0.644205 -0.0080217">
+      <body name="L2_coxa" pos="0.0226 0.0928 -0.0194" quat="0.698925 0.0701919 0.513778 0.492553">
         <joint name="L2_BC" pos="0 0 0" axis="0 0 -1" ref="0.174533" range="-0.262 0.421"/>
         <geom name="L2_coxa" size="0.012 0.0320749" pos="0.0320749 0 0" quat="0.707107 0 -0.707107 0" type="capsule" mass="0.1"/>
         <body name="L2_femur" pos="0.0641499 0 0" quat="0.953717 0 0.300706 0">
@@ -71,7 +71,7 @@
           </body>
         </body>
       </body>
-      <body name="L3_coxa" pos="-0.087 0.082 -0.017" quat="0.461283 -0.0505564 0.531603 0.708562">
+      <body name="L3_coxa" pos="-0.0753 0.0928 -0.0194" quat="0.342813 -0.234894 0.36754 0.831997">
         <joint name="L3_BC" pos="0 0 0" axis="0 0 -1" range="-1.336 0.207"/>
         <geom name="L3_coxa" size="0.012 0.0614265" pos="0.0614265 0 0" quat="0.707107 0 -0.707107 0" type="capsule" mass="0.1"/>
         <body name="L3_femur" pos="0.122853 0 0" quat="0.953717 0 0.300706 0">
@@ -84,7 +84,7 @@
           </body>
         </body>
       </body>
-      <body name="R1_coxa" pos="0.087 -0.082 -0.017" quat="0.918481 0.0312034 -0.263045 -0.293644">
+      <body name="R1_coxa" pos="0.0764 -0.0928 -0.0194" quat="0.878495 0.0672245 -0.445785 -0.158127">
         <joint name="R1_BC" pos="0 0 0" axis="0 0 1" ref="0.174533" range="-0.4 1.606"/>
         <geom name="R1_coxa" size="0.012 0.037219" pos="0.037219 0 0" quat="0.707107 0 -0.707107 0" type="capsule" mass="0.1"/>
         <body name="R1_femur" pos="0.074438 0 0" quat="0.793353 0 0.608761 0">
@@ -101,7 +101,7 @@
           </body>
         </body>
       </body>
-      <body name="R2_coxa" pos="-0.003 -0.082 -0.017" quat="0.707061 -0.291547 0.644205 0.0080217">
+      <body name="R2_coxa" pos="0.0226 -0.0928 -0.0194" quat="0.698925 -0.0701919 0.513778 -0.492553">
         <joint name="R2_BC" pos="0 0 0" axis="0 0 1" ref="0.174533" range="-0.262 0.421"/>
         <geom name="R2_coxa" size="0.012 0.0320749" pos="0.0320749 0 0" quat="0.707107 0 -0.707107 0" type="capsule" mass="0.1"/>
         <body name="R2_femur" pos="0.0641499 0 0" quat="0.953717 0 0.300706 0">
@@ -114,7 +114,7 @@
           </body>
         </body>
       </body>
-      <body name="R3_coxa" pos="-0.087 -0.082 -0.017" quat="0.461283 0.0505564 0.531603 -0.708562">
+      <body name="R3_coxa" pos="-0.0753 -0.0928 -0.0194" quat="0.342813 0.234894 0.36754 -0.831997">
         <joint name="R3_BC" pos="0 0 0" axis="0 0 1" range="-1.336 0.207"/>
         <geom name="R3_coxa" size="0.012 0.0614265" pos="0.0614265 0 0" quat="0.707107 0 -0.707107 0" type="capsule" mass="0.1"/>
         <body name="R3_femur" pos="0.122853 0 0" quat="0.953717 0 0.300706 0">

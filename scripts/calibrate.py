@@ -1,36 +1,48 @@
 #!/usr/bin/python3
-"""One-off calibration of the robot's unknown geometry (issue "Faithful ALPHA").
+"""Calibration of the robot's unknown geometry (issue "Faithful ALPHA").
 
 What may be calibrated: only what no public source gives (the coxa mounts,
 hip positions, body length and the initial pitch of the posture), only on
 the default condition (soft ball, flat floor, FL legs, LCPG+ROC) and only on
 development seeds (1-500). Every other condition is then a prediction.
 
-Objective (written down before the search): over the seeds used, the number
-of successful trials (ball rolled 3 m) first; among equals, the mean speed
-closest to the middle of the paper's band, 15 cm/s; trials that fail count
-by the distance the ball rolled while the robot stayed with it (a trial
-that ends within 5 s or moves the ball faster than 30 cm/s was a kick, not
-rolling, and counts zero). Random search, candidates from a fixed
-seed, so the search itself replays.
+Objective (written down before the search):
+1. The paper's rolling posture, checked after the settling (0.1 s into the
+   gait): both front feet on the ground, at least three of the four middle
+   and hind feet on the ball (--require-body-on-ball: the body leaning on
+   the ball too; of 648 uniform candidates none had both, so it is off by
+   default). A candidate without it scores nothing (--no-posture-gate skips
+   this step).
+2. Over the seeds used, the number of successful trials (ball rolled 3 m);
+3. among equals, the mean speed closest to the middle of the paper's band,
+   15 cm/s; trials that fail count by the distance the ball had rolled 2 s
+   before the failure, i.e. while the robot was still with it (the last
+   seconds of a fall, when the ball runs away, do not count), and zero if
+   that took less than 3 s.
+Random search, candidates from a fixed seed, so the search itself replays.
 
-Usage: scripts/calibrate.py SCARAB_BINARY CANDIDATES SEEDS [JOBS [SEARCH_SEED]]
-Prints the best candidate as --set arguments and a table of all candidates.
+Usage: scripts/calibrate.py SCARAB CANDIDATES SEEDS [--jobs J] [--search-seed S]
+                            [--centre FILE [--spread F]] [--no-posture-gate] [--require-body-on-ball]
+SEEDS: comma-separated, 1-500. --centre FILE: one line of --set arguments
+(the best of a broad search); candidates are then drawn around it (normal,
+--spread of each range, default a tenth): the local refinement. Prints one line per candidate
+and the best as --set arguments.
 """
+import argparse
+import csv
 import json
 import random
 import subprocess
-import sys
 import tempfile
 from concurrent.futures import ThreadPoolExecutor
 
 RANGES = {
     "world.robot.mount_yaw_deg.front": (20.0, 60.0),
-    "world.robot.mount_yaw_deg.middle": (0.0, 45.0),
-    "world.robot.mount_yaw_deg.hind": (-60.0, -20.0),
-    "world.robot.mount_depression_deg.front": (-45.0, 10.0),
-    "world.robot.mount_depression_deg.middle": (10.0, 70.0),
-    "world.robot.mount_depression_deg.hind": (10.0, 60.0),
+    "world.robot.mount_yaw_deg.middle": (-45.0, 45.0),
+    "world.robot.mount_yaw_deg.hind": (-80.0, -20.0),
+    "world.robot.mount_depression_deg.front": (-60.0, 20.0),
+    "world.robot.mount_depression_deg.middle": (0.0, 80.0),
+    "world.robot.mount_depression_deg.hind": (0.0, 80.0),
     "world.robot.mount_twist_deg.front": (-45.0, 10.0),
     "world.robot.mount_twist_deg.middle": (0.0, 90.0),
     "world.robot.mount_twist_deg.hind": (20.0, 90.0),
@@ -42,56 +54,126 @@ RANGES = {
     "world.robot.body_length_m": (0.30, 0.45),
     "trial.initial_pitch_deg": (45.0, 75.0),
 }
-TIME_LIMIT_S = 20.0
+TIME_LIMIT_S = 40.0
+POSTURE_CHECK_S = 0.1
 # A candidate is tried on the later seeds only if the first rolled this far.
-PROMISING_M = 0.4
+PROMISING_M = 0.3
+FALL_MARGIN_S = 2.0
+BAD = {"success": False, "ball_distance_m": 0.0, "mean_speed_mps": 0.0, "credited_m": 0.0}
 
 
-def trial(binary, setting, seed):
+def run(binary, setting, seed, time_limit_s):
+    """One trial; returns (result.json, timeseries rows)."""
     with tempfile.TemporaryDirectory() as out:
-        args = [binary, "run", "--seed", str(seed), "--out", out, "--set", f"trial.time_limit_s={TIME_LIMIT_S}"]
+        args = [binary, "run", "--seed", str(seed), "--out", out, "--set", f"trial.time_limit_s={time_limit_s}"]
         for k, v in setting.items():
             args += ["--set", f"{k}={v:.4f}"]
         subprocess.run(args, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
         try:
             with open(f"{out}/result.json") as f:
-                return json.load(f)
+                result = json.load(f)
+            with open(f"{out}/timeseries.csv") as f:
+                rows = list(csv.DictReader(f))
+            return result, rows
         except (OSError, ValueError):
-            return {"success": False, "ball_distance_m": 0.0, "mean_speed_mps": 0.0}
+            return None, []
+
+
+def paper_posture(binary, setting, seed, body_on_ball):
+    """Front feet on the ground, 3 of 4 middle/hind feet on the ball (and the body on it)."""
+    result, rows = run(binary, setting, seed, POSTURE_CHECK_S)
+    if not result or not rows:
+        return False
+    first = rows[0]
+    on_ball = sum(first[f"contact.{leg}"] == "ball" for leg in ("L2", "L3", "R2", "R3"))
+    return ((first["body_on_ball"] == "1" or not body_on_ball) and first["contact.L1"] == "ground" and
+            first["contact.R1"] == "ground" and on_ball >= 3)
+
+
+def credited_distance(result, rows):
+    """Distance rolled FALL_MARGIN_S before a failure (all of it on success)."""
+    if result["success"] or result.get("failure") == "timeout":
+        return result["ball_distance_m"]
+    cutoff = result["duration_s"] - FALL_MARGIN_S
+    if cutoff < 3.0:
+        return 0.0
+    credited = 0.0
+    for row in rows:
+        if float(row["time_s"]) > cutoff:
+            break
+        credited = float(row["ball_distance_m"])
+    return credited
+
+
+def trial(binary, setting, seed):
+    result, rows = run(binary, setting, seed, TIME_LIMIT_S)
+    if not result:
+        return dict(BAD)
+    result["credited_m"] = credited_distance(result, rows)
+    return result
 
 
 def score(results):
     wins = sum(r["success"] for r in results)
-    dist = sum(r["ball_distance_m"] for r in results
-               if r.get("duration_s", 0.0) >= 5.0 and r["mean_speed_mps"] <= 0.3)
     speeds = [100 * r["mean_speed_mps"] for r in results if r["success"]]
     band = -abs(sum(speeds) / len(speeds) - 15.0) if speeds else -100.0
-    return (wins, band if wins else dist)
+    return (wins, band if wins else sum(r["credited_m"] for r in results))
+
+
+def candidates_from(args, rng):
+    spread = args.spread
+    if not args.centre:
+        return [{k: rng.uniform(*r) for k, r in RANGES.items()} for _ in range(args.candidates)]
+    words = open(args.centre).read().split()
+    centre = {k: float(v) for k, v in (w.split("=") for w in words if w != "--set")}
+
+    def near(k, r):
+        lo, hi = r
+        return min(hi, max(lo, centre[k] + rng.gauss(0.0, spread * (hi - lo))))
+
+    return [dict(centre)] + [{k: near(k, r) for k, r in RANGES.items()} for _ in range(args.candidates - 1)]
 
 
 def main():
-    binary, n, seeds = sys.argv[1], int(sys.argv[2]), [int(s) for s in sys.argv[3].split(",")]
-    jobs = int(sys.argv[4]) if len(sys.argv) > 4 else 2
-    assert all(1 <= s <= 500 for s in seeds), "calibration uses development seeds 1-500 only"
-    rng = random.Random(int(sys.argv[5]) if len(sys.argv) > 5 else 20261213)
-    candidates = [{k: rng.uniform(*r) for k, r in RANGES.items()} for _ in range(n)]
+    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    p.add_argument("binary")
+    p.add_argument("candidates", type=int)
+    p.add_argument("seeds")
+    p.add_argument("--jobs", type=int, default=2)
+    p.add_argument("--search-seed", type=int, default=20261213)
+    p.add_argument("--centre")
+    p.add_argument("--no-posture-gate", action="store_true")
+    p.add_argument("--require-body-on-ball", action="store_true")
+    p.add_argument("--spread", type=float, default=0.1, help="refinement: sd as a fraction of each range")
+    args = p.parse_args()
+    seeds = [int(s) for s in args.seeds.split(",")]
+    if not all(1 <= s <= 500 for s in seeds):
+        p.error("calibration uses development seeds 1-500 only")
+    candidates = candidates_from(args, random.Random(args.search_seed))
+
     def evaluate(c):
+        if not args.no_posture_gate and not paper_posture(args.binary, c, seeds[0], args.require_body_on_ball):
+            return None
+        res = [trial(args.binary, c, seeds[0])]
         # Later seeds only for a candidate that rolled the ball on the first.
-        res = [trial(binary, c, seeds[0])]
-        if res[0]["ball_distance_m"] >= PROMISING_M and score(res)[1] != 0:
-            res += [trial(binary, c, s) for s in seeds[1:]]
+        if res[0]["credited_m"] >= PROMISING_M:
+            res += [trial(args.binary, c, s) for s in seeds[1:]]
         else:
-            res += [res[0]] * (len(seeds) - 1)  # counted as equally bad
+            res += [res[0]] * (len(seeds) - 1)
         return res
 
-    with ThreadPoolExecutor(jobs) as pool:
-        futures = [pool.submit(evaluate, c) for c in candidates]
-        scored = []
-        for c, f in zip(candidates, futures):
-            res = f.result()
+    scored = []
+    with ThreadPoolExecutor(args.jobs) as pool:
+        for c, res in zip(candidates, pool.map(evaluate, candidates)):
+            sets = " ".join(f"--set {k}={v:.4f}" for k, v in c.items())
+            if res is None:
+                print("no-posture", sets, flush=True)
+                continue
             scored.append((score(res), c, res))
-            print(score(res), [round(r["ball_distance_m"], 2) for r in res],
-                  " ".join(f"--set {k}={v:.4f}" for k, v in c.items()), flush=True)
+            print(score(res), [round(r["credited_m"], 2) for r in res], sets, flush=True)
+    if not scored:
+        print("best none: no candidate has the paper's posture")
+        return
     scored.sort(key=lambda t: t[0], reverse=True)
     best = scored[0]
     print("best", best[0], [round(100 * r["mean_speed_mps"], 1) for r in best[2]])

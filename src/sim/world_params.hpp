@@ -95,9 +95,9 @@ struct RobotParams {
   /// proportions of paper-facts scaled to this mean. Range [0.1, 1].
   double leg_length_m = 0.35;
   /// Body length head + thorax + abdomen, m; split in the beetle's
-  /// proportions 3.75 : 9.11 : 10.32. Our choice (ALPHA's geometry is not
-  /// available): calibrated with the mounts below. Range [0.1, 2].
-  double body_length_m = 0.35;
+  /// proportions 3.75 : 9.11 : 10.32. ALPHA's is in no public source:
+  /// calibrated with the mounts below. Range [0.1, 2].
+  double body_length_m = 0.4208;
   double thorax_width_m = 0.16;   ///< Range [0.02, 1].
   double abdomen_width_m = 0.18;  ///< Range [0.02, 1].
   double body_height_m = 0.07;    ///< Range [0.01, 0.5].
@@ -111,27 +111,26 @@ struct RobotParams {
   double segment_radius_m = 0.012;
   /// Foot sphere radius, m (textured rubber cap). Range [0.003, 0.1].
   double foot_radius_m = 0.018;
-  /// Coxa mounts (front, middle, hind). ALPHA's leg geometry is not
-  /// available, so these three angles per group are our calibration: chosen
-  /// once (a search over mount angles and hip positions on the default
-  /// and the rigid ball with FL+SM, seeds 1-2) so that the paper's rolling posture biases put the
-  /// front feet on the ground and the middle and hind feet on the ball, with
-  /// the body head down against it; then fixed for every condition.
+  /// Coxa mounts (front, middle, hind). ALPHA's leg geometry is in no
+  /// public source, so these angles, the hip positions, the body length and
+  /// the initial pitch are our one calibration (scripts/calibrate.py, its
+  /// objective in the script; ARCHITECTURE.md "Calibration"): on the default
+  /// condition only, seeds 1-2 only; fixed for every condition.
   /// Direction of each leg at BC = 0, degrees from lateral, positive towards
   /// the head: the front legs point forward, the hind legs backward.
-  std::array<double, kLegGroupCount> mount_yaw_deg{40.4, 25.0, -43.5};
+  std::array<double, kLegGroupCount> mount_yaw_deg{45.588, -8.1603, -58.7151};
   /// Ventral tilt of each leg group's coxa (and so of its BC axis), degrees:
   /// the middle and hind legs leave the body from below, towards the ball.
-  std::array<double, kLegGroupCount> mount_depression_deg{-24.9, 56.3, 34.2};
+  std::array<double, kLegGroupCount> mount_depression_deg{-44.8628, 32.2932, 40.0052};
   /// Twist of each group's coxa about its own axis, degrees (front, middle,
   /// hind): turns the BC axis away from the dorsal direction.
-  std::array<double, kLegGroupCount> mount_twist_deg{-18.6, 90.0, 58.7};
+  std::array<double, kLegGroupCount> mount_twist_deg{-33.1384, 56.8533, 36.0277};
   /// Hip (BC axis) position along the body axis, m from the thorax centre,
   /// positive towards the head (front, middle, hind).
-  std::array<double, kLegGroupCount> hip_x_m{0.087, -0.003, -0.087};
+  std::array<double, kLegGroupCount> hip_x_m{0.0764, 0.0226, -0.0753};
   /// Lateral and vertical hip offset from the body axis, m.
-  double hip_y_m = 0.082;
-  double hip_z_m = -0.017;
+  double hip_y_m = 0.0928;
+  double hip_z_m = -0.0194;
   ServoParams servo;
 };
 

@@ -2,11 +2,11 @@
 // honest physics (issue "Faithful ALPHA"). The paper's outcome (the ball
 // rolled 3 m at 10-20 cm/s) is NOT reproduced yet; these tests pin the
 // mechanism we measure instead, so that a change to it is seen:
-// the robot stays on the ball (middle/hind feet on it), the body does not
-// lean on it, the front feet carry most of the weight, the hind feet more
-// than the middle feet (paper Fig. 3), and the ball moves, slowly, because
-// the pitch pathway cuts the middle and hind legs' BC amplitude most of the
-// time (see the issue note). Nothing here is tuned per condition.
+// the robot stays on the ball (a middle or hind foot on it), the body does
+// not lean on it, the front feet carry most of the weight, the hind feet
+// more than the middle feet (paper Fig. 3), and the ball moves about 3 cm/s
+// for about 40 s, until a 12 s window without 0.15 m of progress ends the
+// trial (see the issue note). Nothing here is tuned per condition.
 #include <gtest/gtest.h>
 
 #include <numeric>
@@ -43,17 +43,18 @@ TEST(Outcomes, DefaultScenarioStaysOnTheBallAndPushesIt) {
     const TrialOutcome o = run_trial(s);
     const std::string json = result_to_json(o).dump();
     EXPECT_NE(o.result.failure, Failure::SimUnstable) << json;
-    EXPECT_GT(o.result.ball_distance_m, 0.1) << json;
-    EXPECT_GT(o.result.duration_s, 10.0) << json;
+    EXPECT_GT(o.result.ball_distance_m, 0.5) << json;
+    EXPECT_GT(o.result.duration_s, 20.0) << json;
+    EXPECT_LT(o.result.mean_speed_mps, 0.10) << json;  // the paper's 10-20 cm/s not reached
     const ContactSummary c = summarise(o);
     EXPECT_GT(c.feet_on_ball_share, 0.9) << "seed " << seed;
+    EXPECT_LT(c.body_on_ball_share, 0.05) << "seed " << seed;
     const auto& f = c.mean_force_n;
     const double hind = f[index(Leg::L3)] + f[index(Leg::R3)];
     const double middle = f[index(Leg::L2)] + f[index(Leg::R2)];
     const double front = f[index(Leg::L1)] + f[index(Leg::R1)];
     EXPECT_GT(hind, middle) << "seed " << seed;  // paper Fig. 3
     EXPECT_GT(front, hind) << "seed " << seed;
-    EXPECT_GT(o.result.pitch_activation, 0.5) << json;
   }
 }
 
