@@ -17,6 +17,56 @@ double clamp_to(double value, const JointRange& range) {
   return neuron::piecewise_linear(value, range.min_rad, range.max_rad);
 }
 
+struct LegTargets {
+  double bc, cf, ft;  // motor-neuron activities before the joint limits, rad
+};
+
+/// Motor neurons of one leg: bias + weight * premotor output; ROC scales the
+/// BC amplitude (Eq. 10-11), stretches the low side's front leg (Eq. 5-6)
+/// and holds the middle and hind legs while tilted.
+LegTargets motor_neurons(const ControllerParams& p, Leg leg, const PfnState& pfn, const RocOutput& roc) {
+  const LegGroup group = group_of(leg);
+  const LegGroupParams& g = p.motor.groups[index(group)];
+  const double bc_drive = g.bc_from_p12 ? pfn.cf_drive : pfn.bc_drive;
+  const double cf_drive = g.bc_from_p12 ? pfn.bc_drive : pfn.cf_drive;
+  const LegTargets bias{deg_to_rad(g.bc_bias_deg), deg_to_rad(g.cf_bias_deg), deg_to_rad(g.ft_bias_deg)};
+  const double overall = p.motor.overall_amplitude_rad;
+  const double scale = group == LegGroup::Front ? roc.sf_front : roc.sf_back;
+  LegTargets t{bias.bc + scale * overall * g.bc_amplitude * bc_drive,
+               bias.cf + overall * g.cf_amplitude * cf_drive,
+               bias.ft + overall * g.ft_amplitude * cf_drive};
+  if (group == LegGroup::Front) {
+    const double m = is_left(leg) ? roc.m_left : roc.m_right;
+    t.cf -= p.roc.k_cf_rad_per_deg * m;
+    t.ft -= p.roc.k_ft_rad_per_deg * m;
+  } else if (roc.roll_inhibition) {
+    t = bias;  // shunting inhibition
+  }
+  return t;
+}
+
+/// The leg's commanded swing: the PC neuron whose ramp drives its CF is high
+/// (PC1 for every leg in the authors' wiring; for a wiring in which CF
+/// follows PC2, PC2's undelayed step).
+bool commanded_swing(const LegGroupParams& g, const PfnState& pfn) {
+  return (g.bc_from_p12 == g.walk_backward ? pfn.pc2 : pfn.pc1) > 0.0;
+}
+
+void write_leg_signals(double* sig, const CpgState& cpg, const PfnState& pfn, const LegTargets& t,
+                       bool swing) {
+  sig[0] = cpg.output[0];
+  sig[1] = cpg.output[1];
+  sig[2] = pfn.pc1;
+  sig[3] = pfn.pc2;
+  sig[4] = pfn.ramp1.value;
+  sig[5] = pfn.pc2_ramp_delayed;
+  for (std::size_t k = 0; k < kPsnNeuronCount; ++k) sig[6 + k] = pfn.psn[k];
+  sig[18] = t.bc;
+  sig[19] = t.cf;
+  sig[20] = t.ft;
+  sig[kSwingLegSignal] = swing ? 1.0 : 0.0;
+}
+
 }  // namespace
 
 BallRollingController::BallRollingController(const ControllerParams& params) : params_(params) {
@@ -59,12 +109,9 @@ const JointArray& BallRollingController::step(const Observation& observation) {
   // then the rolling MI.
   const bool starting = s.step_count < params_.tripod_delay_steps;
   const double mi = starting ? params_.cpg.startup_modulatory_input : params_.cpg.modulatory_input;
-  const double overall = params_.motor.overall_amplitude_rad;
   for (Leg leg : kAllLegs) {
     const std::size_t l = index(leg);
-    const LegGroup group = group_of(leg);
-    const LegGroupParams& g = params_.motor.groups[index(group)];
-
+    const LegGroupParams& g = params_.motor.groups[index(group_of(leg))];
     // Tripod by delayed activation: the second tripod's CPGs stay at their
     // initial outputs for tripod_delay_steps steps.
     const bool first_tripod =
@@ -72,47 +119,11 @@ const JointArray& BallRollingController::step(const Observation& observation) {
     if (first_tripod || !starting) cpg_step(params_.cpg, mi, s.cpg[l]);
     PfnState& pfn = s.pfn[l];
     pfn_step(params_.pfn, s.cpg[l].output[0], g.walk_backward, pfn);
-
-    // Motor neurons: bias + weight * PSN output (ROC scales the BC amplitude,
-    // Eq. 10-11, and stretches the low side's front leg, Eq. 5-6).
-    const double bc_drive = g.bc_from_p12 ? pfn.cf_drive : pfn.bc_drive;
-    const double cf_drive = g.bc_from_p12 ? pfn.bc_drive : pfn.cf_drive;
-    const double bc_bias = deg_to_rad(g.bc_bias_deg);
-    const double cf_bias = deg_to_rad(g.cf_bias_deg);
-    const double ft_bias = deg_to_rad(g.ft_bias_deg);
-    const double scale = group == LegGroup::Front ? roc.sf_front : roc.sf_back;
-    double bc = bc_bias + scale * overall * g.bc_amplitude * bc_drive;
-    double cf = cf_bias + overall * g.cf_amplitude * cf_drive;
-    double ft = ft_bias + overall * g.ft_amplitude * cf_drive;
-    if (group == LegGroup::Front) {
-      const double m = is_left(leg) ? roc.m_left : roc.m_right;
-      cf -= params_.roc.k_cf_rad_per_deg * m;
-      ft -= params_.roc.k_ft_rad_per_deg * m;
-    } else if (roc.roll_inhibition) {
-      // Shunting inhibition: middle and hind legs held at their biases.
-      bc = bc_bias;
-      cf = cf_bias;
-      ft = ft_bias;
-    }
-    s.targets[joint_index(leg, Joint::BC)] = clamp_to(bc, g.bc_range);
-    s.targets[joint_index(leg, Joint::CF)] = clamp_to(cf, g.cf_range);
-    s.targets[joint_index(leg, Joint::FT)] = clamp_to(ft, g.ft_range);
-
-    // The leg's commanded swing: the PC neuron whose ramp drives its CF is
-    // high (PC1 for every leg in the authors' wiring).
-    const bool swing = (g.bc_from_p12 == g.walk_backward ? pfn.pc2 : pfn.pc1) > 0.0;
-    double* sig = s.signals.data() + l * kLegSignals;
-    sig[0] = s.cpg[l].output[0];
-    sig[1] = s.cpg[l].output[1];
-    sig[2] = pfn.pc1;
-    sig[3] = pfn.pc2;
-    sig[4] = pfn.ramp1.value;
-    sig[5] = pfn.pc2_ramp_delayed;
-    for (std::size_t k = 0; k < kPsnNeuronCount; ++k) sig[6 + k] = pfn.psn[k];
-    sig[18] = bc;
-    sig[19] = cf;
-    sig[20] = ft;
-    sig[21] = swing ? 1.0 : 0.0;
+    const LegTargets t = motor_neurons(params_, leg, pfn, roc);
+    s.targets[joint_index(leg, Joint::BC)] = clamp_to(t.bc, g.bc_range);
+    s.targets[joint_index(leg, Joint::CF)] = clamp_to(t.cf, g.cf_range);
+    s.targets[joint_index(leg, Joint::FT)] = clamp_to(t.ft, g.ft_range);
+    write_leg_signals(s.signals.data() + l * kLegSignals, s.cpg[l], pfn, t, commanded_swing(g, pfn));
   }
 
   double* glob = s.signals.data() + kGlobalBase;
