@@ -36,7 +36,9 @@ struct Viewer {
   mjrContext context;
   mjvPerturb perturb;
   bool paused = false;
-  bool step_once = false;
+  /// Single steps asked for while paused and not yet taken: presses that
+  /// arrive together (e.g. during a reset) each count.
+  int steps_pending = 0;
   bool reset = false;
   bool help = false;
   bool left = false, right = false, middle = false;
@@ -50,7 +52,7 @@ void on_key(GLFWwindow* window, int key, int, int action, int) {
   if (action == GLFW_RELEASE) return;
   Viewer& v = *viewer_of(window);
   if (key == GLFW_KEY_SPACE) v.paused = !v.paused;
-  if (key == GLFW_KEY_RIGHT && v.paused) v.step_once = true;
+  if (key == GLFW_KEY_RIGHT && v.paused) ++v.steps_pending;
   if (key == GLFW_KEY_BACKSPACE) v.reset = true;
   if (key == GLFW_KEY_F1) v.help = !v.help;
   if (key == GLFW_KEY_ESCAPE) glfwSetWindowShouldClose(window, 1);
@@ -181,14 +183,15 @@ int run_view(const ViewOptions& o) {
     const mjModel* m = world.model();
     const double control_dt = 1.0 / v.scenario.controller.control_rate_hz;
     if (v.paused) sim_budget = 0.0;
-    while ((!v.paused && sim_budget >= control_dt) || v.step_once) {
+    while ((!v.paused && sim_budget >= control_dt) || v.steps_pending > 0) {
       sim_budget -= control_dt;
-      v.step_once = false;
+      if (v.steps_pending > 0) --v.steps_pending;
       mju_zero(world.data()->xfrc_applied, 6 * m->nbody);
       mjv_applyPerturbPose(world.model(), world.data(), &v.perturb, 0);
       mjv_applyPerturbForce(world.model(), world.data(), &v.perturb);
       if (v.runner->finished()) {
         v.paused = true;
+        v.steps_pending = 0;
         break;
       }
       const experiments::TrialSample& s = v.runner->step();
