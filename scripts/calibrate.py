@@ -23,6 +23,7 @@ Random search, candidates from a fixed seed, so the search itself replays.
 
 Usage: scripts/calibrate.py SCARAB CANDIDATES SEEDS [--jobs J] [--search-seed S]
                             [--centre FILE [--spread F]] [--no-posture-gate] [--require-body-on-ball]
+                            [--scenario FILE] [--time-limit S]
 SEEDS: comma-separated, 1-500. --centre FILE: one line of --set arguments
 (the best of a broad search); candidates are then drawn around it (normal,
 --spread of each range, default a tenth): the local refinement. Prints one line per candidate
@@ -54,7 +55,7 @@ RANGES = {
     "world.robot.body_length_m": (0.30, 0.45),
     "trial.initial_pitch_deg": (45.0, 75.0),
 }
-TIME_LIMIT_S = 40.0
+TIME_LIMIT_S = [20.0]  # --time-limit
 POSTURE_CHECK_S = 0.1
 # A candidate is tried on the later seeds only if the first rolled this far.
 PROMISING_M = 0.3
@@ -62,10 +63,14 @@ FALL_MARGIN_S = 2.0
 BAD = {"success": False, "ball_distance_m": 0.0, "mean_speed_mps": 0.0, "credited_m": 0.0}
 
 
-def run(binary, setting, seed, time_limit_s):
+SCENARIO = []  # ["--scenario", FILE] when a controller file is given
+
+
+def run(binary, setting, seed, time_limit_s, scenario=True):
     """One trial; returns (result.json, timeseries rows)."""
     with tempfile.TemporaryDirectory() as out:
         args = [binary, "run", "--seed", str(seed), "--out", out, "--set", f"trial.time_limit_s={time_limit_s}"]
+        args += SCENARIO if scenario else []
         for k, v in setting.items():
             args += ["--set", f"{k}={v:.4f}"]
         subprocess.run(args, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
@@ -81,7 +86,9 @@ def run(binary, setting, seed, time_limit_s):
 
 def paper_posture(binary, setting, seed, body_on_ball):
     """Front feet on the ground, 3 of 4 middle/hind feet on the ball (and the body on it)."""
-    result, rows = run(binary, setting, seed, POSTURE_CHECK_S)
+    # The posture is the biases' and does not depend on the motor factors:
+    # checked with the default controller, whose first step moves the legs least.
+    result, rows = run(binary, setting, seed, POSTURE_CHECK_S, scenario=False)
     if not result or not rows:
         return False
     first = rows[0]
@@ -106,7 +113,7 @@ def credited_distance(result, rows):
 
 
 def trial(binary, setting, seed):
-    result, rows = run(binary, setting, seed, TIME_LIMIT_S)
+    result, rows = run(binary, setting, seed, TIME_LIMIT_S[0])
     if not result:
         return dict(BAD)
     result["credited_m"] = credited_distance(result, rows)
@@ -145,7 +152,12 @@ def main():
     p.add_argument("--no-posture-gate", action="store_true")
     p.add_argument("--require-body-on-ball", action="store_true")
     p.add_argument("--spread", type=float, default=0.1, help="refinement: sd as a fraction of each range")
+    p.add_argument("--scenario", help="a scenario file for every trial (e.g. another controller's factors)")
+    p.add_argument("--time-limit", type=float, default=20.0, help="simulated seconds per trial")
     args = p.parse_args()
+    TIME_LIMIT_S[0] = args.time_limit
+    if args.scenario:
+        SCENARIO.extend(["--scenario", args.scenario])
     seeds = [int(s) for s in args.seeds.split(",")]
     if not all(1 <= s <= 500 for s in seeds):
         p.error("calibration uses development seeds 1-500 only")
