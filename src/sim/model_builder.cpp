@@ -73,10 +73,17 @@ struct RobotGeom {
   bool soft_pad = false;
 };
 
-std::string friction5(double sliding, double rolling = 0.0001) {
+// Torsional friction of every pair, m (MuJoCo's default), and the rolling
+// friction of pairs that have none (condim 3 ignores it), m.
+constexpr double kTorsionalFrictionM = 0.005;
+constexpr double kNoRollingFrictionM = 0.0001;
+// Width of the ball contacts' impedance transition (solimp width), m.
+constexpr double kBallImpedanceWidthM = 0.001;
+
+std::string friction5(double sliding, double rolling) {
   std::ostringstream s;
   s.precision(6);
-  s << sliding << " " << sliding << " 0.005 " << rolling << " " << rolling;
+  s << sliding << " " << sliding << " " << kTorsionalFrictionM << " " << rolling << " " << rolling;
   return s.str();
 }
 
@@ -200,7 +207,7 @@ namespace {
 
 /// One explicit contact pair.
 void pair(std::ostringstream& x, const std::string& g1, const std::string& g2, double friction,
-          int condim = 3, double rolling = 0.0001, const std::string& solref = "",
+          int condim = 3, double rolling = kNoRollingFrictionM, const std::string& solref = "",
           const std::string& solimp = "") {
   x << "    <pair geom1=\"" << g1 << "\" geom2=\"" << g2 << "\" condim=\"" << condim
     << "\" friction=\"" << friction5(friction, rolling) << "\"";
@@ -216,8 +223,8 @@ bool neighbours(Leg a, Leg b) {
   return std::abs(ga - gb) == 1;
 }
 
-}  // namespace
-
+/// The <contact> section: every pair of geoms that can touch, with the
+/// friction of its two materials and, with the ball, the ball's compliance.
 std::string contact_pairs(const WorldParams& p, const std::vector<RobotGeom>& geoms) {
   const FrictionTable& t = p.friction;
   const bool rigid = p.ball_kind == BallKind::Rigid;
@@ -229,7 +236,7 @@ std::string contact_pairs(const WorldParams& p, const std::vector<RobotGeom>& ge
   std::ostringstream ball_ref, ball_imp;
   ball_ref.precision(6);
   ball_ref << p.ball.contact_timeconst_s << " " << p.ball.contact_dampratio;
-  ball_imp << p.ball.contact_impedance << " " << p.ball.contact_impedance << " 0.001";
+  ball_imp << p.ball.contact_impedance << " " << p.ball.contact_impedance << " " << kBallImpedanceWidthM;
   // A silicone pad adds its own compliance: the slower of the two.
   std::ostringstream pad_ref;
   pad_ref << std::max(p.feet.soft_pad_timeconst_s, p.ball.contact_timeconst_s) << " 1";
@@ -245,14 +252,14 @@ std::string contact_pairs(const WorldParams& p, const std::vector<RobotGeom>& ge
   pair(x, kBallGeom, kFloorGeom, ball_ground, 6, c_rr * r, ball_ref.str(), ball_imp.str());
   const bool wall = p.terrain_kind == TerrainKind::Wall;
   if (wall) {
-    pair(x, kBallGeom, kWallGeom, rigid ? t.fibreglass_ball_wall : t.pvc_ball_wall, 3, 0.0001,
+    pair(x, kBallGeom, kWallGeom, rigid ? t.fibreglass_ball_wall : t.pvc_ball_wall, 3, kNoRollingFrictionM,
          ball_ref.str(), ball_imp.str());
   }
   // Every robot geom with the ground, the ball and the wall.
   for (const RobotGeom& g : geoms) {
-    pair(x, g.name, kFloorGeom, friction_between(t, g.material, ground), 3, 0.0001,
+    pair(x, g.name, kFloorGeom, friction_between(t, g.material, ground), 3, kNoRollingFrictionM,
          g.soft_pad ? pad_ground.str() : "");
-    pair(x, g.name, kBallGeom, friction_between(t, g.material, ball), 3, 0.0001,
+    pair(x, g.name, kBallGeom, friction_between(t, g.material, ball), 3, kNoRollingFrictionM,
          g.soft_pad ? pad_ref.str() : ball_ref.str(), ball_imp.str());
     if (wall) pair(x, g.name, kWallGeom, friction_between(t, g.material, Material::Wall));
   }
@@ -271,6 +278,8 @@ std::string contact_pairs(const WorldParams& p, const std::vector<RobotGeom>& ge
   x << "  </contact>\n";
   return x.str();
 }
+
+}  // namespace
 
 std::string build_world_mjcf(const WorldParams& p, const JointRanges& ranges) {
   const RobotParams& r = p.robot;

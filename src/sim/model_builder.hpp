@@ -26,6 +26,10 @@ using JointRanges = std::array<LegGroupParams, kLegGroupCount>;
 
 /// The MJCF document. The uneven terrain's heightfield is declared with its
 /// size; its elevations are filled after loading (World).
+/// Sliding friction between a robot material and a surface material (or
+/// shell on shell), from the world's friction table.
+double friction_between(const FrictionTable& table, Material robot, Material surface);
+
 std::string build_world_mjcf(const WorldParams& params, const JointRanges& ranges);
 
 /// Elevations of the uneven terrain, row-major, in [0, 1] of the
