@@ -41,7 +41,15 @@ TEST(RunCommand, WritesResultConfigAndTimeseriesAndReplays) {
     EXPECT_TRUE(result.contains(key)) << key;
   }
   EXPECT_EQ(result["seed"], 3);
-  EXPECT_GT(count_lines(read_file(a / "timeseries.csv")), 100);
+  const std::string series = read_file(a / "timeseries.csv");
+  EXPECT_GT(count_lines(series), 100);
+  // Contact forces, the body's touch of the ball and the one definition of
+  // ROC activity are logged per control step.
+  const std::string header = series.substr(0, series.find('\n'));
+  for (const char* column : {",force_n.L1,", ",force_n.R3,", ",body_on_ball,", ",roll_active,",
+                             ",pitch_active,", ",contact.L2,"}) {
+    EXPECT_NE(header.find(column), std::string::npos) << column;
+  }
   // Replaying the saved configuration gives the same result.
   const Result replay = scarab_cmd("run --scenario " + (a / "config.yaml").string() + " --out " + b.string(), dir);
   ASSERT_EQ(replay.exit_code, 0) << replay.err;
