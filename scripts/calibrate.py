@@ -7,8 +7,8 @@ the default condition (soft ball, flat floor, FL legs, LCPG+ROC) and only on
 development seeds (1-500). Every other condition is then a prediction.
 
 Objective (written down before the search):
-1. The paper's rolling posture, checked after the settling (0.1 s into the
-   gait): both front feet on the ground, at least three of the four middle
+1. The paper's rolling posture, checked after the settling (with the gait's
+   amplitude at zero, so the legs hold the posture): both front feet on the ground, at least three of the four middle
    and hind feet on the ball (--require-body-on-ball: the body leaning on
    the ball too; of 648 uniform candidates none had both, so it is off by
    default). A candidate without it scores nothing (--no-posture-gate skips
@@ -66,11 +66,14 @@ BAD = {"success": False, "ball_distance_m": 0.0, "mean_speed_mps": 0.0, "credite
 SCENARIO = []  # ["--scenario", FILE] when a controller file is given
 
 
-def run(binary, setting, seed, time_limit_s, scenario=True):
-    """One trial; returns (result.json, timeseries rows)."""
+def run(binary, setting, seed, time_limit_s, still=False):
+    """One trial; returns (result.json, timeseries rows). still: the gait's
+    amplitude set to zero, so the first sample shows the settled posture."""
     with tempfile.TemporaryDirectory() as out:
         args = [binary, "run", "--seed", str(seed), "--out", out, "--set", f"trial.time_limit_s={time_limit_s}"]
-        args += SCENARIO if scenario else []
+        args += SCENARIO
+        if still:
+            args += ["--set", "controller.motor.overall_amplitude_rad=0"]
         for k, v in setting.items():
             args += ["--set", f"{k}={v:.4f}"]
         subprocess.run(args, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
@@ -86,9 +89,7 @@ def run(binary, setting, seed, time_limit_s, scenario=True):
 
 def paper_posture(binary, setting, seed, body_on_ball):
     """Front feet on the ground, 3 of 4 middle/hind feet on the ball (and the body on it)."""
-    # The posture is the biases' and does not depend on the motor factors:
-    # checked with the default controller, whose first step moves the legs least.
-    result, rows = run(binary, setting, seed, POSTURE_CHECK_S, scenario=False)
+    result, rows = run(binary, setting, seed, POSTURE_CHECK_S, still=True)
     if not result or not rows:
         return False
     first = rows[0]
