@@ -27,6 +27,21 @@ TEST(ControllerYaml, DefaultFileHoldsTheDefaults) {
   EXPECT_EQ(controller_params_to_yaml(from_file), controller_params_to_yaml(ControllerParams{}));
 }
 
+TEST(ControllerYaml, RealRobotFilesLoadAndValidate) {
+  const std::string dir = std::string(SCARAB_SOURCE_DIR) + "/configs/controller/";
+  for (const char* file : {"alpha_robot_gains.yaml", "alpha_robot.yaml"}) {
+    SCOPED_TRACE(file);
+    const ControllerParams p = load_controller_params(dir + file);
+    EXPECT_EQ(validate(p), "");
+    // The real robot's factors: middle and hind BC 0.6, no overall 0.5.
+    EXPECT_DOUBLE_EQ(p.motor.overall_amplitude_rad, 1.0);
+    EXPECT_DOUBLE_EQ(p.motor.groups[index(LegGroup::Hind)].bc_amplitude, 0.6);
+  }
+  // The rolling pose: the hind legs' "grab" swings BC back by 0.8 rad.
+  const ControllerParams pose = load_controller_params(dir + "alpha_robot.yaml");
+  EXPECT_NEAR(deg_to_rad(pose.motor.groups[index(LegGroup::Hind)].bc_bias_deg), -0.8, 1e-3);
+}
+
 TEST(ControllerYaml, WrittenFileReadsBackBitForBit) {
   const auto dir = make_temp_dir();
   ControllerParams p;
