@@ -21,12 +21,6 @@ ControllerParams with_variant(ControllerVariant v) {
   return p;
 }
 
-std::vector<JointArray> run(BallRollingController& c, int steps, Observation obs = {}) {
-  std::vector<JointArray> out;
-  for (int t = 0; t < steps; ++t) out.push_back(c.step(obs));
-  return out;
-}
-
 /// Times (steps) of the upward zero crossings of a leg's CPG output o0.
 std::vector<long> upward_crossings(const std::vector<std::array<double, kLegCount>>& o0, Leg leg) {
   std::vector<long> times;
