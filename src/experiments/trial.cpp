@@ -177,7 +177,8 @@ const TrialSample& TrialRunner::step() {
     for (Joint j : kAllJoints) sample.joint_angles[joint_index(leg, j)] = world.joint_angle(leg, j);
   }
   sample.targets = targets;
-  sample.contacts = world.foot_contacts();
+  const sim::FeetReading feet = world.feet();
+  sample.contacts = feet.contact;
   sample.m_left = controller.signal_by_index(kMLeftSignal);
   sample.m_right = controller.signal_by_index(kMRightSignal);
   sample.sf_front = controller.signal_by_index(kSfFrontSignal);
@@ -186,7 +187,7 @@ const TrialSample& TrialRunner::step() {
   sample.roll_active = controller.signal_by_index(kRollActiveSignal) > 0.0;
   sample.pitch_active = controller.signal_by_index(kPitchActiveSignal) > 0.0;
   sample.body_on_ball = world.body_touches_ball();
-  sample.foot_normal_force_n = world.foot_normal_forces_n();
+  sample.foot_normal_force_n = feet.normal_force_n;
   for (std::size_t l = 0; l < kLegCount; ++l) {
     const auto& st = controller.state();
     sample.neural[l] = {st.cpg[l].output[0], st.cpg[l].output[1], st.pfn[l].psn[10], st.pfn[l].psn[11]};

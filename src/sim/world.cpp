@@ -164,35 +164,22 @@ Vec3 World::torso_position() const {
 
 double World::ball_radius() const { return model_->geom_size[3 * ball_geom_]; }
 
-std::array<FootContact, kLegCount> World::foot_contacts() const {
-  std::array<FootContact, kLegCount> out{};
-  for (int c = 0; c < data_->ncon; ++c) {
-    const mjContact& con = data_->contact[c];
-    for (std::size_t leg = 0; leg < kLegCount; ++leg) {
-      const int foot = foot_geom_[leg];
-      int other = -1;
-      if (con.geom1 == foot) other = con.geom2;
-      if (con.geom2 == foot) other = con.geom1;
-      if (other < 0) continue;
-      if (other == ball_geom_) {
-        out[leg] = FootContact::Ball;  // ball wins over ground if both
-      } else if (out[leg] == FootContact::None && model_->geom_bodyid[other] == 0) {
-        out[leg] = FootContact::Ground;
-      }
-    }
-  }
-  return out;
-}
-
-std::array<double, kLegCount> World::foot_normal_forces_n() const {
-  std::array<double, kLegCount> out{};
+FeetReading World::feet() const {
+  FeetReading out{};
   mjtNum force[6];
   for (int c = 0; c < data_->ncon; ++c) {
     const mjContact& con = data_->contact[c];
     for (std::size_t leg = 0; leg < kLegCount; ++leg) {
-      if (con.geom1 != foot_geom_[leg] && con.geom2 != foot_geom_[leg]) continue;
+      const int foot = foot_geom_[leg];
+      if (con.geom1 != foot && con.geom2 != foot) continue;
+      const int other = con.geom1 == foot ? con.geom2 : con.geom1;
+      if (other == ball_geom_) {
+        out.contact[leg] = FootContact::Ball;  // ball wins over ground if both
+      } else if (out.contact[leg] == FootContact::None && model_->geom_bodyid[other] == 0) {
+        out.contact[leg] = FootContact::Ground;
+      }
       mj_contactForce(model_, data_, c, force);  // force[0]: normal, contact frame
-      out[leg] += force[0];
+      out.normal_force_n[leg] += force[0];
     }
   }
   return out;

@@ -25,6 +25,13 @@ class SimError : public std::runtime_error {
 enum class FootContact { None = 0, Ground = 1, Ball = 2 };
 inline constexpr std::array<std::string_view, 3> kFootContactNames = {"none", "ground", "ball"};
 
+struct FeetReading {
+  /// What each foot touches (the ball wins over the ground if both).
+  std::array<FootContact, kLegCount> contact{};
+  /// Normal force of each foot's contacts (ground and ball), N.
+  std::array<double, kLegCount> normal_force_n{};
+};
+
 struct Vec3 {
   double x = 0.0, y = 0.0, z = 0.0;
 };
@@ -69,10 +76,9 @@ class World {
   Vec3 torso_position() const;
   double ball_radius() const;
 
-  /// Foot contacts from MuJoCo's contact list.
-  std::array<FootContact, kLegCount> foot_contacts() const;
-  /// Normal force of each foot geom's contacts (ground and ball), N.
-  std::array<double, kLegCount> foot_normal_forces_n() const;
+  /// Each foot's contact and normal force, from one pass over MuJoCo's
+  /// contact list.
+  FeetReading feet() const;
   /// True if a robot geom other than a foot or a leg touches the floor.
   bool body_touches_ground() const;
   /// True if the torso (thorax, head, abdomen) touches the ball.
