@@ -35,6 +35,21 @@ double geom_bottom(const mjModel* m, const mjData* d, int geom) {
 
 }  // namespace
 
+StanceFlags stance_of(const FootContacts& contacts) {
+  StanceFlags stance{};
+  for (Leg leg : kAllLegs) {
+    const sim::FootContact c = contacts[index(leg)];
+    stance[index(leg)] = c == (group_of(leg) == LegGroup::Front ? sim::FootContact::Ground : sim::FootContact::Ball);
+  }
+  return stance;
+}
+
+bool robot_on_ball(const FootContacts& contacts) {
+  const StanceFlags stance = stance_of(contacts);
+  return std::any_of(kAllLegs.begin(), kAllLegs.end(),
+                     [&](Leg l) { return group_of(l) != LegGroup::Front && stance[index(l)]; });
+}
+
 void place_robot(sim::World& world, const Scenario& s, const JointArray& posture) {
   mjModel* m = world.model();
   mjData* d = world.data();
@@ -194,16 +209,8 @@ const TrialSample& TrialRunner::step() {
   }
   sample.ball_distance_m = horizontal_distance(sample.ball, ball_start_);
 
-  // Support pattern: stance = front leg on the ground, middle/hind on the ball.
-  StanceFlags in_stance{};
-  bool any_ball = false;
-  for (Leg leg : kAllLegs) {
-    const auto c = sample.contacts[index(leg)];
-    const bool on_ball = c == sim::FootContact::Ball;
-    in_stance[index(leg)] = group_of(leg) == LegGroup::Front ? c == sim::FootContact::Ground : on_ball;
-    if (group_of(leg) != LegGroup::Front && on_ball) any_ball = true;
-  }
-  gait_.add(in_stance, sample.roll_active, sample.pitch_active);
+  gait_.add(stance_of(sample.contacts), sample.roll_active, sample.pitch_active);
+  const bool any_ball = robot_on_ball(sample.contacts);
   samples_.push_back(sample);
 
   // Monitors.

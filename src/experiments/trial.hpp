@@ -54,6 +54,15 @@ struct TrialResult {
   std::vector<double> wall_yaw_trace_deg;
 };
 
+using FootContacts = std::array<sim::FootContact, kLegCount>;
+
+/// Stance as the paper counts it (Fig. 1E): a front foot on the ground, a
+/// middle or hind foot on the ball.
+StanceFlags stance_of(const FootContacts& contacts);
+/// The one definition of "on the ball": a middle or hind foot on it (the
+/// body leaning on the ball is logged, not counted).
+bool robot_on_ball(const FootContacts& contacts);
+
 /// One row per control step.
 struct TrialSample {
   double time_s;
@@ -63,7 +72,7 @@ struct TrialSample {
   double roll_deg, pitch_deg, yaw_deg;
   JointArray joint_angles;
   JointArray targets;
-  std::array<sim::FootContact, kLegCount> contacts;
+  FootContacts contacts;
   double m_left, m_right, sf_front, sf_back;
   /// Per leg: CPG outputs o0, o1 and the PSN's BC and lift drives (P11, P12).
   std::array<std::array<double, 4>, kLegCount> neural;

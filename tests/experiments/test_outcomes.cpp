@@ -27,9 +27,7 @@ ContactSummary summarise(const TrialOutcome& o) {
   ContactSummary c;
   const double n = static_cast<double>(o.samples.size());
   for (const TrialSample& s : o.samples) {
-    bool on = false;
-    for (Leg leg : {Leg::L2, Leg::L3, Leg::R2, Leg::R3}) on |= s.contacts[index(leg)] == sim::FootContact::Ball;
-    c.feet_on_ball_share += on / n;
+    c.feet_on_ball_share += robot_on_ball(s.contacts) / n;
     c.body_on_ball_share += s.body_on_ball / n;
     for (std::size_t l = 0; l < kLegCount; ++l) c.mean_force_n[l] += s.foot_normal_force_n[l] / n;
   }
