@@ -78,22 +78,23 @@ void visit_fields(V& v, sim::SurfaceFriction& f) {
 }
 
 template <class V>
+void visit_fields(V& v, sim::BallSurfaceFriction& f) {
+  v.number("laminate", f.laminate, 0.0, 3.0);
+  v.number("soil", f.soil, 0.0, 3.0);
+  v.number("wall", f.wall, 0.0, 3.0);
+  v.number("rolling_laminate", f.rolling_laminate, 0.0, 0.5);
+  v.number("rolling_soil", f.rolling_soil, 0.0, 0.5);
+}
+
+template <class V>
 void visit_fields(V& v, sim::FrictionTable& t) {
   v.section("rubber", [&] { visit_fields(v, t.rubber); });
   v.section("fin_ray", [&] { visit_fields(v, t.fin_ray); });
   v.section("silicone", [&] { visit_fields(v, t.silicone); });
   v.section("shell", [&] { visit_fields(v, t.shell); });
-  v.number("pvc_ball_laminate", t.pvc_ball_laminate, 0.0, 3.0);
-  v.number("pvc_ball_soil", t.pvc_ball_soil, 0.0, 3.0);
-  v.number("pvc_ball_wall", t.pvc_ball_wall, 0.0, 3.0);
-  v.number("fibreglass_ball_laminate", t.fibreglass_ball_laminate, 0.0, 3.0);
-  v.number("fibreglass_ball_soil", t.fibreglass_ball_soil, 0.0, 3.0);
-  v.number("fibreglass_ball_wall", t.fibreglass_ball_wall, 0.0, 3.0);
+  v.section("pvc_ball", [&] { visit_fields(v, t.pvc_ball); });
+  v.section("fibreglass_ball", [&] { visit_fields(v, t.fibreglass_ball); });
   v.number("shell_shell", t.shell_shell, 0.0, 3.0);
-  v.number("pvc_ball_rolling_laminate", t.pvc_ball_rolling_laminate, 0.0, 0.5);
-  v.number("pvc_ball_rolling_soil", t.pvc_ball_rolling_soil, 0.0, 0.5);
-  v.number("fibreglass_ball_rolling_laminate", t.fibreglass_ball_rolling_laminate, 0.0, 0.5);
-  v.number("fibreglass_ball_rolling_soil", t.fibreglass_ball_rolling_soil, 0.0, 0.5);
 }
 
 template <class V>

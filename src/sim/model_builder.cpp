@@ -245,14 +245,13 @@ std::string contact_pairs(const WorldParams& p, const std::vector<RobotGeom>& ge
   x << "  <contact>\n";
   // The ball on the ground (rolling resistance, condim 6) and at the wall.
   const double r = 0.5 * p.ball.diameter_m;
-  const double c_rr = rigid ? (uneven ? t.fibreglass_ball_rolling_soil : t.fibreglass_ball_rolling_laminate)
-                            : (uneven ? t.pvc_ball_rolling_soil : t.pvc_ball_rolling_laminate);
-  const double ball_ground = rigid ? (uneven ? t.fibreglass_ball_soil : t.fibreglass_ball_laminate)
-                                   : (uneven ? t.pvc_ball_soil : t.pvc_ball_laminate);
+  const BallSurfaceFriction& ball_on = rigid ? t.fibreglass_ball : t.pvc_ball;
+  const double c_rr = uneven ? ball_on.rolling_soil : ball_on.rolling_laminate;
+  const double ball_ground = uneven ? ball_on.soil : ball_on.laminate;
   pair(x, kBallGeom, kFloorGeom, ball_ground, 6, c_rr * r, ball_ref.str(), ball_imp.str());
   const bool wall = p.terrain_kind == TerrainKind::Wall;
   if (wall) {
-    pair(x, kBallGeom, kWallGeom, rigid ? t.fibreglass_ball_wall : t.pvc_ball_wall, 3, kNoRollingFrictionM,
+    pair(x, kBallGeom, kWallGeom, ball_on.wall, 3, kNoRollingFrictionM,
          ball_ref.str(), ball_imp.str());
   }
   // Every robot geom with the ground, the ball and the wall.

@@ -55,6 +55,15 @@ struct SurfaceFriction {
   double wall = 0.5;
 };
 
+/// One ball's contact with the grounds and the wall.
+struct BallSurfaceFriction {
+  double laminate = 0.6;
+  double soil = 0.6;
+  double wall = 0.5;
+  double rolling_laminate = 0.01;  ///< c_rr, dimensionless
+  double rolling_soil = 0.05;      ///< c_rr, dimensionless
+};
+
 struct FrictionTable {
   /// Textured rubber caps (NL feet, FL middle feet).
   SurfaceFriction rubber{0.8, 0.55, 0.7, 0.4, 0.5};
@@ -65,24 +74,15 @@ struct FrictionTable {
   SurfaceFriction silicone{1.1, 0.6, 1.0, 0.8, 0.7};
   /// The robot's printed shell and leg links (PLA).
   SurfaceFriction shell{0.3, 0.4, 0.4, 0.25, 0.3};
-  /// The PVC fitness ball on the floors and the wall.
-  double pvc_ball_laminate = 0.6;
-  double pvc_ball_soil = 0.6;
-  double pvc_ball_wall = 0.5;
-  /// The fibreglass ball.
-  double fibreglass_ball_laminate = 0.35;
-  double fibreglass_ball_soil = 0.5;
-  double fibreglass_ball_wall = 0.3;
+  /// The balls on the grounds and the wall: sliding friction, and rolling
+  /// resistance coefficients c_rr (dimensionless; MuJoCo's rolling friction
+  /// is c_rr times the radius). An inflated PVC ball rolls with c_rr about
+  /// 0.01 on laminate and 0.05 on soil with sand; the stiff fibreglass shell
+  /// 0.002 and 0.04 (it sinks into the sand, not the sand into it).
+  BallSurfaceFriction pvc_ball{0.6, 0.6, 0.5, 0.01, 0.05};
+  BallSurfaceFriction fibreglass_ball{0.35, 0.5, 0.3, 0.002, 0.04};
   /// Shell on shell (self-collision of legs and body).
   double shell_shell = 0.3;
-  /// Rolling resistance coefficients c_rr (dimensionless; MuJoCo's rolling
-  /// friction is c_rr times the radius): an inflated ball on laminate about
-  /// 0.01, on soil with sand 0.05; the stiff fibreglass shell 0.002 and 0.04
-  /// (it sinks into the sand, not the sand into it).
-  double pvc_ball_rolling_laminate = 0.01;
-  double pvc_ball_rolling_soil = 0.05;
-  double fibreglass_ball_rolling_laminate = 0.002;
-  double fibreglass_ball_rolling_soil = 0.04;
 };
 
 struct RobotParams {
