@@ -1,6 +1,5 @@
 #include "core/controller.hpp"
 
-#include <algorithm>
 #include <stdexcept>
 #include <vector>
 
@@ -114,9 +113,7 @@ const JointArray& BallRollingController::step(const Observation& observation) {
     const LegGroupParams& g = params_.motor.groups[index(group_of(leg))];
     // Tripod by delayed activation: the second tripod's CPGs stay at their
     // initial outputs for tripod_delay_steps steps.
-    const bool first_tripod =
-        std::find(kFirstTripod.begin(), kFirstTripod.end(), leg) != kFirstTripod.end();
-    if (first_tripod || !starting) cpg_step(params_.cpg, mi, s.cpg[l]);
+    if (contains(kFirstTripod, leg) || !starting) cpg_step(params_.cpg, mi, s.cpg[l]);
     PfnState& pfn = s.pfn[l];
     pfn_step(params_.pfn, s.cpg[l].output[0], g.walk_backward, pfn);
     const LegTargets t = motor_neurons(params_, leg, pfn, roc);

@@ -17,6 +17,10 @@ inline constexpr LegSet kSecondTripod = {Leg::L1, Leg::R2, Leg::L3};
 inline constexpr LegSet kFirstAtypicalTripod = {Leg::L1, Leg::L2, Leg::R3};
 inline constexpr LegSet kSecondAtypicalTripod = {Leg::R1, Leg::R2, Leg::L3};
 
+constexpr bool contains(const LegSet& set, Leg leg) {
+  return set[0] == leg || set[1] == leg || set[2] == leg;
+}
+
 using StanceFlags = std::array<bool, kLegCount>;
 
 enum class SupportPattern { Tripod, AtypicalTripod, Other };

@@ -25,6 +25,11 @@ TEST(Gait, AtypicalTripodsAndTheRest) {
   EXPECT_EQ(classify_support(stance_of({Leg::L1, Leg::R1})), SupportPattern::Other);
 }
 
+TEST(Gait, TripodSetsPartitionTheLegs) {
+  for (Leg leg : kAllLegs) EXPECT_NE(contains(kFirstTripod, leg), contains(kSecondTripod, leg)) << name(leg);
+  static_assert(contains(kFirstTripod, Leg::R1) && !contains(kFirstTripod, Leg::L1));
+}
+
 TEST(Gait, CounterGivesDutyFactorsSharesAndActivity) {
   GaitCounter c;
   c.add(stance_of({Leg::L1, Leg::R2, Leg::L3}), true, false);
