@@ -28,17 +28,19 @@ struct RunOptions {
   std::string video;
   std::string video_size = "640x480";
   int fps = 30;
+  double camera_azimuth_deg = 115.0;    ///< three-quarter side view
+  double camera_elevation_deg = -14.0;
 };
 
 /// Camera that follows the robot and the ball from a three-quarter side view.
-sim::CameraPose follow_camera(const experiments::TrialSample& sample) {
+sim::CameraPose follow_camera(const experiments::TrialSample& sample, const RunOptions& o) {
   sim::CameraPose cam;
   cam.lookat[0] = 0.5 * (sample.ball.x + sample.body.x);
   cam.lookat[1] = 0.5 * (sample.ball.y + sample.body.y);
   cam.lookat[2] = 0.3;
   cam.distance = 2.1;
-  cam.azimuth_deg = 115.0;
-  cam.elevation_deg = -14.0;
+  cam.azimuth_deg = o.camera_azimuth_deg;
+  cam.elevation_deg = o.camera_elevation_deg;
   return cam;
 }
 
@@ -70,7 +72,7 @@ class TrialRecorder {
     std::snprintf(text, sizeof(text), "t %.1f s   ball %.2f m   %.1f cm/s   roll control %s   pitch control %s",
                   sample.time_s, sample.ball_distance_m, 100.0 * speed,
                   sample.roll_active ? "ON" : "off", sample.pitch_active ? "ON" : "off");
-    const auto& rgb = renderer_->render(w.model(), w.data(), follow_camera(sample), text);
+    const auto& rgb = renderer_->render(w.model(), w.data(), follow_camera(sample, o_), text);
     if (video_due) {
       while (next_video_ <= sample.time_s + 1e-9) next_video_ += frame_period_;
       video_->add_frame(rgb);
@@ -183,6 +185,10 @@ Command add_run_command(CLI::App& app) {
       ->check(CLI::Range(0.01, 1000.0));
   cmd->add_option("--video", o->video, "Render the trial offscreen into this MP4 (H.264)");
   cmd->add_option("--video-size", o->video_size, "Video size WxH")->capture_default_str();
+  cmd->add_option("--camera-azimuth", o->camera_azimuth_deg, "Camera azimuth, degrees (90: side view)")
+      ->check(CLI::Range(-360.0, 360.0))->capture_default_str();
+  cmd->add_option("--camera-elevation", o->camera_elevation_deg, "Camera elevation, degrees (negative: from above)")
+      ->check(CLI::Range(-89.0, 89.0))->capture_default_str();
   cmd->add_option("--fps", o->fps, "Video frames per second")->check(CLI::Range(1, 120))->capture_default_str();
   return {cmd, [o] { return run_trial_command(*o); }};
 }

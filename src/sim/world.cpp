@@ -5,6 +5,7 @@
 #include <cstring>
 #include <fstream>
 #include <iterator>
+#include <memory>
 #include <mutex>
 #include <vector>
 
@@ -138,6 +139,22 @@ void World::set_joint_angles(const JointArray& angles) {
     data_->qpos[joint_qpos_[k]] = angles[k];
     data_->qvel[joint_dof_[k]] = 0.0;
   }
+}
+
+std::vector<std::array<Vec3, kLegCount>> World::foot_positions_at(const std::vector<JointArray>& angle_sets) const {
+  std::unique_ptr<mjData, void (*)(mjData*)> scratch(mj_makeData(model_), &mj_deleteData);
+  if (!scratch) throw SimError("cannot allocate MuJoCo data for forward kinematics");
+  mj_copyData(scratch.get(), model_, data_);
+  std::vector<std::array<Vec3, kLegCount>> feet(angle_sets.size());
+  for (std::size_t s = 0; s < angle_sets.size(); ++s) {
+    for (std::size_t k = 0; k < kJointCount; ++k) scratch->qpos[joint_qpos_[k]] = angle_sets[s][k];
+    mj_kinematics(model_, scratch.get());
+    for (Leg leg : kAllLegs) {
+      const mjtNum* p = scratch->geom_xpos + 3 * foot_geom_[index(leg)];
+      feet[s][index(leg)] = {p[0], p[1], p[2]};
+    }
+  }
+  return feet;
 }
 
 void World::imu_roll_pitch_deg(double& roll, double& pitch) const {

@@ -10,6 +10,7 @@
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "core/legs.hpp"
 #include "sim/model_builder.hpp"
@@ -86,6 +87,11 @@ class World {
   double timestep_s() const { return model_->opt.timestep; }
   /// False if any position coordinate is NaN or infinite.
   bool state_is_finite() const;
+
+  /// Where the feet would be (world frame, m) with the leg joints at each of
+  /// these angle sets and everything else as it is now: forward kinematics on
+  /// a scratch copy of the state, so the world itself is not changed.
+  std::vector<std::array<Vec3, kLegCount>> foot_positions_at(const std::vector<JointArray>& angle_sets) const;
 
   /// Each foot's contact and normal force, from one pass over MuJoCo's
   /// contact list.

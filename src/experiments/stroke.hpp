@@ -1,0 +1,68 @@
+#pragma once
+// The kinematic stance stroke of each leg: how far its foot would travel,
+// with the torso held where the settled trial left it, along the direction
+// that rolls the ball, while the controller commands stance. It joins the
+// geometry and the motor pattern in one number per leg, so a slow or
+// self-defeating gait can be traced to a leg and a joint without running
+// the dynamics:
+// - a front foot walks on the ground; relative to the torso it must move
+//   horizontally away from the ball (the torso follows the ball);
+// - a middle or hind foot on the ball must move with the ball's surface as
+//   the ball rolls away from the robot: relative to the torso that surface
+//   moves along (z x d) x r, d the rolling direction, r the foot's position
+//   from the ball's centre (up over the ball where it faces the robot,
+//   away from the robot on top).
+// A positive stroke moves the ball the right way; the stroke divided by the
+// CPG period is the speed that leg alone could give without slip.
+#include <array>
+#include <vector>
+
+#include "core/controller_params.hpp"
+#include "core/gait.hpp"
+#include "core/legs.hpp"
+#include "core/robot_description.hpp"
+#include "experiments/scenario.hpp"
+#include "sim/world.hpp"
+
+namespace scarab::experiments {
+
+/// One CPG period of the controller's targets (rad) and commanded stance
+/// (not swing), after its start-up, on a constant IMU reading.
+struct ControllerCycle {
+  std::vector<JointArray> targets;
+  std::vector<StanceFlags> stance;
+  double period_s = 0.0;
+};
+
+/// The controller run open loop for its start-up and two periods on a
+/// level roll and the given pitch (its pitch reference keeps ROC neutral),
+/// then one period recorded.
+ControllerCycle controller_cycle(const ControllerParams& params, const std::array<ServoJoint, kJointCount>& limits,
+                                 double pitch_deg);
+
+/// The cycle with one joint kind (BC, CF or FT) moving as commanded and the
+/// other two held at their mean over the cycle: which joint drives a stroke.
+ControllerCycle with_only_joint(const ControllerCycle& cycle, Joint moving);
+
+struct StanceStroke {
+  /// Signed travel along the rolling direction during commanded stance, m
+  /// (> 0: the way that rolls the ball and keeps the robot with it).
+  double along_m = 0.0;
+  /// Travel into or out of the surface during stance, m (summed |.|).
+  double normal_m = 0.0;
+  /// along_m / period, m/s.
+  double speed_mps = 0.0;
+};
+
+/// The strokes of the cycle's stance phases in the world as it is now
+/// (torso and ball where they are; the rolling direction is from the torso
+/// towards the ball, horizontally).
+std::array<StanceStroke, kLegCount> stance_strokes(const sim::World& world, const ControllerCycle& cycle);
+
+/// The scenario's robot placed and settled as a trial does it, then the
+/// strokes of its controller's cycle at the measured pitch reference.
+/// Row 0: every joint as commanded; rows 1-3: BC, CF, FT alone
+/// (with_only_joint).
+std::array<std::array<StanceStroke, kLegCount>, 4> measure_stance_strokes(const Scenario& scenario);
+
+}  // namespace scarab::experiments

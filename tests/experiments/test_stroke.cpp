@@ -1,0 +1,89 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "core/controller.hpp"
+#include "experiments/stroke.hpp"
+#include "experiments/trial.hpp"
+
+namespace scarab::experiments {
+namespace {
+
+/// A cycle of n steps, every leg in stance, each step's targets the
+/// posture with `front_bc` added to both front BC joints, linearly from 0
+/// to `front_bc` over the cycle.
+ControllerCycle front_bc_sweep(const JointArray& posture, double front_bc, int n) {
+  ControllerCycle c;
+  c.period_s = 0.5;
+  for (int k = 0; k < n; ++k) {
+    JointArray t = posture;
+    for (Leg leg : {Leg::L1, Leg::R1}) t[joint_index(leg, Joint::BC)] += front_bc * k / (n - 1);
+    c.targets.push_back(t);
+    StanceFlags all{};
+    all.fill(true);
+    all[index(Leg::L1)] = all[index(Leg::R1)] = k < n - 1;  // the wrap-around step is swing
+    c.stance.push_back(all);
+  }
+  return c;
+}
+
+TEST(Stroke, FrontBcTowardsTheHeadWalksAwayFromTheBallAndTheOtherWayBack) {
+  TrialRunner runner(default_scenario());
+  const JointArray posture = rolling_posture(runner.resolved().controller, runner.resolved().robot.legs);
+  const auto forward = stance_strokes(runner.world(), front_bc_sweep(posture, 0.03, 10));
+  const auto backward = stance_strokes(runner.world(), front_bc_sweep(posture, -0.03, 10));
+  for (Leg leg : {Leg::L1, Leg::R1}) {
+    EXPECT_GT(forward[index(leg)].along_m, 0.0005) << name(leg);
+    EXPECT_NEAR(forward[index(leg)].along_m, -backward[index(leg)].along_m, 0.2 * forward[index(leg)].along_m);
+    EXPECT_NEAR(forward[index(leg)].speed_mps, forward[index(leg)].along_m / 0.5, 1e-12);
+  }
+  // Legs whose targets do not change do not move.
+  for (Leg leg : {Leg::L2, Leg::L3, Leg::R2, Leg::R3}) EXPECT_NEAR(forward[index(leg)].along_m, 0.0, 1e-12);
+}
+
+TEST(Stroke, MeasuringLeavesTheWorldAsItWas) {
+  TrialRunner runner(default_scenario());
+  const sim::Vec3 before = runner.world().torso_position();
+  const double bc = runner.world().joint_angle(Leg::L1, Joint::BC);
+  const JointArray posture = rolling_posture(runner.resolved().controller, runner.resolved().robot.legs);
+  stance_strokes(runner.world(), front_bc_sweep(posture, 0.3, 10));
+  EXPECT_EQ(runner.world().torso_position().x, before.x);
+  EXPECT_EQ(runner.world().joint_angle(Leg::L1, Joint::BC), bc);
+}
+
+TEST(Stroke, ZeroAmplitudeMovesNoFootAndHalfTheAmplitudeAboutHalfTheStroke) {
+  Scenario s = default_scenario();
+  s.controller.motor.overall_amplitude_rad = 0.0;
+  for (const auto& row : measure_stance_strokes(s)) {
+    for (const StanceStroke& leg : row) EXPECT_NEAR(leg.along_m, 0.0, 1e-9);
+  }
+  Scenario full = default_scenario();
+  Scenario half = default_scenario();
+  half.controller.motor.overall_amplitude_rad *= 0.5;
+  const auto f = measure_stance_strokes(full)[1];  // BC alone
+  const auto h = measure_stance_strokes(half)[1];
+  for (Leg leg : kAllLegs) {
+    if (std::abs(f[index(leg)].along_m) < 0.003) continue;  // too small to compare
+    EXPECT_NEAR(h[index(leg)].along_m / f[index(leg)].along_m, 0.5, 0.15) << name(leg);
+  }
+}
+
+TEST(Stroke, OnlyOneJointKindMovesInWithOnlyJoint) {
+  ControllerCycle c;
+  for (int k = 0; k < 4; ++k) {
+    JointArray t{};
+    for (std::size_t j = 0; j < kJointCount; ++j) t[j] = 0.1 * k + static_cast<double>(j);
+    c.targets.push_back(t);
+    c.stance.push_back({});
+  }
+  const ControllerCycle cf = with_only_joint(c, Joint::CF);
+  for (Leg leg : kAllLegs) {
+    const std::size_t bc = joint_index(leg, Joint::BC), cfj = joint_index(leg, Joint::CF);
+    EXPECT_DOUBLE_EQ(cf.targets[0][bc], cf.targets[3][bc]);
+    EXPECT_DOUBLE_EQ(cf.targets[0][bc], static_cast<double>(bc) + 0.15);  // the mean
+    EXPECT_DOUBLE_EQ(cf.targets[3][cfj], c.targets[3][cfj]);
+  }
+}
+
+}  // namespace
+}  // namespace scarab::experiments
