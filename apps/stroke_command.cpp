@@ -5,6 +5,9 @@
 #include <memory>
 #include <string>
 
+#include <fstream>
+#include <nlohmann/json.hpp>
+
 #include "apps/commands.hpp"
 #include "apps/scenario_options.hpp"
 #include "experiments/stroke.hpp"
@@ -27,14 +30,37 @@ void print_strokes(const std::array<std::array<experiments::StanceStroke, kLegCo
   }
 }
 
+/// {"all": {"L1": {"along_m":..,"normal_m":..,"speed_mps":..}, ...}, "BC": {...}, "CF": {...}, "FT": {...}}
+void write_json(const std::array<std::array<experiments::StanceStroke, kLegCount>, 4>& rows, const std::string& path) {
+  static constexpr std::array<const char*, 4> kRowNames = {"all", "BC", "CF", "FT"};
+  nlohmann::json j;
+  for (std::size_t r = 0; r < rows.size(); ++r) {
+    for (Leg leg : kAllLegs) {
+      const experiments::StanceStroke& s = rows[r][index(leg)];
+      j[kRowNames[r]][std::string(name(leg))] = {
+          {"along_m", s.along_m}, {"normal_m", s.normal_m}, {"speed_mps", s.speed_mps}};
+    }
+  }
+  std::ofstream out(path);
+  if (!(out << j.dump(2) << "\n")) throw UsageError(path + ": cannot write");
+}
+
+struct StrokeOptions {
+  ScenarioOptions scenario;
+  std::string json;
+};
+
 }  // namespace
 
 Command add_stroke_command(CLI::App& app) {
   auto* cmd = app.add_subcommand("stroke", "Each leg's kinematic stance stroke in the settled posture (no dynamics)");
-  auto o = std::make_shared<ScenarioOptions>();
-  add_scenario_options(cmd, *o);
+  auto o = std::make_shared<StrokeOptions>();
+  add_scenario_options(cmd, o->scenario);
+  cmd->add_option("--json", o->json, "Also write the strokes to this JSON file");
   return {cmd, [o] {
-            print_strokes(experiments::measure_stance_strokes(resolve_scenario(*o)));
+            const auto rows = experiments::measure_stance_strokes(resolve_scenario(o->scenario));
+            print_strokes(rows);
+            if (!o->json.empty()) write_json(rows, o->json);
             return 0;
           }};
 }

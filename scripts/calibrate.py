@@ -13,6 +13,10 @@ Objective (written down before the search):
    the ball too; of 648 uniform candidates none had both, so it is off by
    default). A candidate without it scores nothing (--no-posture-gate skips
    this step).
+   --min-stroke-cmps V: every leg's kinematic stance stroke (`scarab
+   stroke`: the motor pattern through the geometry, torso held still) must
+   also point the way that rolls the ball, at V cm/s or more; the default
+   geometry fails this (its front feet move towards the ball in stance).
 2. Over the seeds used, the number of successful trials (ball rolled 3 m);
 3. among equals, the mean speed closest to the middle of the paper's band,
    15 cm/s; trials that fail count by the distance the ball had rolled 2 s
@@ -23,7 +27,7 @@ Random search, candidates from a fixed seed, so the search itself replays.
 
 Usage: scripts/calibrate.py SCARAB CANDIDATES SEEDS [--jobs J] [--search-seed S]
                             [--centre FILE [--spread F]] [--no-posture-gate] [--require-body-on-ball]
-                            [--scenario FILE] [--time-limit S]
+                            [--scenario FILE] [--time-limit S] [--min-stroke-cmps V]
 SEEDS: comma-separated, 1-500. --centre FILE: one line of --set arguments
 (the best of a broad search); candidates are then drawn around it (normal,
 --spread of each range, default a tenth): the local refinement. Prints one line per candidate
@@ -98,6 +102,21 @@ def paper_posture(binary, setting, seed, body_on_ball):
             first["contact.R1"] == "ground" and on_ball >= 3)
 
 
+def strokes_point_the_right_way(binary, setting, min_cmps):
+    """Every leg's kinematic stance stroke (all joints) at min_cmps or more."""
+    with tempfile.TemporaryDirectory() as out:
+        args = [binary, "stroke", "--json", f"{out}/s.json"] + SCENARIO
+        for k, v in setting.items():
+            args += ["--set", f"{k}={v:.4f}"]
+        subprocess.run(args, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+        try:
+            with open(f"{out}/s.json") as f:
+                legs = json.load(f)["all"]
+        except (OSError, ValueError, KeyError):
+            return False
+    return all(100 * leg["speed_mps"] >= min_cmps for leg in legs.values())
+
+
 def credited_distance(result, rows):
     """Distance rolled FALL_MARGIN_S before a failure (all of it on success)."""
     if result["success"] or result.get("failure") == "timeout":
@@ -155,6 +174,7 @@ def main():
     p.add_argument("--spread", type=float, default=0.1, help="refinement: sd as a fraction of each range")
     p.add_argument("--scenario", help="a scenario file for every trial (e.g. another controller's factors)")
     p.add_argument("--time-limit", type=float, default=20.0, help="simulated seconds per trial")
+    p.add_argument("--min-stroke-cmps", type=float, help="gate: every leg's kinematic stroke at least this, cm/s")
     args = p.parse_args()
     TIME_LIMIT_S[0] = args.time_limit
     if args.scenario:
@@ -165,8 +185,10 @@ def main():
     candidates = candidates_from(args, random.Random(args.search_seed))
 
     def evaluate(c):
+        if args.min_stroke_cmps is not None and not strokes_point_the_right_way(args.binary, c, args.min_stroke_cmps):
+            return "no-stroke"
         if not args.no_posture_gate and not paper_posture(args.binary, c, seeds[0], args.require_body_on_ball):
-            return None
+            return "no-posture"
         res = [trial(args.binary, c, seeds[0])]
         # Later seeds only for a candidate that rolled the ball on the first.
         if res[0]["credited_m"] >= PROMISING_M:
@@ -179,13 +201,13 @@ def main():
     with ThreadPoolExecutor(args.jobs) as pool:
         for c, res in zip(candidates, pool.map(evaluate, candidates)):
             sets = " ".join(f"--set {k}={v:.4f}" for k, v in c.items())
-            if res is None:
-                print("no-posture", sets, flush=True)
+            if isinstance(res, str):
+                print(res, sets, flush=True)
                 continue
             scored.append((score(res), c, res))
             print(score(res), [round(r["credited_m"], 2) for r in res], sets, flush=True)
     if not scored:
-        print("best none: no candidate has the paper's posture")
+        print("best none: no candidate passed the gates (posture, strokes)")
         return
     scored.sort(key=lambda t: t[0], reverse=True)
     best = scored[0]

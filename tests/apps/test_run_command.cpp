@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <cmath>
 #include <cstdlib>
 #include <string>
 
@@ -136,6 +137,28 @@ TEST(RunCommand, ModelFileRunsTheSavedModelAndBadOnesAreReported) {
     EXPECT_EQ(count_lines(bad.err), 1) << bad.err;
     EXPECT_NE(bad.err.find(file), std::string::npos) << bad.err;
   }
+}
+
+}  // namespace
+
+namespace {
+
+TEST(StrokeCommand, PrintsAndWritesEveryLegForEveryJointKindAndRefusesBadInput) {
+  const auto dir = make_temp_dir();
+  const Result r = scarab_cmd("stroke --ball rigid --json " + (dir / "s.json").string(), dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("kinematic stance stroke"), std::string::npos) << r.out;
+  const auto j = nlohmann::json::parse(read_file(dir / "s.json"));
+  for (const char* row : {"all", "BC", "CF", "FT"}) {
+    for (const char* leg : {"L1", "L2", "L3", "R1", "R2", "R3"}) {
+      ASSERT_TRUE(j[row][leg].contains("along_m")) << row << " " << leg;
+      EXPECT_TRUE(std::isfinite(j[row][leg]["speed_mps"].get<double>()));
+    }
+  }
+  // The two sides are mirror images (the posture noise aside).
+  EXPECT_NEAR(j["all"]["L1"]["along_m"].get<double>(), j["all"]["R1"]["along_m"].get<double>(), 0.01);
+  EXPECT_EQ(scarab_cmd("stroke --set trial.initial_pitch_deg=nan", dir).exit_code, 2);
+  EXPECT_EQ(scarab_cmd("stroke --ball glass", dir).exit_code, 2);
 }
 
 }  // namespace
