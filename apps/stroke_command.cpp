@@ -1,12 +1,14 @@
 // `scarab stroke`: the kinematic stance stroke of each leg (experiments/
 // stroke.hpp) for a scenario: the geometry and the motor pattern together,
 // without the dynamics.
+#include <nlohmann/json.hpp>
+
+#include <array>
 #include <cstdio>
+#include <fstream>
 #include <memory>
 #include <string>
-
-#include <fstream>
-#include <nlohmann/json.hpp>
+#include <tuple>
 
 #include "apps/commands.hpp"
 #include "apps/scenario_options.hpp"
@@ -17,7 +19,7 @@ namespace {
 
 constexpr double kCmPerM = 100.0;
 
-void print_strokes(const std::array<std::array<experiments::StanceStroke, kLegCount>, 4>& rows) {
+void print_strokes(const experiments::StrokeTable& rows) {
   std::printf("kinematic stance stroke per CPG period, torso held in the settled posture\n");
   std::printf("(> 0 rolls the ball the right way; front: horizontal, away from the ball;\n");
   std::printf(" middle/hind: with the ball's surface as it rolls away; cm, and cm/s = cm / period)\n");
@@ -31,8 +33,9 @@ void print_strokes(const std::array<std::array<experiments::StanceStroke, kLegCo
 }
 
 /// {"all": {"L1": {"along_m":..,"normal_m":..,"speed_mps":..}, ...}, "BC": {...}, "CF": {...}, "FT": {...}}
-void write_json(const std::array<std::array<experiments::StanceStroke, kLegCount>, 4>& rows, const std::string& path) {
-  static constexpr std::array<const char*, 4> kRowNames = {"all", "BC", "CF", "FT"};
+void write_json(const experiments::StrokeTable& rows, const std::string& path) {
+  static constexpr std::array<const char*, std::tuple_size_v<experiments::StrokeTable>> kRowNames = {
+      "all", "BC", "CF", "FT"};
   nlohmann::json j;
   for (std::size_t r = 0; r < rows.size(); ++r) {
     for (Leg leg : kAllLegs) {

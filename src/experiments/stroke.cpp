@@ -91,12 +91,12 @@ ControllerCycle with_only_joint(const ControllerCycle& cycle, Joint moving) {
   return held;
 }
 
-std::array<std::array<StanceStroke, kLegCount>, 4> measure_stance_strokes(const Scenario& scenario) {
+StrokeTable measure_stance_strokes(const Scenario& scenario) {
   TrialRunner runner(scenario);
   const Scenario& resolved = runner.resolved();
   const ControllerCycle cycle =
       controller_cycle(resolved.controller, resolved.robot.legs, resolved.controller.roc.pitch_reference_deg);
-  std::array<std::array<StanceStroke, kLegCount>, 4> rows{};
+  StrokeTable rows{};
   rows[0] = stance_strokes(runner.world(), cycle);
   for (std::size_t k = 0; k < kAllJoints.size(); ++k) {
     rows[k + 1] = stance_strokes(runner.world(), with_only_joint(cycle, kAllJoints[k]));

@@ -36,7 +36,8 @@ struct ControllerCycle {
 
 /// The controller run open loop for its start-up and two periods on a
 /// level roll and the given pitch (its pitch reference keeps ROC neutral),
-/// then one period recorded.
+/// then one period recorded. The angles go in as the IMU's reading, so with
+/// the simulated IMU's identity mapping (`imu.*`) they are the controller's.
 ControllerCycle controller_cycle(const ControllerParams& params, const std::array<ServoJoint, kJointCount>& limits,
                                  double pitch_deg);
 
@@ -63,6 +64,8 @@ std::array<StanceStroke, kLegCount> stance_strokes(const sim::World& world, cons
 /// strokes of its controller's cycle at the measured pitch reference.
 /// Row 0: every joint as commanded; rows 1-3: BC, CF, FT alone
 /// (with_only_joint).
-std::array<std::array<StanceStroke, kLegCount>, 4> measure_stance_strokes(const Scenario& scenario);
+using StrokeTable = std::array<std::array<StanceStroke, kLegCount>, 1 + kJointsPerLeg>;
+
+StrokeTable measure_stance_strokes(const Scenario& scenario);
 
 }  // namespace scarab::experiments
