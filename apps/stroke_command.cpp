@@ -19,31 +19,51 @@ namespace {
 
 constexpr double kCmPerM = 100.0;
 
-void print_strokes(const experiments::StrokeTable& rows) {
+void print_strokes(const experiments::StrokeReport& report) {
+  const experiments::StrokeTable& rows = report.strokes;
+  const experiments::SettledPosture& p = report.posture;
+  std::printf("settled posture: pitch %.1f deg, body %s the ball, %.0f %% of the weight on the front feet\n",
+              p.pitch_deg, p.body_on_ball ? "on" : "off", 100.0 * p.front_load_share);
   std::printf("kinematic stance stroke per CPG period, torso held in the settled posture\n");
   std::printf("(> 0 rolls the ball the right way; front: horizontal, away from the ball;\n");
   std::printf(" middle/hind: with the ball's surface as it rolls away; cm, and cm/s = cm / period)\n");
-  std::printf("leg   all joints        BC alone   CF alone   FT alone   into/out of the surface\n");
+  std::printf("leg   all joints        BC alone   CF alone   FT alone   into/out   swing clearance   settled on, N\n");
   for (Leg leg : kAllLegs) {
     const std::size_t l = index(leg);
-    std::printf("%s  %6.1f (%6.1f cm/s)  %8.1f   %8.1f   %8.1f   %6.1f\n", std::string(name(leg)).c_str(),
-                kCmPerM * rows[0][l].along_m, kCmPerM * rows[0][l].speed_mps, kCmPerM * rows[1][l].along_m,
-                kCmPerM * rows[2][l].along_m, kCmPerM * rows[3][l].along_m, kCmPerM * rows[0][l].normal_m);
+    std::printf("%s  %6.1f (%6.1f cm/s)  %8.1f   %8.1f   %8.1f   %8.1f   %15.1f   %6s %5.1f\n",
+                std::string(name(leg)).c_str(), kCmPerM * rows[0][l].along_m, kCmPerM * rows[0][l].speed_mps,
+                kCmPerM * rows[1][l].along_m, kCmPerM * rows[2][l].along_m, kCmPerM * rows[3][l].along_m,
+                kCmPerM * rows[0][l].normal_m, kCmPerM * rows[0][l].clearance_m,
+                std::string(sim::kFootContactNames[static_cast<std::size_t>(p.feet.contact[l])]).c_str(),
+                p.feet.normal_force_n[l]);
   }
 }
 
-/// {"all": {"L1": {"along_m":..,"normal_m":..,"speed_mps":..}, ...}, "BC": {...}, "CF": {...}, "FT": {...}}
-void write_json(const experiments::StrokeTable& rows, const std::string& path) {
+/// {"all": {"L1": {"along_m", "normal_m", "speed_mps", "clearance_m"}, ...}, "BC", "CF", "FT": the same,
+/// "posture": {"contact", "normal_force_n": per leg, "body_on_ball", "pitch_deg", "front_load_share"}}
+void write_json(const experiments::StrokeReport& report, const std::string& path) {
+  const experiments::StrokeTable& rows = report.strokes;
   static constexpr std::array<const char*, std::tuple_size_v<experiments::StrokeTable>> kRowNames = {
       "all", "BC", "CF", "FT"};
   nlohmann::json j;
   for (std::size_t r = 0; r < rows.size(); ++r) {
     for (Leg leg : kAllLegs) {
       const experiments::StanceStroke& s = rows[r][index(leg)];
-      j[kRowNames[r]][std::string(name(leg))] = {
-          {"along_m", s.along_m}, {"normal_m", s.normal_m}, {"speed_mps", s.speed_mps}};
+      j[kRowNames[r]][std::string(name(leg))] = {{"along_m", s.along_m},
+                                                  {"normal_m", s.normal_m},
+                                                  {"speed_mps", s.speed_mps},
+                                                  {"clearance_m", s.clearance_m}};
     }
   }
+  const experiments::SettledPosture& p = report.posture;
+  for (Leg leg : kAllLegs) {
+    j["posture"]["contact"][std::string(name(leg))] =
+        std::string(sim::kFootContactNames[static_cast<std::size_t>(p.feet.contact[index(leg)])]);
+    j["posture"]["normal_force_n"][std::string(name(leg))] = p.feet.normal_force_n[index(leg)];
+  }
+  j["posture"]["body_on_ball"] = p.body_on_ball;
+  j["posture"]["pitch_deg"] = p.pitch_deg;
+  j["posture"]["front_load_share"] = p.front_load_share;
   std::ofstream out(path);
   if (!(out << j.dump(2) << "\n")) throw UsageError(path + ": cannot write");
 }
@@ -61,9 +81,9 @@ Command add_stroke_command(CLI::App& app) {
   add_scenario_options(cmd, o->scenario);
   cmd->add_option("--json", o->json, "Also write the strokes to this JSON file");
   return {cmd, [o] {
-            const auto rows = experiments::measure_stance_strokes(resolve_scenario(o->scenario));
-            print_strokes(rows);
-            if (!o->json.empty()) write_json(rows, o->json);
+            const auto report = experiments::measure_stance_strokes(resolve_scenario(o->scenario));
+            print_strokes(report);
+            if (!o->json.empty()) write_json(report, o->json);
             return 0;
           }};
 }

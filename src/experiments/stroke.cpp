@@ -1,6 +1,8 @@
 #include "experiments/stroke.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "core/controller.hpp"
 #include "core/cpg.hpp"
@@ -66,7 +68,15 @@ std::array<StanceStroke, kLegCount> stance_strokes(const sim::World& world, cons
   for (Leg leg : kAllLegs) {
     const std::size_t l = index(leg);
     StanceStroke& s = strokes[l];
+    // Height above the surface, up to a constant: z, or the distance from the ball's centre.
+    auto height = [&](const sim::Vec3& foot) {
+      return group_of(leg) == LegGroup::Front ? foot.z : norm(minus(foot, ball));
+    };
+    double lowest_stance = std::numeric_limits<double>::infinity();
+    double highest_swing = -std::numeric_limits<double>::infinity();
     for (std::size_t k = 0; k < n; ++k) {
+      if (cycle.stance[k][l]) lowest_stance = std::min(lowest_stance, height(feet[k][l]));
+      else highest_swing = std::max(highest_swing, height(feet[k][l]));
       const std::size_t next = (k + 1) % n;
       if (!cycle.stance[k][l] || !cycle.stance[next][l]) continue;
       const FootFrame frame = foot_frame(leg, feet[k][l], ball, rolling);
@@ -75,6 +85,7 @@ std::array<StanceStroke, kLegCount> stance_strokes(const sim::World& world, cons
       s.normal_m += std::abs(dot(step, frame.normal));
     }
     s.speed_mps = cycle.period_s > 0.0 ? s.along_m / cycle.period_s : 0.0;
+    if (std::isfinite(lowest_stance) && std::isfinite(highest_swing)) s.clearance_m = highest_swing - lowest_stance;
   }
   return strokes;
 }
@@ -91,17 +102,30 @@ ControllerCycle with_only_joint(const ControllerCycle& cycle, Joint moving) {
   return held;
 }
 
-StrokeTable measure_stance_strokes(const Scenario& scenario) {
+SettledPosture settled_posture(const sim::World& world) {
+  SettledPosture p;
+  p.feet = world.feet();
+  p.body_on_ball = world.body_touches_ball();
+  double roll = 0.0;
+  world.imu_roll_pitch_deg(roll, p.pitch_deg);
+  const double weight_n = world.robot_mass_kg() * -world.model()->opt.gravity[2];
+  p.front_load_share =
+      (p.feet.normal_force_n[index(Leg::L1)] + p.feet.normal_force_n[index(Leg::R1)]) / weight_n;
+  return p;
+}
+
+StrokeReport measure_stance_strokes(const Scenario& scenario) {
   TrialRunner runner(scenario);
   const Scenario& resolved = runner.resolved();
   const ControllerCycle cycle =
       controller_cycle(resolved.controller, resolved.robot.legs, resolved.controller.roc.pitch_reference_deg);
-  StrokeTable rows{};
-  rows[0] = stance_strokes(runner.world(), cycle);
+  StrokeReport report;
+  report.strokes[0] = stance_strokes(runner.world(), cycle);
   for (std::size_t k = 0; k < kAllJoints.size(); ++k) {
-    rows[k + 1] = stance_strokes(runner.world(), with_only_joint(cycle, kAllJoints[k]));
+    report.strokes[k + 1] = stance_strokes(runner.world(), with_only_joint(cycle, kAllJoints[k]));
   }
-  return rows;
+  report.posture = settled_posture(runner.world());
+  return report;
 }
 
 }  // namespace scarab::experiments

@@ -53,6 +53,11 @@ struct StanceStroke {
   double normal_m = 0.0;
   /// along_m / period, m/s.
   double speed_mps = 0.0;
+  /// How high the foot rises during commanded swing above its lowest
+  /// point in stance, along the surface normal (front: height; middle and
+  /// hind: distance from the ball's centre), m. A foot that does not clear
+  /// its surface drags back over it and undoes the stroke.
+  double clearance_m = 0.0;
 };
 
 /// The strokes of the cycle's stance phases in the world as it is now
@@ -66,6 +71,23 @@ std::array<StanceStroke, kLegCount> stance_strokes(const sim::World& world, cons
 /// (with_only_joint).
 using StrokeTable = std::array<std::array<StanceStroke, kLegCount>, 1 + kJointsPerLeg>;
 
-StrokeTable measure_stance_strokes(const Scenario& scenario);
+/// The settled posture the strokes start from: what each foot touches and
+/// its normal force, and the share of the robot's weight on the front feet.
+struct SettledPosture {
+  sim::FeetReading feet;
+  bool body_on_ball = false;
+  double pitch_deg = 0.0;
+  double front_load_share = 0.0;
+};
+
+/// The world's posture as it is now (after settling).
+SettledPosture settled_posture(const sim::World& world);
+
+struct StrokeReport {
+  StrokeTable strokes{};
+  SettledPosture posture;
+};
+
+StrokeReport measure_stance_strokes(const Scenario& scenario);
 
 }  // namespace scarab::experiments

@@ -54,18 +54,43 @@ TEST(Stroke, MeasuringLeavesTheWorldAsItWas) {
 TEST(Stroke, ZeroAmplitudeMovesNoFootAndHalfTheAmplitudeAboutHalfTheStroke) {
   Scenario s = default_scenario();
   s.controller.motor.overall_amplitude_rad = 0.0;
-  for (const auto& row : measure_stance_strokes(s)) {
+  for (const auto& row : measure_stance_strokes(s).strokes) {
     for (const StanceStroke& leg : row) EXPECT_NEAR(leg.along_m, 0.0, 1e-9);
   }
   Scenario full = default_scenario();
   Scenario half = default_scenario();
   half.controller.motor.overall_amplitude_rad *= 0.5;
-  const auto f = measure_stance_strokes(full)[1];  // BC alone
-  const auto h = measure_stance_strokes(half)[1];
+  const auto f = measure_stance_strokes(full).strokes[1];  // BC alone
+  const auto h = measure_stance_strokes(half).strokes[1];
   for (Leg leg : kAllLegs) {
     if (std::abs(f[index(leg)].along_m) < 0.003) continue;  // too small to compare
     EXPECT_NEAR(h[index(leg)].along_m / f[index(leg)].along_m, 0.5, 0.15) << name(leg);
   }
+}
+
+TEST(Stroke, ClearanceIsTheSwingLiftAndThePostureCarriesTheRobotsWeight) {
+  TrialRunner runner(default_scenario());
+  const JointArray posture = rolling_posture(runner.resolved().controller, runner.resolved().robot.legs);
+  // Two steps: stance in the posture, then swing with the front femurs raised.
+  ControllerCycle c;
+  c.period_s = 0.5;
+  c.targets = {posture, posture};
+  for (Leg leg : {Leg::L1, Leg::R1}) c.targets[1][joint_index(leg, Joint::CF)] += 0.2;
+  StanceFlags stance{}, swing{};
+  stance.fill(true);
+  swing.fill(true);
+  swing[index(Leg::L1)] = swing[index(Leg::R1)] = false;
+  c.stance = {stance, swing};
+  const auto strokes = stance_strokes(runner.world(), c);
+  EXPECT_GT(strokes[index(Leg::L1)].clearance_m, 0.01);  // CF > 0 raises the femur
+  EXPECT_NEAR(strokes[index(Leg::L1)].clearance_m, strokes[index(Leg::R1)].clearance_m, 0.005);
+  const SettledPosture p = settled_posture(runner.world());
+  double total = 0.0;
+  for (double f : p.feet.normal_force_n) total += f;
+  const double weight = runner.world().robot_mass_kg() * 9.81;
+  EXPECT_GT(p.front_load_share, 0.0);
+  EXPECT_LE(total, 1.05 * weight);  // the feet carry at most the robot (the body may lean on the ball)
+  EXPECT_LT(p.pitch_deg, 0.0);      // head down
 }
 
 TEST(Stroke, OnlyOneJointKindMovesInWithOnlyJoint) {
