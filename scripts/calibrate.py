@@ -28,6 +28,9 @@ Random search, candidates from a fixed seed, so the search itself replays.
 Usage: scripts/calibrate.py SCARAB CANDIDATES SEEDS [--jobs J] [--search-seed S]
                             [--centre FILE [--spread F]] [--no-posture-gate] [--require-body-on-ball]
                             [--scenario FILE] [--time-limit S] [--min-stroke-cmps V]
+                            [--design N] [--wide]
+--design N: stage 0 (below), prints the best geometry as --set arguments;
+--wide: the trials' candidates over stage 0's wider ranges.
 SEEDS: comma-separated, 1-500. --centre FILE: one line of --set arguments
 (the best of a broad search); candidates are then drawn around it (normal,
 --spread of each range, default a tenth): the local refinement. Prints one line per candidate
@@ -102,19 +105,90 @@ def paper_posture(binary, setting, seed, body_on_ball):
             first["contact.R1"] == "ground" and on_ball >= 3)
 
 
-def strokes_point_the_right_way(binary, setting, min_cmps):
+def strokes_point_the_right_way(binary, setting, seed, min_cmps):
     """Every leg's kinematic stance stroke (all joints) at min_cmps or more."""
+    report = stroke_report(binary, setting, seed)
+    return report is not None and all(100 * leg["speed_mps"] >= min_cmps for leg in report["all"].values())
+
+
+# Stage 0 (--design N): a hill climb on the geometry's kinematics and
+# statics alone (`scarab stroke`: no gait dynamics, no trial outcome), over
+# wider mount ranges. Objective, written down before the search:
+#   the slowest leg group's stroke speed (front, middle, hind; mean of the
+#   two sides; cm/s, capped at STROKE_CAP_CMPS)
+#   - 50 if a front foot is not on the ground after settling
+#   - 20 per middle/hind foot missing from the ball below three
+#   - 40 x (front load share - MAX_FRONT_SHARE) above it (the front legs
+#     must not carry the robot, or a swinging front foot cannot lift)
+#   - 5 x (MIN_CLEARANCE_CM - front swing clearance in cm) below it
+DESIGN_RANGES = dict(RANGES, **{
+    "world.robot.mount_yaw_deg.front": (-10.0, 80.0),
+    "world.robot.mount_yaw_deg.middle": (-60.0, 60.0),
+    "world.robot.mount_yaw_deg.hind": (-85.0, 10.0),
+    "world.robot.mount_depression_deg.front": (-70.0, 80.0),
+    "world.robot.mount_depression_deg.middle": (-70.0, 80.0),
+    "world.robot.mount_depression_deg.hind": (-70.0, 80.0),
+    "world.robot.mount_twist_deg.front": (-90.0, 90.0),
+    "world.robot.mount_twist_deg.middle": (-90.0, 90.0),
+    "world.robot.mount_twist_deg.hind": (-90.0, 90.0),
+    "trial.initial_pitch_deg": (20.0, 75.0),
+})
+STROKE_CAP_CMPS = 15.0
+MAX_FRONT_SHARE = 0.5
+MIN_CLEARANCE_CM = 2.0
+
+
+def stroke_report(binary, setting, seed):
     with tempfile.TemporaryDirectory() as out:
-        args = [binary, "stroke", "--json", f"{out}/s.json"] + SCENARIO
+        args = [binary, "stroke", "--seed", str(seed), "--json", f"{out}/s.json"] + SCENARIO
         for k, v in setting.items():
             args += ["--set", f"{k}={v:.4f}"]
         subprocess.run(args, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
         try:
             with open(f"{out}/s.json") as f:
-                legs = json.load(f)["all"]
-        except (OSError, ValueError, KeyError):
-            return False
-    return all(100 * leg["speed_mps"] >= min_cmps for leg in legs.values())
+                return json.load(f)
+        except (OSError, ValueError):
+            return None
+
+
+def design_score(report):
+    if report is None:
+        return -1e9
+    legs = report["all"]
+    speed = lambda a, b: 50.0 * (legs[a]["speed_mps"] + legs[b]["speed_mps"])  # mean, cm/s
+    score = min(min(speed("L1", "R1"), speed("L2", "R2"), speed("L3", "R3")), STROKE_CAP_CMPS)
+    posture = report["posture"]
+    contact = posture["contact"]
+    if contact["L1"] != "ground" or contact["R1"] != "ground":
+        score -= 50.0
+    on_ball = sum(contact[l] == "ball" for l in ("L2", "L3", "R2", "R3"))
+    score -= 20.0 * max(0, 3 - on_ball)
+    score -= 40.0 * max(0.0, posture["front_load_share"] - MAX_FRONT_SHARE)
+    clearance_cm = 50.0 * (legs["L1"]["clearance_m"] + legs["R1"]["clearance_m"])
+    score -= 5.0 * max(0.0, MIN_CLEARANCE_CM - clearance_cm)
+    return score
+
+
+def design(args, seed, rng):
+    """Uniform start (a quarter of the budget), then a hill climb from the best."""
+    evaluate = lambda c: design_score(stroke_report(args.binary, c, seed))
+    starts = [{k: rng.uniform(*r) for k, r in DESIGN_RANGES.items()} for _ in range(args.design // 4)]
+    with ThreadPoolExecutor(args.jobs) as pool:
+        scores = list(pool.map(evaluate, starts))
+    best_score, best = max(zip(scores, starts), key=lambda t: t[0])
+    print("design start", round(best_score, 2), flush=True)
+    steps = (args.design - len(starts)) // args.jobs
+    for step in range(steps):
+        spread = 0.05 if step < steps // 2 else 0.02
+        trials = [{k: min(hi, max(lo, best[k] + rng.gauss(0.0, spread * (hi - lo))))
+                   for k, (lo, hi) in DESIGN_RANGES.items()} for _ in range(args.jobs)]
+        with ThreadPoolExecutor(args.jobs) as pool:
+            for sc, c in zip(pool.map(evaluate, trials), trials):
+                if sc > best_score:
+                    best_score, best = sc, c
+                    print("design", step, round(sc, 2), flush=True)
+    print("design best", round(best_score, 2))
+    print(" ".join(f"--set {k}={v:.4f}" for k, v in best.items()))
 
 
 def credited_distance(result, rows):
@@ -149,8 +223,9 @@ def score(results):
 
 def candidates_from(args, rng):
     spread = args.spread
+    ranges = DESIGN_RANGES if args.wide else RANGES
     if not args.centre:
-        return [{k: rng.uniform(*r) for k, r in RANGES.items()} for _ in range(args.candidates)]
+        return [{k: rng.uniform(*r) for k, r in ranges.items()} for _ in range(args.candidates)]
     words = open(args.centre).read().split()
     centre = {k: float(v) for k, v in (w.split("=") for w in words if w != "--set")}
 
@@ -158,7 +233,7 @@ def candidates_from(args, rng):
         lo, hi = r
         return min(hi, max(lo, centre[k] + rng.gauss(0.0, spread * (hi - lo))))
 
-    return [dict(centre)] + [{k: near(k, r) for k, r in RANGES.items()} for _ in range(args.candidates - 1)]
+    return [dict(centre)] + [{k: near(k, r) for k, r in ranges.items()} for _ in range(args.candidates - 1)]
 
 
 def main():
@@ -175,6 +250,8 @@ def main():
     p.add_argument("--scenario", help="a scenario file for every trial (e.g. another controller's factors)")
     p.add_argument("--time-limit", type=float, default=20.0, help="simulated seconds per trial")
     p.add_argument("--min-stroke-cmps", type=float, help="gate: every leg's kinematic stroke at least this, cm/s")
+    p.add_argument("--wide", action="store_true", help="candidates over the design stage's wider ranges")
+    p.add_argument("--design", type=int, help="stage 0: hill-climb the kinematic objective with this many evaluations")
     args = p.parse_args()
     TIME_LIMIT_S[0] = args.time_limit
     if args.scenario:
@@ -182,10 +259,14 @@ def main():
     seeds = [int(s) for s in args.seeds.split(",")]
     if not all(1 <= s <= 500 for s in seeds):
         p.error("calibration uses development seeds 1-500 only")
+    if args.design:
+        design(args, seeds[0], random.Random(args.search_seed))
+        return
     candidates = candidates_from(args, random.Random(args.search_seed))
 
     def evaluate(c):
-        if args.min_stroke_cmps is not None and not strokes_point_the_right_way(args.binary, c, args.min_stroke_cmps):
+        if args.min_stroke_cmps is not None and not strokes_point_the_right_way(args.binary, c, seeds[0],
+                                                                                         args.min_stroke_cmps):
             return "no-stroke"
         if not args.no_posture_gate and not paper_posture(args.binary, c, seeds[0], args.require_body_on_ball):
             return "no-posture"

@@ -42,6 +42,13 @@ nlohmann::json result_to_json(const TrialOutcome& o) {
   nlohmann::json duty;
   for (Leg leg : kAllLegs) duty[std::string(name(leg))] = r.duty_factor[index(leg)];
   j["duty_factor"] = duty;
+  nlohmann::json stance_speed, slip;
+  for (Leg leg : kAllLegs) {
+    stance_speed[std::string(name(leg))] = r.stance_speed_mps[index(leg)];
+    slip[std::string(name(leg))] = r.slip_speed_mps[index(leg)];
+  }
+  j["stance_speed_mps"] = stance_speed;
+  j["slip_speed_mps"] = slip;
   j["robot_mass_kg"] = r.robot_mass_kg;
   j["ball_mass_kg"] = r.ball_mass_kg;
   j["leg_length_m"] = r.leg_length_m;
@@ -143,6 +150,11 @@ std::string trial_summary(const TrialOutcome& o) {
   s.precision(1);
   s << "ROC:       roll control active " << 100.0 * r.roll_activation << " % of steps, pitch "
     << 100.0 * r.pitch_activation << " %; theta_r = " << r.pitch_reference_deg << " deg\n";
+  s << "feet:      stance stroke / slip, cm/s:";
+  for (Leg leg : kAllLegs) {
+    s << " " << name(leg) << " " << 100.0 * r.stance_speed_mps[index(leg)] << "/" << 100.0 * r.slip_speed_mps[index(leg)];
+  }
+  s << "\n";
   if (r.final_wall_yaw_deg) {
     s << "wall:      final yaw to the wall " << *r.final_wall_yaw_deg << " deg, "
       << (*r.parallel_to_wall ? "parallel" : "not parallel") << "\n";

@@ -35,6 +35,16 @@ FootFrame foot_frame(Leg leg, const sim::Vec3& foot, const sim::Vec3& ball, cons
   return {unit(cross(spin_axis, radial)), radial};
 }
 
+/// v rotated by the unit quaternion q (w x y z), or by its inverse.
+sim::Vec3 rotate(const std::array<double, 4>& q, const sim::Vec3& v, bool inverse) {
+  const sim::Vec3 u{inverse ? -q[1] : q[1], inverse ? -q[2] : q[2], inverse ? -q[3] : q[3]};
+  const double w = q[0];
+  const sim::Vec3 t = cross(u, v);
+  const sim::Vec3 t2{2.0 * t.x, 2.0 * t.y, 2.0 * t.z};
+  const sim::Vec3 c = cross(u, t2);
+  return {v.x + w * t2.x + c.x, v.y + w * t2.y + c.y, v.z + w * t2.z + c.z};
+}
+
 }  // namespace
 
 ControllerCycle controller_cycle(const ControllerParams& params, const std::array<ServoJoint, kJointCount>& limits,
@@ -126,6 +136,44 @@ StrokeReport measure_stance_strokes(const Scenario& scenario) {
   }
   report.posture = settled_posture(runner.world());
   return report;
+}
+
+void RealizedStrokeMeter::add(const sim::Vec3& ball, const std::array<double, 4>& ball_quat, const sim::Vec3& torso,
+                              const std::array<sim::Vec3, kLegCount>& feet, const StanceFlags& stance) {
+  const Step now{ball, ball_quat, torso, feet, stance};
+  if (has_previous_) {
+    const Step& was = previous_;
+    const sim::Vec3 rolling = unit({was.ball.x - was.torso.x, was.ball.y - was.torso.y, 0.0});
+    for (Leg leg : kAllLegs) {
+      const std::size_t l = index(leg);
+      if (!was.stance[l] || !now.stance[l]) continue;
+      const FootFrame frame = foot_frame(leg, was.feet[l], was.ball, rolling);
+      const sim::Vec3 relative = minus(minus(now.feet[l], now.torso), minus(was.feet[l], was.torso));
+      along_m_[l] += dot(relative, frame.along);
+      sim::Vec3 under = was.feet[l];  // the ground does not move
+      if (group_of(leg) != LegGroup::Front) {
+        // The ball's material point that was under the foot, where the ball has carried it.
+        const sim::Vec3 body = rotate(was.ball_quat, minus(was.feet[l], was.ball), true);
+        const sim::Vec3 r = rotate(now.ball_quat, body, false);
+        under = {now.ball.x + r.x, now.ball.y + r.y, now.ball.z + r.z};
+      }
+      slip_m_[l] += norm(minus(now.feet[l], under));
+    }
+  }
+  previous_ = now;
+  has_previous_ = true;
+}
+
+std::array<double, kLegCount> RealizedStrokeMeter::stance_speed_mps(double duration_s) const {
+  std::array<double, kLegCount> v{};
+  for (std::size_t l = 0; l < kLegCount; ++l) v[l] = duration_s > 0.0 ? along_m_[l] / duration_s : 0.0;
+  return v;
+}
+
+std::array<double, kLegCount> RealizedStrokeMeter::slip_speed_mps(double duration_s) const {
+  std::array<double, kLegCount> v{};
+  for (std::size_t l = 0; l < kLegCount; ++l) v[l] = duration_s > 0.0 ? slip_m_[l] / duration_s : 0.0;
+  return v;
 }
 
 }  // namespace scarab::experiments

@@ -90,4 +90,32 @@ struct StrokeReport {
 
 StrokeReport measure_stance_strokes(const Scenario& scenario);
 
+/// The same stroke as the trial realises it, step by step from the feet's
+/// positions, their contacts and the ball's pose: each foot's travel
+/// relative to the torso along the rolling direction while it is in stance
+/// (front foot on the ground, middle or hind foot on the ball), and its slip
+/// over what it stands on (ground: its own travel; ball: its travel minus
+/// that of the ball's material point under it).
+class RealizedStrokeMeter {
+ public:
+  void add(const sim::Vec3& ball, const std::array<double, 4>& ball_quat, const sim::Vec3& torso,
+           const std::array<sim::Vec3, kLegCount>& feet, const StanceFlags& stance);
+  /// Stance travel along the rolling direction per second of trial, m/s.
+  std::array<double, kLegCount> stance_speed_mps(double duration_s) const;
+  /// Slip distance per second of trial, m/s.
+  std::array<double, kLegCount> slip_speed_mps(double duration_s) const;
+
+ private:
+  struct Step {
+    sim::Vec3 ball;
+    std::array<double, 4> ball_quat;
+    sim::Vec3 torso;
+    std::array<sim::Vec3, kLegCount> feet;
+    StanceFlags stance;
+  };
+  bool has_previous_ = false;
+  Step previous_{};
+  std::array<double, kLegCount> along_m_{}, slip_m_{};
+};
+
 }  // namespace scarab::experiments

@@ -129,7 +129,9 @@ const TrialSample& TrialRunner::step() {
   sample.foot_normal_force_n = feet.normal_force_n;
   sample.ball_distance_m = horizontal_distance(sample.ball, ball_start_);
 
-  gait_.add(stance_of(sample.contacts), sample.roll_active, sample.pitch_active);
+  const StanceFlags stance = stance_of(sample.contacts);
+  gait_.add(stance, sample.roll_active, sample.pitch_active);
+  strokes_.add(sample.ball, sample.ball_quat, sample.body, world.foot_positions(), stance);
   const bool any_ball = robot_on_ball(sample.contacts);
   samples_.push_back(sample);
 
@@ -186,6 +188,8 @@ TrialOutcome TrialRunner::outcome() const {
   res.roll_activation = gait_.roll_activity();
   res.pitch_activation = gait_.pitch_activity();
   for (Leg leg : kAllLegs) res.duty_factor[index(leg)] = gait_.duty_factor(leg);
+  res.stance_speed_mps = strokes_.stance_speed_mps(res.duration_s);
+  res.slip_speed_mps = strokes_.slip_speed_mps(res.duration_s);
   if (s.world.terrain_kind == sim::TerrainKind::Wall && !samples_.empty()) {
     // The wall's face runs along the world y axis turned by the wall angle;
     // parallel means the robot's body axis along that direction (either way).

@@ -15,6 +15,7 @@
 #include "core/gait.hpp"
 #include "core/plant.hpp"
 #include "experiments/scenario.hpp"
+#include "experiments/stroke.hpp"
 #include "sim/mujoco_robot.hpp"
 #include "sim/world.hpp"
 
@@ -47,6 +48,11 @@ struct TrialResult {
   double leg_length_m = 0.0;
   double pitch_reference_deg = 0.0;
   std::array<double, kLegCount> duty_factor{};
+  /// Per leg, the realised stroke (RealizedStrokeMeter): the foot's travel
+  /// relative to the torso along the rolling direction while in stance, and
+  /// its slip over the ground or the ball, each per second of trial, m/s.
+  std::array<double, kLegCount> stance_speed_mps{};
+  std::array<double, kLegCount> slip_speed_mps{};
   /// Wall scenario: final yaw of the robot relative to the wall's direction
   /// (degrees, 0 = parallel) and whether it ended parallel.
   std::optional<double> final_wall_yaw_deg;
@@ -137,6 +143,7 @@ class TrialRunner {
   int warnings_after_settle_ = 0;
   double last_ball_contact_ = 0.0;
   GaitCounter gait_;
+  RealizedStrokeMeter strokes_;
   std::deque<std::pair<double, double>> progress_;  // (time, distance)
 };
 

@@ -157,6 +157,15 @@ std::vector<std::array<Vec3, kLegCount>> World::foot_positions_at(const std::vec
   return feet;
 }
 
+std::array<Vec3, kLegCount> World::foot_positions() const {
+  std::array<Vec3, kLegCount> feet{};
+  for (Leg leg : kAllLegs) {
+    const mjtNum* p = data_->geom_xpos + 3 * foot_geom_[index(leg)];
+    feet[index(leg)] = {p[0], p[1], p[2]};
+  }
+  return feet;
+}
+
 void World::imu_roll_pitch_deg(double& roll, double& pitch) const {
   const mjtNum* R = data_->xmat + 9 * torso_body_;  // row-major, columns = body axes in world
   roll = std::atan2(R[7], R[8]) * kRadToDeg;

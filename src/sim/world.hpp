@@ -92,6 +92,8 @@ class World {
   /// these angle sets and everything else as it is now: forward kinematics on
   /// a scratch copy of the state, so the world itself is not changed.
   std::vector<std::array<Vec3, kLegCount>> foot_positions_at(const std::vector<JointArray>& angle_sets) const;
+  /// Where the feet are now (the foot geoms' centres, world frame, m).
+  std::array<Vec3, kLegCount> foot_positions() const;
 
   /// Each foot's contact and normal force, from one pass over MuJoCo's
   /// contact list.

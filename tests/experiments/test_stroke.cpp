@@ -112,3 +112,66 @@ TEST(Stroke, OnlyOneJointKindMovesInWithOnlyJoint) {
 
 }  // namespace
 }  // namespace scarab::experiments
+
+namespace scarab::experiments {
+namespace {
+
+std::array<sim::Vec3, kLegCount> feet_at(const sim::Vec3& front, const sim::Vec3& hind) {
+  std::array<sim::Vec3, kLegCount> feet{};
+  feet[index(Leg::L1)] = front;
+  feet[index(Leg::L3)] = hind;
+  return feet;
+}
+
+TEST(RealizedStroke, ATorsoMovingOverAPlantedFrontFootIsStrokeWithoutSlip) {
+  RealizedStrokeMeter meter;
+  StanceFlags stance{};
+  stance[index(Leg::L1)] = true;
+  const std::array<double, 4> level{1.0, 0.0, 0.0, 0.0};
+  // Ball at the origin, torso at +x: the rolling direction is -x.
+  meter.add({0.0, 0.0, 0.3}, level, {0.5, 0.0, 0.4}, feet_at({0.6, 0.1, 0.0}, {}), stance);
+  meter.add({0.0, 0.0, 0.3}, level, {0.48, 0.0, 0.4}, feet_at({0.6, 0.1, 0.0}, {}), stance);
+  EXPECT_NEAR(meter.stance_speed_mps(1.0)[index(Leg::L1)], 0.02, 1e-12);
+  EXPECT_NEAR(meter.slip_speed_mps(1.0)[index(Leg::L1)], 0.0, 1e-12);
+  EXPECT_NEAR(meter.stance_speed_mps(2.0)[index(Leg::L1)], 0.01, 1e-12);  // per second of trial
+  // The same foot sliding 3 cm on the ground: slip.
+  meter.add({0.0, 0.0, 0.3}, level, {0.48, 0.0, 0.4}, feet_at({0.63, 0.1, 0.0}, {}), stance);
+  EXPECT_NEAR(meter.slip_speed_mps(1.0)[index(Leg::L1)], 0.03, 1e-12);
+}
+
+TEST(RealizedStroke, AFootCarriedByTheRollingBallDoesNotSlipAndOneLeftBehindDoes) {
+  const double a = 0.05;  // rad the ball turns about y between the two steps
+  const std::array<double, 4> level{1.0, 0.0, 0.0, 0.0};
+  const std::array<double, 4> turned{std::cos(0.5 * a), 0.0, std::sin(0.5 * a), 0.0};
+  const sim::Vec3 centre{0.0, 0.0, 0.3};
+  const sim::Vec3 top{0.0, 0.0, 0.6};
+  // Rotation about y by a carries the top point to (R sin a, 0, R cos a) from the centre.
+  const sim::Vec3 carried{0.3 * std::sin(a), 0.0, 0.3 + 0.3 * std::cos(a)};
+  StanceFlags stance{};
+  stance[index(Leg::L3)] = true;
+  RealizedStrokeMeter with_ball, left_behind;
+  with_ball.add(centre, level, {0.5, 0.0, 0.4}, feet_at({}, top), stance);
+  with_ball.add(centre, turned, {0.5, 0.0, 0.4}, feet_at({}, carried), stance);
+  EXPECT_NEAR(with_ball.slip_speed_mps(1.0)[index(Leg::L3)], 0.0, 1e-9);
+  left_behind.add(centre, level, {0.5, 0.0, 0.4}, feet_at({}, top), stance);
+  left_behind.add(centre, turned, {0.5, 0.0, 0.4}, feet_at({}, top), stance);
+  EXPECT_NEAR(left_behind.slip_speed_mps(1.0)[index(Leg::L3)], 0.3 * a, 1e-3);
+  // Legs not in stance count nothing.
+  EXPECT_EQ(with_ball.slip_speed_mps(1.0)[index(Leg::L2)], 0.0);
+}
+
+TEST(RealizedStroke, EveryTrialReportsItPerLeg) {
+  Scenario s = default_scenario();
+  s.trial.time_limit_s = 2.0;
+  const TrialOutcome o = run_trial(s);
+  double slip = 0.0;
+  for (Leg leg : kAllLegs) {
+    EXPECT_TRUE(std::isfinite(o.result.stance_speed_mps[index(leg)]));
+    EXPECT_GE(o.result.slip_speed_mps[index(leg)], 0.0);
+    slip += o.result.slip_speed_mps[index(leg)];
+  }
+  EXPECT_GT(slip, 0.0);  // real feet slip a little
+}
+
+}  // namespace
+}  // namespace scarab::experiments
