@@ -1,10 +1,15 @@
 // Cost of a trial: the whole loop (controller, IMU, monitors, logging)
 // against a bare mj_step loop replaying the same targets on the same model.
 //   build/bin/bench_trial
-// Compare items_per_second (physics steps per second) of
-// BM_TrialLoop and BM_BareMjStep: the target is a ratio of at least 0.9.
+// items_per_second is physics steps per second. At the end it prints two
+// ratios to BM_BareMjStep: BM_TrialLoop (the stepping alone; target 0.9)
+// and BM_DefaultTrial (a whole trial with model building, placement and
+// settling included; target 0.85).
 #include <benchmark/benchmark.h>
 
+#include <cstdio>
+#include <map>
+#include <string>
 #include <vector>
 
 #include "experiments/trial.hpp"
@@ -19,13 +24,19 @@ Scenario bench_scenario(double seconds) {
   return s;
 }
 
+// A whole trial as `scarab run` makes it: the model built and compiled,
+// the robot placed and settled, the loop run to its end. Steps counted:
+// the settling's and the loop's.
 void BM_DefaultTrial(benchmark::State& state) {
   const Scenario s = scarab::experiments::default_scenario();
+  long steps = 0;
   for (auto _ : state) {
     const auto outcome = scarab::experiments::run_trial(s);
     benchmark::DoNotOptimize(outcome.result.ball_distance_m);
     state.counters["sim_seconds"] = outcome.result.duration_s;
+    steps += static_cast<long>((s.trial.settle_time_s + outcome.result.duration_s) / s.world.timestep_s + 0.5);
   }
+  state.SetItemsProcessed(steps);
 }
 
 // Model compilation and placement happen once per trial in both loops and
@@ -80,10 +91,54 @@ void BM_BareMjStep(benchmark::State& state) {
   state.SetItemsProcessed(steps);
 }
 
-BENCHMARK(BM_DefaultTrial)->Unit(benchmark::kMillisecond)->Iterations(3);
-BENCHMARK(BM_TrialLoop)->Unit(benchmark::kMillisecond)->Iterations(5);
-BENCHMARK(BM_BareMjStep)->Unit(benchmark::kMillisecond)->Iterations(5);
+// Five repetitions each, interleaved at random (so a slow spell of a shared
+// machine hits all three alike); the ratios use the medians.
+BENCHMARK(BM_DefaultTrial)->Unit(benchmark::kMillisecond)->Iterations(1)->Repetitions(5)->ReportAggregatesOnly(true);
+BENCHMARK(BM_TrialLoop)->Unit(benchmark::kMillisecond)->Iterations(2)->Repetitions(5)->ReportAggregatesOnly(true);
+BENCHMARK(BM_BareMjStep)->Unit(benchmark::kMillisecond)->Iterations(2)->Repetitions(5)->ReportAggregatesOnly(true);
 
 }  // namespace
 
-BENCHMARK_MAIN();
+/// The console output, and the median steps per second of each benchmark
+/// for the ratios.
+class RatioReporter : public benchmark::ConsoleReporter {
+ public:
+  RatioReporter() : ConsoleReporter(OO_Tabular) {}
+  void ReportRuns(const std::vector<Run>& runs) override {
+    for (const Run& run : runs) {
+      const auto it = run.counters.find("items_per_second");
+      if (run.aggregate_name == "median" && it != run.counters.end()) rate_[run.benchmark_name()] = it->second.value;
+    }
+    ConsoleReporter::ReportRuns(runs);
+  }
+  void print_ratios() const {
+    const double bare = rate_of("BM_BareMjStep");
+    if (bare <= 0.0) return;
+    std::printf("ratio to bare mj_step: trial loop %.2f (target 0.9), whole trial with setup %.2f (target 0.85)\n",
+                rate_of("BM_TrialLoop") / bare, rate_of("BM_DefaultTrial") / bare);
+  }
+
+ private:
+  double rate_of(const std::string& prefix) const {
+    for (const auto& [name, rate] : rate_) {
+      if (name.rfind(prefix, 0) == 0) return rate;
+    }
+    return 0.0;
+  }
+  std::map<std::string, double> rate_;
+};
+
+int main(int argc, char** argv) {
+  std::vector<char*> args(argv, argv + argc);
+  char interleave[] = "--benchmark_enable_random_interleaving=true";
+  args.insert(args.begin() + 1, interleave);
+  argc = static_cast<int>(args.size());
+  argv = args.data();
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  RatioReporter reporter;
+  benchmark::RunSpecifiedBenchmarks(&reporter);
+  reporter.print_ratios();
+  benchmark::Shutdown();
+  return 0;
+}

@@ -1,7 +1,7 @@
 <mujoco model="scarab_alpha">
   <compiler angle="radian" autolimits="true"/>
   <option cone="elliptic"/>
-  <size njmax="2400" nconmax="400"/>
+  <size njmax="600" nconmax="100" nstack="500000"/>
   <visual>
     <global offwidth="1920" offheight="1080"/>
     <quality shadowsize="1024" offsamples="2"/>

@@ -170,9 +170,12 @@ def design_score(report):
 
 
 def design(args, seed, rng):
-    """Uniform start (a quarter of the budget), then a hill climb from the best."""
+    """Uniform start (a quarter of the budget) or --centre, then a hill climb from the best."""
     evaluate = lambda c: design_score(stroke_report(args.binary, c, seed))
-    starts = [{k: rng.uniform(*r) for k, r in DESIGN_RANGES.items()} for _ in range(args.design // 4)]
+    if args.centre:
+        starts = [centre_of(args.centre)]
+    else:
+        starts = [{k: rng.uniform(*r) for k, r in DESIGN_RANGES.items()} for _ in range(args.design // 4)]
     with ThreadPoolExecutor(args.jobs) as pool:
         scores = list(pool.map(evaluate, starts))
     best_score, best = max(zip(scores, starts), key=lambda t: t[0])
@@ -221,13 +224,18 @@ def score(results):
     return (wins, band if wins else sum(r["credited_m"] for r in results))
 
 
+def centre_of(path):
+    """A line of --set KEY=VALUE arguments (a search's best) as a setting."""
+    words = open(path).read().split()
+    return {k: float(v) for k, v in (w.split("=") for w in words if w != "--set")}
+
+
 def candidates_from(args, rng):
     spread = args.spread
     ranges = DESIGN_RANGES if args.wide else RANGES
     if not args.centre:
         return [{k: rng.uniform(*r) for k, r in ranges.items()} for _ in range(args.candidates)]
-    words = open(args.centre).read().split()
-    centre = {k: float(v) for k, v in (w.split("=") for w in words if w != "--set")}
+    centre = centre_of(args.centre)
 
     def near(k, r):
         lo, hi = r

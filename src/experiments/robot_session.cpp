@@ -246,6 +246,8 @@ void RobotSession::write_log(const RobotRunReport& report) const {
   TrialResult& r = outcome.result;
   r.duration_s = samples_.empty() ? 0.0 : samples_.back().time_s;
   r.ball_distance_m = kNaN;
+  r.stance_speed_mps.fill(kNaN);  // the robot senses no foot positions
+  r.slip_speed_mps.fill(kNaN);
   r.failure = Failure::None;
   r.failure_detail = report.reason;
   r.pitch_reference_deg = pitch_reference_deg_;

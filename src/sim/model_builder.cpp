@@ -15,6 +15,15 @@ namespace {
 constexpr std::array<double, 3> kCoxa = {2.46, 2.12, 4.06};
 constexpr std::array<double, 3> kFemur = {3.24, 4.23, 4.63};
 constexpr std::array<double, 3> kTibia = {4.69, 3.72, 5.55};
+// MuJoCo's buffers (MuJoCo 2.2.2 sizes them once, in mj_makeData). Peaks
+// measured over 20 s of every ball, terrain and leg setup (d->maxuse_*):
+// 26 contacts, 147 constraint rows, 4,474 stack words (uneven terrain).
+// Left to MuJoCo, njmax 2400 made it reserve a 29.6 M-word (237 MB) stack
+// that every trial allocated and zeroed: half of a short trial's time.
+// A trial that outgrows these gets a MuJoCo warning and fails as unstable.
+constexpr int kMaxContacts = 100;
+constexpr int kMaxConstraintRows = 600;
+constexpr int kStackWords = 500000;  // 4 MB
 constexpr std::array<double, 3> kBody = {3.75, 9.11, 10.32};  // head, thorax ("front"), abdomen ("rear")
 
 constexpr double kPi = std::numbers::pi;
@@ -298,7 +307,8 @@ std::string build_world_mjcf(const WorldParams& p, const LegJoints& joints) {
     << "  <compiler angle=\"radian\" autolimits=\"true\"/>\n"
     << "  <option timestep=\"" << p.timestep_s << "\" gravity=\"0 0 " << -p.gravity_mps2
     << "\" integrator=\"Euler\" cone=\"elliptic\"/>\n"
-    << "  <size nconmax=\"400\" njmax=\"2400\"/>\n"
+    << "  <size nconmax=\"" << kMaxContacts << "\" njmax=\"" << kMaxConstraintRows << "\" nstack=\""
+    << kStackWords << "\"/>\n"
     << "  <visual><global offwidth=\"1920\" offheight=\"1080\"/>"
        "<quality shadowsize=\"1024\" offsamples=\"2\"/><map znear=\"0.01\"/></visual>\n"
     << "  <asset>\n"

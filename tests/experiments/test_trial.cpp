@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstring>
 
 #include "experiments/results.hpp"
@@ -66,6 +67,37 @@ TEST(Trial, ResultCarriesTheConditionAndTheMeasuredReference) {
   // theta_r is the settled static pitch, carried into the resolved config.
   EXPECT_EQ(o.resolved.controller.roc.pitch_reference_deg, o.result.pitch_reference_deg);
   EXPECT_LT(o.result.pitch_reference_deg, -10.0);  // head down
+}
+
+}  // namespace
+}  // namespace scarab::experiments
+
+namespace scarab::experiments {
+namespace {
+
+// MuJoCo's buffers are sized once from <size>: large enough for the worst
+// condition with room to spare (a trial that outgrows them fails on the
+// MuJoCo warning), small enough that making the data is not most of a
+// short trial (left to MuJoCo, the stack was 237 MB).
+TEST(Trial, MujocoBuffersFitTheWorstConditionWithRoomAndStaySmall) {
+  Scenario s = short_scenario(sim::BallKind::Soft, sim::TerrainKind::Uneven, sim::LegSetup::NL,
+                              ControllerVariant::LcpgRoc, 3.0);
+  TrialRunner runner(s);
+  int contacts = 0, rows = 0;
+  long stack = 0;
+  while (!runner.finished()) {
+    runner.step();
+    const mjData* d = runner.world().data();
+    contacts = std::max(contacts, d->maxuse_con);
+    rows = std::max(rows, d->maxuse_efc);
+    stack = std::max<long>(stack, d->maxuse_stack);
+  }
+  const mjModel* m = runner.world().model();
+  EXPECT_GT(contacts, 0);
+  EXPECT_LE(2 * contacts, m->nconmax);
+  EXPECT_LE(2 * rows, m->njmax);
+  EXPECT_LE(10 * stack, m->nstack);
+  EXPECT_LE(static_cast<double>(m->nstack) * sizeof(mjtNum), 8e6);  // bytes
 }
 
 }  // namespace
