@@ -121,6 +121,9 @@ def strokes_point_the_right_way(binary, setting, seed, min_cmps):
 #   - 40 x (front load share - MAX_FRONT_SHARE) above it (the front legs
 #     must not carry the robot, or a swinging front foot cannot lift)
 #   - 5 x (MIN_CLEARANCE_CM - front swing clearance in cm) below it
+#   - 40 x the left-right imbalance of the settled foot forces (sum over
+#     the three pairs of |F_left - F_right|, as a share of all feet's force): a
+#     lopsided settle tips over sideways
 DESIGN_RANGES = dict(RANGES, **{
     "world.robot.mount_yaw_deg.front": (-10.0, 80.0),
     "world.robot.mount_yaw_deg.middle": (-60.0, 60.0),
@@ -166,6 +169,10 @@ def design_score(report):
     score -= 40.0 * max(0.0, posture["front_load_share"] - MAX_FRONT_SHARE)
     clearance_cm = 50.0 * (legs["L1"]["clearance_m"] + legs["R1"]["clearance_m"])
     score -= 5.0 * max(0.0, MIN_CLEARANCE_CM - clearance_cm)
+    force = posture["normal_force_n"]
+    weight = sum(force.values()) or 1.0
+    imbalance = sum(abs(force[f"L{k}"] - force[f"R{k}"]) for k in (1, 2, 3)) / weight
+    score -= 40.0 * imbalance
     return score
 
 
