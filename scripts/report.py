@@ -202,25 +202,52 @@ def answers(conditions, trials):
     return out
 
 
-EXPLANATIONS = {
-    "fell_sideways/NL": "tip over sideways (roll beyond 50 degrees) within about a second: the NL front feet "
-                        "(one rubber cap each, friction 0.9) slip backwards on the floor under the push, so the "
-                        "robot drifts away from the ball, pitches head down past -80 degrees and topples; FL's "
-                        "sprung tarsus and wide pad hold (in our model NL with rubber of friction 1.5 stays up "
-                        "for 60 s)",
-    "fell_sideways": "tip over sideways (roll beyond 50 degrees): a bump under one front foot rolls the body",
-    "pushed_in_place/flat": "stop making progress (less than 0.15 m in 12 s) because the pair's heading drifts: "
-                            "the robot turns around the ball and the ball comes back towards the start (soft/flat/"
-                            "FL/LCPG seed 1: 2.4 m out, then the robot's yaw reaches -140 degrees in 22 s); with "
-                            "ROC the heading drifts far less",
-    "pushed_in_place/uneven": "push the ball in place: on the bumps the front feet are off the ground much of the "
-                              "time, so the robot cannot walk backward and the ball barely moves (rigid/uneven/"
-                              "FL+SM seed 1: 0.56 m in 19 s)",
-    "pushed_in_place": "keep stepping while the ball barely moves (less than 0.15 m in 12 s)",
-    "fell_off_pitch": "lose the ball in pitch: the ball outruns the robot or the robot climbs over it",
+# What each failure kind means (the trial's monitors); the mechanism behind
+# a condition's failures is computed from its own trial records (mechanism()).
+FAILURE_MEANING = {
+    "fell_sideways": "tipped over sideways (roll beyond 50 degrees)",
+    "fell_off_pitch": "lost the ball in pitch (no middle or hind foot on it for 1.5 s, or the body on the ground)",
+    "pushed_in_place": "pushed the ball in place (less than 0.15 m in 12 s)",
     "sim_unstable": "the simulation became unstable (a MuJoCo warning or an implausible ball speed)",
-    "timeout": "still rolling but too slowly to reach 3 m within the time limit",
+    "timeout": "still going at the time limit without reaching 3 m",
 }
+
+
+def median(values):
+    v = sorted(values)
+    n = len(v)
+    return (v[n // 2] if n % 2 else 0.5 * (v[n // 2 - 1] + v[n // 2])) if n else float("nan")
+
+
+def mean_over(trials, key, legs):
+    """Mean over trials and legs of a per-leg record field (None if the records lack it)."""
+    values = [t[key][leg] for t in trials if isinstance(t.get(key), dict) for leg in legs
+              if t[key].get(leg) is not None]
+    return sum(values) / len(values) if values else None
+
+
+def mechanism(condition, trials):
+    """One sentence on how this condition's trials failed, from their records alone."""
+    mine = [t for t in trials if t.get("condition_name") == condition["name"]]
+    failed = [t for t in mine if not t["success"]]
+    if not failed:
+        return "no trial failed"
+    kinds = {}
+    for t in failed:
+        kinds.setdefault(t["failure"], []).append(t)
+    kind, these = max(kinds.items(), key=lambda kv: len(kv[1]))
+    text = (f"{len(these)} of {len(mine)} trials {FAILURE_MEANING.get(kind, kind)}, after a median "
+            f"{median([t['duration_s'] for t in these]):.1f} s with the ball {median([t['ball_distance_m'] for t in these]):.2f} m out "
+            f"({median([100 * t['mean_speed_mps'] for t in these]):.1f} cm/s)")
+    front_duty = mean_over(these, "duty_factor", ("L1", "R1"))
+    front_stroke = mean_over(these, "stance_speed_mps", ("L1", "R1"))
+    front_slip = mean_over(these, "slip_speed_mps", ("L1", "R1"))
+    ball_slip = mean_over(these, "slip_speed_mps", ("L2", "L3", "R2", "R3"))
+    if front_duty is not None and front_stroke is not None:
+        text += (f"; front feet on the ground {100 * front_duty:.0f} % of the time, moving "
+                 f"{100 * front_stroke:.1f} cm/s relative to the torso in stance and slipping {100 * front_slip:.1f} cm/s; "
+                 f"middle and hind feet slipping {100 * ball_slip:.1f} cm/s on the ball")
+    return text
 
 
 def markdown(summary, trials, figures, trial_figs):
@@ -252,18 +279,7 @@ def markdown(summary, trials, figures, trial_figs):
                      f"{c['tripod_share']['mean']:.2f} | {c['atypical_tripod_share']['mean']:.2f} | "
                      f"{c['roll_activation_percent']['mean']:.1f} | {c['pitch_activation_percent']['mean']:.1f} |")
         if v == "disagrees":
-            main_failure = max(c["failures"].items(), key=lambda kv: kv[1])[0] if c["failures"] else None
-            if ours < paper and main_failure:
-                cond = c["condition"]
-                keys = [f"{main_failure}/{cond.get('legs', '')}", f"{main_failure}/{cond.get('terrain', '')}", main_failure]
-                why = "most trials " + next(EXPLANATIONS[k] for k in keys if k in EXPLANATIONS)
-            elif "rigid" not in c["name"]:
-                why = "our robot succeeds more often than the paper's"
-            else:
-                why = ("our robot succeeds more often than the paper's: the paper's failure here (the rigid "
-                       "ball outrunning the robot, which falls off in pitch) is rare in our model, where the "
-                       "robot's body rests on the ball and the heavy rigid ball (about the robot's weight) "
-                       "rolls no faster than the front legs walk")
+            why = mechanism(c, trials) if ours < paper else "our robot succeeds more often than the paper's; " + mechanism(c, trials)
             disagreements.append(f"- **{c['name']}**: ours {ours:.0%}, paper {paper:.0%}: {why}.")
     lines += ["", "Verdict: within 20 points (one trial in five) of the paper's rate counts as agreement.", ""]
     lines += ["## The questions, answered from our data", ""]

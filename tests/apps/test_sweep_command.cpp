@@ -7,12 +7,14 @@
 
 #include <chrono>
 #include <csignal>
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <map>
 #include <sstream>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include "support/cli.hpp"
 
@@ -173,6 +175,35 @@ TEST(ReportCommand, WritesFiguresMarkdownAndASelfContainedPage) {
   EXPECT_EQ(html.find("src=\"success.png\""), std::string::npos) << "figures must be inlined";
   EXPECT_EQ(shell(scarab() + " report " + out.string() + " --trial 'nope#1' >/dev/null 2>&1"), 2);
   EXPECT_EQ(shell(scarab() + " report " + (dir / "empty").string() + " >/dev/null 2>&1"), 2);
+}
+
+TEST(ReportCommand, ExplainsADisagreementFromTheConditionsOwnRecords) {
+  const auto dir = scarab::testing::make_temp_dir();
+  const auto out = dir / "out";
+  // One condition the paper reports (soft/flat/FL/LCPG+ROC: 100 %), two short trials.
+  const auto experiment = dir / "paper_condition.yaml";
+  std::ofstream(experiment) << "name: paper_condition\ntrials: 2\nfirst_seed: 1\n"
+                               "set: {trial.time_limit_s: 1.5}\nfactors:\n"
+                               "  ball: {soft: {world.ball: soft}}\n  terrain: {flat: {world.terrain: flat}}\n"
+                               "  setup: {FL/LCPG+ROC: {world.legs: FL, controller.variant: lcpg+roc}}\n";
+  ASSERT_EQ(shell(scarab() + " sweep " + experiment.string() + " --out " + out.string() + " >/dev/null 2>&1"), 0);
+  ASSERT_EQ(shell(scarab() + " report " + out.string() + " >/dev/null 2>&1"), 0);
+  std::vector<double> durations;
+  std::istringstream lines(read_file(out / "trials.jsonl"));
+  for (std::string line; std::getline(lines, line);) {
+    const auto j = nlohmann::json::parse(line);
+    if (j["condition_name"] == "soft/flat/FL/LCPG+ROC") durations.push_back(j["duration_s"].get<double>());
+  }
+  ASSERT_EQ(durations.size(), 2u);
+  char median[32];
+  std::snprintf(median, sizeof(median), "median %.1f s", 0.5 * (durations[0] + durations[1]));
+  const std::string md = read_file(out / "report" / "report.md");
+  const auto at = md.find("- **soft/flat/FL/LCPG+ROC**: ours 0%, paper 100%: 2 of 2 trials");
+  ASSERT_NE(at, std::string::npos) << md;
+  const std::string sentence = md.substr(at, md.find('\n', at) - at);
+  EXPECT_NE(sentence.find(median), std::string::npos) << sentence;
+  EXPECT_NE(sentence.find("front feet on the ground"), std::string::npos) << sentence;
+  EXPECT_EQ(md.find("seed 1:"), std::string::npos) << "no text written for particular seeds";
 }
 
 }  // namespace
