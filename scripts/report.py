@@ -196,8 +196,10 @@ def answers(conditions, trials):
     wall = [t for t in trials if "wall" in t]
     if wall:
         par = sum(t["wall"]["parallel"] for t in wall)
+        met = sum(t["wall"].get("contact_time_s") is not None for t in wall)
         out.append(("Does the robot yaw parallel to the wall?",
-                    f"{par} of {len(wall)} wall trials end within 15 degrees of the wall's direction "
+                    f"The ball met the wall in {met} of {len(wall)} wall trials; the robot then became parallel "
+                    f"to it (its yaw held within the trial's tolerance for the hold time) in {par} "
                     f"(mean |final yaw| {sum(abs(t['wall']['final_yaw_to_wall_deg']) for t in wall) / len(wall):.1f} degrees)."))
     return out
 

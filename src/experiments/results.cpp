@@ -62,8 +62,11 @@ nlohmann::json result_to_json(const TrialOutcome& o) {
       {"legs", std::string(sim::kLegSetupNames[static_cast<std::size_t>(s.world.leg_setup)])},
       {"controller", std::string(kControllerVariantNames[static_cast<std::size_t>(s.controller.variant)])}};
   if (r.final_wall_yaw_deg) {
+    auto optional = [](const std::optional<double>& v) { return v ? nlohmann::json(*v) : nlohmann::json(nullptr); };
     j["wall"] = {{"final_yaw_to_wall_deg", *r.final_wall_yaw_deg},
                  {"parallel", *r.parallel_to_wall},
+                 {"contact_time_s", optional(r.wall_contact_time_s)},
+                 {"parallel_time_s", optional(r.parallel_time_s)},
                  {"yaw_to_wall_trace_deg", r.wall_yaw_trace_deg},
                  {"trace_period_s", 0.5}};
   }

@@ -46,9 +46,12 @@ struct TrialParams {
   /// Simulation sanity: a ball faster than this, m/s, means the contact
   /// solver released energy (a walking robot pushes at a few cm/s).
   double max_ball_speed_mps = 1.5;  ///< Range (0, 100].
-  /// Wall scenario: the robot counts as parallel to the wall when its yaw is
-  /// within this of the wall's direction, degrees.
-  double parallel_tolerance_deg = 15.0;  ///< Range (0, 90].
+  /// Wall scenario (paper Fig. 6): after the ball has met the wall, the
+  /// trial succeeds once the robot's yaw stays within parallel_tolerance_deg
+  /// of the wall's direction for parallel_hold_s; the 3 m criterion and the
+  /// pushed-in-place monitor do not apply to it (the wall stops the ball).
+  double parallel_tolerance_deg = 10.0;  ///< degrees. Range (0, 90].
+  double parallel_hold_s = 2.0;          ///< s. Range (0, 60].
 };
 
 struct Scenario {
@@ -193,6 +196,7 @@ void visit_fields(V& v, TrialParams& t) {
   v.number("stall_window_s", t.stall_window_s, 0.001, 3600.0);
   v.number("max_ball_speed_mps", t.max_ball_speed_mps, 0.001, 100.0);
   v.number("parallel_tolerance_deg", t.parallel_tolerance_deg, 0.001, 90.0);
+  v.number("parallel_hold_s", t.parallel_hold_s, 0.001, 60.0);
 }
 
 template <class V>

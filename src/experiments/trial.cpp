@@ -67,7 +67,10 @@ std::unique_ptr<sim::World> make_world(const Scenario& s) {
   return std::make_unique<sim::World>(s.world, leg_joints(s), stream_seed(s.seed, 1));
 }
 
-TrialRunner::TrialRunner(const Scenario& scenario) : scenario_(scenario), world_(make_world(scenario_)) {
+TrialRunner::TrialRunner(const Scenario& scenario)
+    : scenario_(scenario),
+      world_(make_world(scenario_)),
+      wall_(scenario.trial.parallel_tolerance_deg, scenario.trial.parallel_hold_s) {
   Scenario& s = scenario_;
   // Initial posture with per-seed noise.
   const JointArray posture = rolling_posture(s.controller, s.robot.legs);
@@ -108,6 +111,7 @@ bool TrialRunner::finished() const {
 const TrialSample& TrialRunner::step() {
   const Scenario& s = scenario_;
   sim::World& world = *world_;
+  const bool wall_scenario = s.world.terrain_kind == sim::TerrainKind::Wall;
   const JointArray targets = control_->step(plant_->read());
   plant_->write(targets);
   const BallRollingController& controller = control_->controller();
@@ -152,17 +156,25 @@ const TrialSample& TrialRunner::step() {
   } else if (sample.time_s - last_ball_contact_ > s.trial.lost_ball_time_s ||
              world.body_touches_ground()) {
     result_.failure = Failure::FellOffPitch;
+  } else if (wall_scenario) {
+    wall_.add(sample.time_s, yaw_to_wall_deg(sample.yaw_deg, s.world.terrain.wall_angle_deg),
+              world.ball_touches_wall());
+    // Before the ball meets the wall, the trial can still stall.
+    if (wall_.parallel()) result_.success = true;
+    else if (!wall_.contact_time_s() && stalled(sample)) result_.failure = Failure::PushedInPlace;
   } else if (sample.ball_distance_m >= s.trial.success_distance_m) {
     result_.success = true;
-  } else {
-    progress_.emplace_back(sample.time_s, sample.ball_distance_m);
-    while (progress_.front().first < sample.time_s - s.trial.stall_window_s) progress_.pop_front();
-    if (sample.time_s >= s.trial.stall_window_s &&
-        sample.ball_distance_m - progress_.front().second < s.trial.stall_distance_m) {
-      result_.failure = Failure::PushedInPlace;
-    }
+  } else if (stalled(sample)) {
+    result_.failure = Failure::PushedInPlace;
   }
   return samples_.back();
+}
+
+bool TrialRunner::stalled(const TrialSample& sample) {
+  const TrialParams& t = scenario_.trial;
+  progress_.emplace_back(sample.time_s, sample.ball_distance_m);
+  while (progress_.front().first < sample.time_s - t.stall_window_s) progress_.pop_front();
+  return sample.time_s >= t.stall_window_s && sample.ball_distance_m - progress_.front().second < t.stall_distance_m;
 }
 
 TrialOutcome TrialRunner::outcome() const {
@@ -191,16 +203,16 @@ TrialOutcome TrialRunner::outcome() const {
   res.stance_speed_mps = strokes_.stance_speed_mps(res.duration_s);
   res.slip_speed_mps = strokes_.slip_speed_mps(res.duration_s);
   if (s.world.terrain_kind == sim::TerrainKind::Wall && !samples_.empty()) {
-    // The wall's face runs along the world y axis turned by the wall angle;
-    // parallel means the robot's body axis along that direction (either way).
-    auto relative = [&](double yaw) { return std::remainder(yaw - (90.0 + s.world.terrain.wall_angle_deg), 180.0); };
+    auto relative = [&](double yaw) { return yaw_to_wall_deg(yaw, s.world.terrain.wall_angle_deg); };
     const double rel = relative(samples_.back().yaw_deg);
     const std::size_t every = static_cast<std::size_t>(std::lround(0.5 * s.controller.control_rate_hz));
     for (std::size_t k = 0; k < samples_.size(); k += std::max<std::size_t>(1, every)) {
       res.wall_yaw_trace_deg.push_back(relative(samples_[k].yaw_deg));
     }
     res.final_wall_yaw_deg = rel;
-    res.parallel_to_wall = std::abs(rel) <= s.trial.parallel_tolerance_deg;
+    res.parallel_to_wall = wall_.parallel();
+    res.wall_contact_time_s = wall_.contact_time_s();
+    res.parallel_time_s = wall_.parallel_time_s();
   }
   return out;
 }

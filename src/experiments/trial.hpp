@@ -16,6 +16,7 @@
 #include "core/plant.hpp"
 #include "experiments/scenario.hpp"
 #include "experiments/stroke.hpp"
+#include "experiments/wall.hpp"
 #include "sim/mujoco_robot.hpp"
 #include "sim/world.hpp"
 
@@ -54,9 +55,13 @@ struct TrialResult {
   std::array<double, kLegCount> stance_speed_mps{};
   std::array<double, kLegCount> slip_speed_mps{};
   /// Wall scenario: final yaw of the robot relative to the wall's direction
-  /// (degrees, 0 = parallel) and whether it ended parallel.
+  /// (degrees, 0 = parallel), whether it became parallel (WallMonitor: the
+  /// trial's success there), when the ball met the wall and when the robot
+  /// became parallel (s, absent if never).
   std::optional<double> final_wall_yaw_deg;
   std::optional<bool> parallel_to_wall;
+  std::optional<double> wall_contact_time_s;
+  std::optional<double> parallel_time_s;
   /// Wall scenario: yaw relative to the wall every 0.5 s of the trial.
   std::vector<double> wall_yaw_trace_deg;
 };
@@ -132,6 +137,10 @@ class TrialRunner {
   const Scenario& resolved() const { return scenario_; }
 
  private:
+  /// The pushed-in-place monitor: less than stall_distance_m in the last
+  /// stall_window_s (keeps the window's progress).
+  bool stalled(const TrialSample& sample);
+
   Scenario scenario_;
   std::unique_ptr<sim::World> world_;
   std::unique_ptr<sim::MujocoRobot> plant_;
@@ -144,6 +153,7 @@ class TrialRunner {
   double last_ball_contact_ = 0.0;
   GaitCounter gait_;
   RealizedStrokeMeter strokes_;
+  WallMonitor wall_;
   std::deque<std::pair<double, double>> progress_;  // (time, distance)
 };
 

@@ -102,6 +102,7 @@ void World::bind() {
   ball_body_ = require_id(m, mjOBJ_BODY, kBallBody);
   ball_geom_ = require_id(m, mjOBJ_GEOM, kBallGeom);
   floor_geom_ = require_id(m, mjOBJ_GEOM, kFloorGeom);
+  wall_geom_ = mj_name2id(m, mjOBJ_GEOM, kWallGeom);  // -1: no wall in this world
   torso_qpos_ = m->jnt_qposadr[m->body_jntadr[torso_body_]];
   ball_qpos_ = m->jnt_qposadr[m->body_jntadr[ball_body_]];
   data_ = mj_makeData(model_);
@@ -155,6 +156,17 @@ std::vector<std::array<Vec3, kLegCount>> World::foot_positions_at(const std::vec
     }
   }
   return feet;
+}
+
+bool World::ball_touches_wall() const {
+  if (wall_geom_ < 0) return false;
+  for (int c = 0; c < data_->ncon; ++c) {
+    const mjContact& con = data_->contact[c];
+    if ((con.geom1 == ball_geom_ && con.geom2 == wall_geom_) || (con.geom1 == wall_geom_ && con.geom2 == ball_geom_)) {
+      return true;
+    }
+  }
+  return false;
 }
 
 std::array<Vec3, kLegCount> World::foot_positions() const {

@@ -102,6 +102,8 @@ class World {
   bool body_touches_ground() const;
   /// True if the torso (thorax, head, abdomen) touches the ball.
   bool body_touches_ball() const;
+  /// True if the ball touches the wall (false in a world without one).
+  bool ball_touches_wall() const;
 
   /// Sum over joints of max(0, torque * joint speed) this step, W.
   double actuator_positive_power_w() const;
@@ -127,7 +129,7 @@ class World {
   std::array<int, kJointCount> joint_qpos_{};
   std::array<int, kJointCount> joint_dof_{};
   std::array<int, kLegCount> foot_geom_{};
-  int torso_body_ = -1, ball_body_ = -1, ball_geom_ = -1, floor_geom_ = -1;
+  int torso_body_ = -1, ball_body_ = -1, ball_geom_ = -1, floor_geom_ = -1, wall_geom_ = -1;
   int torso_qpos_ = -1, ball_qpos_ = -1;
 };
 

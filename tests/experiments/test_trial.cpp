@@ -102,3 +102,28 @@ TEST(Trial, MujocoBuffersFitTheWorstConditionWithRoomAndStaySmall) {
 
 }  // namespace
 }  // namespace scarab::experiments
+
+namespace scarab::experiments {
+namespace {
+
+TEST(Trial, WallTrialsSucceedExactlyWhenTheRobotBecameParallelAfterTheBallMetTheWall) {
+  for (long seed : {2L, 3L}) {
+    Scenario s = short_scenario(sim::BallKind::Soft, sim::TerrainKind::Wall, sim::LegSetup::FLSM,
+                                ControllerVariant::LcpgRoc, 3.0);
+    s.seed = seed;
+    const TrialOutcome o = run_trial(s);
+    ASSERT_TRUE(o.result.parallel_to_wall.has_value());
+    EXPECT_EQ(o.result.success, *o.result.parallel_to_wall);
+    EXPECT_EQ(o.result.parallel_time_s.has_value(), *o.result.parallel_to_wall);
+    if (o.result.parallel_time_s) {
+      ASSERT_TRUE(o.result.wall_contact_time_s.has_value());
+      EXPECT_GE(*o.result.parallel_time_s - *o.result.wall_contact_time_s, s.trial.parallel_hold_s - 0.02);
+    }
+    const auto j = result_to_json(o);
+    EXPECT_TRUE(j["wall"].contains("contact_time_s"));
+    EXPECT_TRUE(j["wall"].contains("parallel_time_s"));
+  }
+}
+
+}  // namespace
+}  // namespace scarab::experiments
