@@ -127,7 +127,7 @@ scarab_test(test_sim tests/sim/test_world.cpp)
 scarab_test(test_hw tests/hw/test_protocol2.cpp tests/hw/test_bus.cpp tests/hw/test_imu.cpp)
 scarab_test(test_trial tests/experiments/test_trial.cpp)
 scarab_test(test_outcomes tests/experiments/test_outcomes.cpp tests/experiments/test_stroke.cpp
-  tests/experiments/test_wall.cpp)
+  tests/experiments/test_wall.cpp tests/experiments/test_faults.cpp)
 scarab_test(test_robot_session tests/experiments/test_robot_session.cpp)
 scarab_test(test_cli tests/apps/test_signals_command.cpp tests/apps/test_run_command.cpp
   tests/apps/test_robot_command.cpp)

@@ -76,6 +76,13 @@ void apply_override(Scenario& s, const std::string& assignment) {
   check_scenario(s, source);
 }
 
+std::optional<std::size_t> faulty_servo_index(const FaultParams& f) {
+  for (std::size_t k = 0; k < kJointCount; ++k) {
+    if (leg_joint_label(k) == f.servo) return k;
+  }
+  return std::nullopt;
+}
+
 void check_scenario(const Scenario& s, const std::string& source) {
   config::check_controller_params(s.controller, source);
   if (const std::string problem = validate(s.robot); !problem.empty()) {
@@ -90,6 +97,10 @@ void check_scenario(const Scenario& s, const std::string& source) {
                       std::to_string(s.world.robot.total_mass_kg) +
                       " kg leaves no mass for the body (legs weigh " + std::to_string(legs) +
                       " kg; allowed: above " + std::to_string(legs + 0.1) + ")");
+  }
+  if (!s.trial.faults.servo.empty() && !faulty_servo_index(s.trial.faults)) {
+    throw ConfigError(source + ": trial.faults.servo: unknown joint '" + s.trial.faults.servo +
+                      "' (allowed: empty, or L1.BC .. R3.FT)");
   }
   if (s.world.ball.contact_timeconst_s < 2.0 * s.world.timestep_s) {
     throw ConfigError(source + ": world.ball_params.contact_timeconst_s: must be at least twice "

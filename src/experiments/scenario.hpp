@@ -2,7 +2,9 @@
 // A scenario: everything a trial needs, so that (scenario, seed) -> result
 // is a pure function. Saved whole beside every result (config.yaml), and
 // read back by --scenario to replay a trial bit for bit.
+#include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -11,6 +13,40 @@
 #include "sim/world_params.hpp"
 
 namespace scarab::experiments {
+
+/// Faults beyond the paper, each off by default, so that a trial can test
+/// the controller's robustness (issue "scarab paper"). IMU noise is
+/// trial.imu_noise_deg.
+struct FaultParams {
+  /// IMU dropout: every imu_dropout_period_s of the trial the controller
+  /// gets the last IMU reading again for this many control steps (0: none).
+  int imu_dropout_steps = 0;          ///< Range [0, 600].
+  double imu_dropout_period_s = 5.0;  ///< s. Range (0, 3600].
+  /// Control latency: the servos get each target this many control steps
+  /// late (the rolling posture until the first arrives). Range [0, 30].
+  int control_latency_steps = 0;
+  /// One servo weakened: "" for none, else its joint ("L1.BC" .. "R3.FT"),
+  /// whose torque limit is multiplied by servo_torque_factor (0: limp).
+  std::string servo;
+  double servo_torque_factor = 1.0;  ///< Range [0, 1].
+  /// A lateral push on the torso along world +y (negative: -y), N, from
+  /// push_time_s for push_duration_s of the trial (0: none).
+  double push_force_n = 0.0;      ///< Range [-500, 500].
+  double push_time_s = 5.0;       ///< s. Range [0, 3600].
+  double push_duration_s = 0.2;   ///< s. Range (0, 10].
+};
+
+template <class V>
+void visit_fields(V& v, FaultParams& f) {
+  v.integer("imu_dropout_steps", f.imu_dropout_steps, 0, 600);
+  v.number("imu_dropout_period_s", f.imu_dropout_period_s, 0.001, 3600.0);
+  v.integer("control_latency_steps", f.control_latency_steps, 0, 30);
+  v.text("servo", f.servo);
+  v.number("servo_torque_factor", f.servo_torque_factor, 0.0, 1.0);
+  v.number("push_force_n", f.push_force_n, -500.0, 500.0);
+  v.number("push_time_s", f.push_time_s, 0.0, 3600.0);
+  v.number("push_duration_s", f.push_duration_s, 0.001, 10.0);
+}
 
 struct TrialParams {
   /// Simulated time after settling, s. Range (0, 3600].
@@ -52,6 +88,7 @@ struct TrialParams {
   /// pushed-in-place monitor do not apply to it (the wall stops the ball).
   double parallel_tolerance_deg = 10.0;  ///< degrees. Range (0, 90].
   double parallel_hold_s = 2.0;          ///< s. Range (0, 60].
+  FaultParams faults;
 };
 
 struct Scenario {
@@ -197,6 +234,7 @@ void visit_fields(V& v, TrialParams& t) {
   v.number("max_ball_speed_mps", t.max_ball_speed_mps, 0.001, 100.0);
   v.number("parallel_tolerance_deg", t.parallel_tolerance_deg, 0.001, 90.0);
   v.number("parallel_hold_s", t.parallel_hold_s, 0.001, 60.0);
+  v.section("faults", [&] { visit_fields(v, t.faults); });
 }
 
 template <class V>
@@ -210,6 +248,10 @@ void visit_fields(V& v, Scenario& s) {
 
 /// The default scenario: soft ball, flat floor, FL legs, LCPG+ROC, seed 1.
 Scenario default_scenario();
+
+/// The joint index of trial.faults.servo ("L1.BC" .. "R3.FT"), none if it is
+/// empty or unknown.
+std::optional<std::size_t> faulty_servo_index(const FaultParams& f);
 
 /// Reads a scenario file: the named ball's preset first, then every value
 /// the file gives. Throws config::ConfigError naming file, key and range.

@@ -70,7 +70,9 @@ std::unique_ptr<sim::World> make_world(const Scenario& s) {
 TrialRunner::TrialRunner(const Scenario& scenario)
     : scenario_(scenario),
       world_(make_world(scenario_)),
-      wall_(scenario.trial.parallel_tolerance_deg, scenario.trial.parallel_hold_s) {
+      wall_(scenario.trial.parallel_tolerance_deg, scenario.trial.parallel_hold_s),
+      imu_dropout_(scenario.trial.faults.imu_dropout_steps,
+                   std::lround(scenario.trial.faults.imu_dropout_period_s * scenario.controller.control_rate_hz)) {
   Scenario& s = scenario_;
   // Initial posture with per-seed noise.
   const JointArray posture = rolling_posture(s.controller, s.robot.legs);
@@ -80,6 +82,7 @@ TrialRunner::TrialRunner(const Scenario& scenario)
   for (double& q : noisy) q += s.trial.posture_noise_rad * posture_noise(posture_rng);
   place_robot(*world_, s, noisy);
   world_->set_joint_targets(posture);
+  settle_targets_ = posture;
 
   // Settle in the posture; the static pitch becomes theta_r.
   const int settle_steps = static_cast<int>(std::lround(s.trial.settle_time_s / world_->timestep_s()));
@@ -93,6 +96,9 @@ TrialRunner::TrialRunner(const Scenario& scenario)
   plant_ = std::make_unique<sim::MujocoRobot>(*world_, s.controller.control_rate_hz, s.trial.imu_noise_deg,
                                               stream_seed(s.seed, kImuNoiseStream));
   control_->start(plant_->joint_angles());
+  if (const auto servo = faulty_servo_index(s.trial.faults)) {
+    world_->scale_servo_torque(*servo, s.trial.faults.servo_torque_factor);
+  }
   ball_start_ = world_->ball_position();
   max_steps_ = static_cast<long>(std::ceil(s.trial.time_limit_s * s.controller.control_rate_hz));
   warnings_after_settle_ = world_->warning_count();
@@ -112,8 +118,10 @@ const TrialSample& TrialRunner::step() {
   const Scenario& s = scenario_;
   sim::World& world = *world_;
   const bool wall_scenario = s.world.terrain_kind == sim::TerrainKind::Wall;
-  const JointArray targets = control_->step(plant_->read());
-  plant_->write(targets);
+  const JointArray targets =
+      control_->step(imu_dropout_.apply(steps_, plant_->read(), s.controller.control_rate_hz));
+  push_torso();
+  plant_->write(delayed(targets));
   const BallRollingController& controller = control_->controller();
   ++steps_;
 
@@ -168,6 +176,38 @@ const TrialSample& TrialRunner::step() {
     result_.failure = Failure::PushedInPlace;
   }
   return samples_.back();
+}
+
+PlantReading ImuDropout::apply(long step, PlantReading reading, double control_rate_hz) {
+  const long into = step % period_;
+  if (steps_ > 0 && step >= period_ && into < steps_) {
+    reading.imu = held_;
+    reading.imu_age_s = static_cast<double>(into + 1) / control_rate_hz;
+  } else {
+    held_ = reading.imu;
+  }
+  return reading;
+}
+
+JointArray TrialRunner::delayed(const JointArray& targets) {
+  const auto latency = static_cast<std::size_t>(scenario_.trial.faults.control_latency_steps);
+  if (latency == 0) return targets;
+  pending_targets_.push_back(targets);
+  if (pending_targets_.size() <= latency) return settle_targets_;
+  const JointArray due = pending_targets_.front();
+  pending_targets_.pop_front();
+  return due;
+}
+
+void TrialRunner::push_torso() {
+  const FaultParams& f = scenario_.trial.faults;
+  if (f.push_force_n == 0.0) return;
+  // The window in whole control steps (no rounding at its edges).
+  const double rate = scenario_.controller.control_rate_hz;
+  const long first = std::lround(f.push_time_s * rate);
+  const long end = std::lround((f.push_time_s + f.push_duration_s) * rate);
+  const bool on = steps_ >= first && steps_ < end;
+  world_->set_torso_push({0.0, on ? f.push_force_n : 0.0, 0.0});
 }
 
 bool TrialRunner::stalled(const TrialSample& sample) {

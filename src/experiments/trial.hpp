@@ -3,6 +3,7 @@
 // settle, then run the controller at its rate on the simulated IMU while the
 // physics steps at its own rate; monitors end the trial on success or on a
 // failure of the paper's kinds (Fig. 2F).
+#include <algorithm>
 #include <array>
 #include <deque>
 #include <memory>
@@ -75,6 +76,21 @@ StanceFlags stance_of(const FootContacts& contacts);
 /// body leaning on the ball is logged, not counted).
 bool robot_on_ball(const FootContacts& contacts);
 
+/// The IMU dropout fault: from the first period on, for `steps` control
+/// steps at the start of every period the reading repeats the last one
+/// before the dropout (its age growing), as a sensor that stops updating.
+class ImuDropout {
+ public:
+  ImuDropout(int steps, long period_steps) : steps_(steps), period_(std::max(1L, period_steps)) {}
+  /// The reading the controller gets at control step `step` (0 first).
+  PlantReading apply(long step, PlantReading reading, double control_rate_hz);
+
+ private:
+  int steps_;
+  long period_;
+  Observation held_{};
+};
+
 /// One row per control step.
 struct TrialSample {
   double time_s;
@@ -140,6 +156,10 @@ class TrialRunner {
   /// The pushed-in-place monitor: less than stall_distance_m in the last
   /// stall_window_s (keeps the window's progress).
   bool stalled(const TrialSample& sample);
+  /// The faults of trial.faults on this control step (steps_ before it):
+  /// the target delayed, the push set.
+  JointArray delayed(const JointArray& targets);
+  void push_torso();
 
   Scenario scenario_;
   std::unique_ptr<sim::World> world_;
@@ -154,6 +174,9 @@ class TrialRunner {
   GaitCounter gait_;
   RealizedStrokeMeter strokes_;
   WallMonitor wall_;
+  JointArray settle_targets_{};            // what the servos hold until a delayed target arrives
+  std::deque<JointArray> pending_targets_;  // control latency
+  ImuDropout imu_dropout_;
   std::deque<std::pair<double, double>> progress_;  // (time, distance)
 };
 

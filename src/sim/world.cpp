@@ -131,6 +131,19 @@ void World::set_joint_targets(const JointArray& targets) {
   for (std::size_t k = 0; k < kJointCount; ++k) data_->ctrl[actuator_[k]] = targets[k];
 }
 
+void World::scale_servo_torque(std::size_t joint, double factor) {
+  const int a = actuator_[joint];
+  model_->actuator_forcerange[2 * a] *= factor;
+  model_->actuator_forcerange[2 * a + 1] *= factor;
+}
+
+void World::set_torso_push(const Vec3& force_n) {
+  mjtNum* f = data_->xfrc_applied + 6 * torso_body_;
+  f[0] = force_n.x;
+  f[1] = force_n.y;
+  f[2] = force_n.z;
+}
+
 double World::joint_angle(Leg leg, Joint joint) const {
   return data_->qpos[joint_qpos_[joint_index(leg, joint)]];
 }

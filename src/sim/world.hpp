@@ -58,6 +58,12 @@ class World {
   void save_model(const std::string& path) const;
 
   void set_joint_targets(const JointArray& targets);
+  /// Multiplies one leg servo's torque limit (a fault: 0.5 a weak servo, 0 a
+  /// limp one). joint: index in a JointArray.
+  void scale_servo_torque(std::size_t joint, double factor);
+  /// A force on the torso's centre of mass, world frame, N, held until
+  /// changed (a push; zero by default). Nothing is ever applied to the ball.
+  void set_torso_push(const Vec3& force_n);
   /// Joint angles, radians, in the controller's convention.
   double joint_angle(Leg leg, Joint joint) const;
   /// Sets joint angles and zero velocities (initial posture).

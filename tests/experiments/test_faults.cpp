@@ -1,0 +1,121 @@
+// The faults of trial.faults: each does what it says, and none is on by
+// default.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <deque>
+#include <vector>
+
+#include "config/yaml_io.hpp"
+#include "experiments/trial.hpp"
+
+namespace scarab::experiments {
+namespace {
+
+Scenario short_default(double seconds) {
+  Scenario s = default_scenario();
+  s.trial.time_limit_s = seconds;
+  return s;
+}
+
+std::vector<double> sorted_ctrl(const sim::World& w) {
+  std::vector<double> v(w.data()->ctrl, w.data()->ctrl + w.model()->nu);
+  std::sort(v.begin(), v.end());
+  return v;
+}
+
+std::vector<double> sorted(const JointArray& a) {
+  std::vector<double> v(a.begin(), a.end());
+  std::sort(v.begin(), v.end());
+  return v;
+}
+
+TEST(Faults, ImuDropoutRepeatsTheLastReadingForItsStepsEveryPeriod) {
+  ImuDropout dropout(3, 10);
+  std::vector<double> seen;
+  for (long k = 0; k < 25; ++k) {
+    PlantReading r;
+    r.imu.roll_deg = static_cast<double>(k);
+    seen.push_back(dropout.apply(k, r, 60.0).imu.roll_deg);
+  }
+  for (long k : {0L, 5L, 9L, 13L, 19L, 23L, 24L}) EXPECT_EQ(seen[k], static_cast<double>(k)) << k;
+  for (long k : {10L, 11L, 12L}) EXPECT_EQ(seen[k], 9.0) << k;  // held at the last reading before
+  for (long k : {20L, 21L, 22L}) EXPECT_EQ(seen[k], 19.0) << k;
+  PlantReading r;
+  r.imu.roll_deg = 7.0;
+  EXPECT_EQ(ImuDropout(3, 10).apply(1, r, 60.0).imu.roll_deg, 7.0);  // no dropout before the first period
+  ImuDropout aged(3, 10);
+  for (long k = 0; k < 10; ++k) aged.apply(k, r, 60.0);
+  EXPECT_NEAR(aged.apply(10, r, 60.0).imu_age_s, 1.0 / 60.0, 1e-12);
+  EXPECT_NEAR(aged.apply(11, r, 60.0).imu_age_s, 2.0 / 60.0, 1e-12);
+  ImuDropout off(0, 10);
+  r.imu.roll_deg = 4.0;
+  EXPECT_EQ(off.apply(10, r, 60.0).imu.roll_deg, 4.0);
+}
+
+TEST(Faults, ControlLatencyDeliversEachTargetThatManyStepsLate) {
+  Scenario s = short_default(1.0);
+  s.trial.faults.control_latency_steps = 3;
+  TrialRunner runner(s);
+  std::deque<JointArray> sent;
+  for (int k = 0; k < 20 && !runner.finished(); ++k) {
+    sent.push_back(runner.step().targets);
+    if (sent.size() > 3) {
+      EXPECT_EQ(sorted_ctrl(runner.world()), sorted(sent[sent.size() - 4])) << k;
+    }
+  }
+}
+
+TEST(Faults, ALimpServoHasNoTorqueAndTheOthersKeepTheirs) {
+  Scenario s = short_default(0.5);
+  s.trial.faults.servo = "L3.CF";
+  s.trial.faults.servo_torque_factor = 0.0;
+  TrialRunner runner(s);
+  const mjModel* m = runner.world().model();
+  int limp = 0;
+  for (int a = 0; a < m->nu; ++a) {
+    if (m->actuator_forcerange[2 * a + 1] == 0.0) {
+      ++limp;
+      EXPECT_STREQ(mj_id2name(m, mjOBJ_ACTUATOR, a), "L3_CF");
+    } else {
+      EXPECT_NEAR(m->actuator_forcerange[2 * a + 1], s.world.robot.servo.torque_limit_nm, 1e-9);
+    }
+  }
+  EXPECT_EQ(limp, 1);
+  Scenario bad = default_scenario();
+  bad.trial.faults.servo = "L7.CF";
+  EXPECT_THROW(check_scenario(bad, "test"), scarab::config::ConfigError);
+}
+
+TEST(Faults, ThePushActsOnTheTorsoOnlyInItsWindowAndNeverOnTheBall) {
+  Scenario s = short_default(1.0);
+  s.trial.faults.push_force_n = 30.0;
+  s.trial.faults.push_time_s = 0.2;
+  s.trial.faults.push_duration_s = 0.1;
+  TrialRunner runner(s);
+  const sim::World& w = runner.world();
+  int pushed = 0;
+  while (!runner.finished()) {
+    const double t = runner.step().time_s;  // the end of the control period just run
+    const double fy = w.data()->xfrc_applied[6 * w.torso_body() + 1];
+    for (int k = 0; k < 6; ++k) EXPECT_EQ(w.data()->xfrc_applied[6 * w.ball_body() + k], 0.0);
+    if (fy != 0.0) {
+      ++pushed;
+      EXPECT_EQ(fy, 30.0);
+      EXPECT_GT(t, 0.2);
+      EXPECT_LT(t, 0.2 + 0.1 + 1.5 / 60.0);
+    }
+  }
+  EXPECT_EQ(pushed, 6);  // 0.1 s at 60 Hz
+}
+
+TEST(Faults, NoneIsOnByDefault) {
+  const FaultParams f = default_scenario().trial.faults;
+  EXPECT_EQ(f.imu_dropout_steps, 0);
+  EXPECT_EQ(f.control_latency_steps, 0);
+  EXPECT_TRUE(f.servo.empty());
+  EXPECT_EQ(f.push_force_n, 0.0);
+}
+
+}  // namespace
+}  // namespace scarab::experiments
