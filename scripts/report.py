@@ -12,6 +12,7 @@ import base64
 import json
 import os
 import sys
+from statistics import median
 
 import matplotlib
 
@@ -213,12 +214,6 @@ FAILURE_MEANING = {
     "sim_unstable": "the simulation became unstable (a MuJoCo warning or an implausible ball speed)",
     "timeout": "still going at the time limit without reaching 3 m",
 }
-
-
-def median(values):
-    v = sorted(values)
-    n = len(v)
-    return (v[n // 2] if n % 2 else 0.5 * (v[n // 2 - 1] + v[n // 2])) if n else float("nan")
 
 
 def mean_over(trials, key, legs):

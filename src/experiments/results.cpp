@@ -20,6 +20,13 @@ void write_text(const std::string& path, const std::string& text) {
   if (!out) throw std::runtime_error(path + ": cannot write");
 }
 
+/// {"L1": v[0], ..., "R3": v[5]}.
+nlohmann::json per_leg(const std::array<double, kLegCount>& v) {
+  nlohmann::json j;
+  for (Leg leg : kAllLegs) j[std::string(name(leg))] = v[index(leg)];
+  return j;
+}
+
 }  // namespace
 
 nlohmann::json result_to_json(const TrialOutcome& o) {
@@ -39,16 +46,9 @@ nlohmann::json result_to_json(const TrialOutcome& o) {
                            {"atypical_tripod", r.support.atypical_tripod},
                            {"other", r.support.other}};
   j["roc_activation"] = {{"roll", r.roll_activation}, {"pitch", r.pitch_activation}};
-  nlohmann::json duty;
-  for (Leg leg : kAllLegs) duty[std::string(name(leg))] = r.duty_factor[index(leg)];
-  j["duty_factor"] = duty;
-  nlohmann::json stance_speed, slip;
-  for (Leg leg : kAllLegs) {
-    stance_speed[std::string(name(leg))] = r.stance_speed_mps[index(leg)];
-    slip[std::string(name(leg))] = r.slip_speed_mps[index(leg)];
-  }
-  j["stance_speed_mps"] = stance_speed;
-  j["slip_speed_mps"] = slip;
+  j["duty_factor"] = per_leg(r.duty_factor);
+  j["stance_speed_mps"] = per_leg(r.stance_speed_mps);
+  j["slip_speed_mps"] = per_leg(r.slip_speed_mps);
   j["robot_mass_kg"] = r.robot_mass_kg;
   j["ball_mass_kg"] = r.ball_mass_kg;
   j["leg_length_m"] = r.leg_length_m;

@@ -37,12 +37,12 @@ FootFrame foot_frame(Leg leg, const sim::Vec3& foot, const sim::Vec3& ball, cons
 
 /// v rotated by the unit quaternion q (w x y z), or by its inverse.
 sim::Vec3 rotate(const std::array<double, 4>& q, const sim::Vec3& v, bool inverse) {
-  const sim::Vec3 u{inverse ? -q[1] : q[1], inverse ? -q[2] : q[2], inverse ? -q[3] : q[3]};
-  const double w = q[0];
-  const sim::Vec3 t = cross(u, v);
-  const sim::Vec3 t2{2.0 * t.x, 2.0 * t.y, 2.0 * t.z};
-  const sim::Vec3 c = cross(u, t2);
-  return {v.x + w * t2.x + c.x, v.y + w * t2.y + c.y, v.z + w * t2.z + c.z};
+  mjtNum quat[4] = {q[0], q[1], q[2], q[3]};
+  if (inverse) mju_negQuat(quat, quat);
+  const mjtNum in[3] = {v.x, v.y, v.z};
+  mjtNum out[3];
+  mju_rotVecQuat(out, in, quat);
+  return {out[0], out[1], out[2]};
 }
 
 }  // namespace

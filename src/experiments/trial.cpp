@@ -243,13 +243,12 @@ TrialOutcome TrialRunner::outcome() const {
   res.stance_speed_mps = strokes_.stance_speed_mps(res.duration_s);
   res.slip_speed_mps = strokes_.slip_speed_mps(res.duration_s);
   if (s.world.terrain_kind == sim::TerrainKind::Wall && !samples_.empty()) {
-    auto relative = [&](double yaw) { return yaw_to_wall_deg(yaw, s.world.terrain.wall_angle_deg); };
-    const double rel = relative(samples_.back().yaw_deg);
+    const double wall_angle = s.world.terrain.wall_angle_deg;
     const std::size_t every = static_cast<std::size_t>(std::lround(0.5 * s.controller.control_rate_hz));
     for (std::size_t k = 0; k < samples_.size(); k += std::max<std::size_t>(1, every)) {
-      res.wall_yaw_trace_deg.push_back(relative(samples_[k].yaw_deg));
+      res.wall_yaw_trace_deg.push_back(yaw_to_wall_deg(samples_[k].yaw_deg, wall_angle));
     }
-    res.final_wall_yaw_deg = rel;
+    res.final_wall_yaw_deg = yaw_to_wall_deg(samples_.back().yaw_deg, wall_angle);
     res.parallel_to_wall = wall_.parallel();
     res.wall_contact_time_s = wall_.contact_time_s();
     res.parallel_time_s = wall_.parallel_time_s();

@@ -163,33 +163,25 @@ std::vector<std::array<Vec3, kLegCount>> World::foot_positions_at(const std::vec
   for (std::size_t s = 0; s < angle_sets.size(); ++s) {
     for (std::size_t k = 0; k < kJointCount; ++k) scratch->qpos[joint_qpos_[k]] = angle_sets[s][k];
     mj_kinematics(model_, scratch.get());
-    for (Leg leg : kAllLegs) {
-      const mjtNum* p = scratch->geom_xpos + 3 * foot_geom_[index(leg)];
-      feet[s][index(leg)] = {p[0], p[1], p[2]};
-    }
+    feet[s] = feet_in(scratch.get());
   }
   return feet;
 }
 
 bool World::ball_touches_wall() const {
-  if (wall_geom_ < 0) return false;
-  for (int c = 0; c < data_->ncon; ++c) {
-    const mjContact& con = data_->contact[c];
-    if ((con.geom1 == ball_geom_ && con.geom2 == wall_geom_) || (con.geom1 == wall_geom_ && con.geom2 == ball_geom_)) {
-      return true;
-    }
-  }
-  return false;
+  return wall_geom_ >= 0 && any_contact([&](int g, int other) { return g == ball_geom_ && other == wall_geom_; });
 }
 
-std::array<Vec3, kLegCount> World::foot_positions() const {
+std::array<Vec3, kLegCount> World::feet_in(const mjData* d) const {
   std::array<Vec3, kLegCount> feet{};
   for (Leg leg : kAllLegs) {
-    const mjtNum* p = data_->geom_xpos + 3 * foot_geom_[index(leg)];
+    const mjtNum* p = d->geom_xpos + 3 * foot_geom_[index(leg)];
     feet[index(leg)] = {p[0], p[1], p[2]};
   }
   return feet;
 }
+
+std::array<Vec3, kLegCount> World::foot_positions() const { return feet_in(data_); }
 
 void World::imu_roll_pitch_deg(double& roll, double& pitch) const {
   const mjtNum* R = data_->xmat + 9 * torso_body_;  // row-major, columns = body axes in world
@@ -264,25 +256,13 @@ FeetReading World::feet() const {
 }
 
 bool World::body_touches_ground() const {
-  for (int c = 0; c < data_->ncon; ++c) {
-    const mjContact& con = data_->contact[c];
-    for (int g : {con.geom1, con.geom2}) {
-      const int other = g == con.geom1 ? con.geom2 : con.geom1;
-      if (model_->geom_bodyid[g] == torso_body_ && model_->geom_bodyid[other] == 0) return true;
-    }
-  }
-  return false;
+  return any_contact([&](int g, int other) {
+    return model_->geom_bodyid[g] == torso_body_ && model_->geom_bodyid[other] == 0;
+  });
 }
 
 bool World::body_touches_ball() const {
-  for (int c = 0; c < data_->ncon; ++c) {
-    const mjContact& con = data_->contact[c];
-    const int b1 = model_->geom_bodyid[con.geom1], b2 = model_->geom_bodyid[con.geom2];
-    if ((b1 == torso_body_ && con.geom2 == ball_geom_) || (b2 == torso_body_ && con.geom1 == ball_geom_)) {
-      return true;
-    }
-  }
-  return false;
+  return any_contact([&](int g, int other) { return model_->geom_bodyid[g] == torso_body_ && other == ball_geom_; });
 }
 
 double World::actuator_positive_power_w() const {

@@ -127,6 +127,18 @@ class World {
 
  private:
   void bind();
+  /// The feet's positions in a state (data_ or a scratch copy).
+  std::array<Vec3, kLegCount> feet_in(const mjData* d) const;
+  /// True if some contact now satisfies touching(geom, other geom), tried
+  /// both ways round.
+  template <class Touching>
+  bool any_contact(Touching touching) const {
+    for (int c = 0; c < data_->ncon; ++c) {
+      const mjContact& con = data_->contact[c];
+      if (touching(con.geom1, con.geom2) || touching(con.geom2, con.geom1)) return true;
+    }
+    return false;
+  }
 
   mjModel* model_ = nullptr;
   mjData* data_ = nullptr;
