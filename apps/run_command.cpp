@@ -28,8 +28,8 @@ struct RunOptions {
   std::string video;
   std::string video_size = "640x480";
   int fps = 30;
-  double camera_azimuth_deg = 115.0;    ///< three-quarter side view
-  double camera_elevation_deg = -14.0;
+  double camera_azimuth_deg = sim::kThreeQuarterAzimuthDeg;
+  double camera_elevation_deg = sim::kThreeQuarterElevationDeg;
 };
 
 /// Camera that follows the robot and the ball from a three-quarter side view.

@@ -9,6 +9,11 @@
 
 namespace scarab::sim {
 
+/// The three-quarter side view of robot and ball that the videos, stills
+/// and the viewer open with, degrees.
+inline constexpr double kThreeQuarterAzimuthDeg = 115.0;
+inline constexpr double kThreeQuarterElevationDeg = -14.0;
+
 struct CameraPose {
   double lookat[3] = {0.0, 0.0, 0.3};
   double distance = 2.0;

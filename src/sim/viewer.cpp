@@ -16,7 +16,6 @@ constexpr double kScrollZoomPerStep = 0.05;
 // The initial camera: a three-quarter side view of robot and ball.
 constexpr double kCameraLookAtX = 0.3, kCameraLookAtZ = 0.3;
 constexpr double kCameraDistanceM = 2.2;
-constexpr double kCameraAzimuthDeg = 115.0, kCameraElevationDeg = -14.0;
 
 }  // namespace
 
@@ -144,8 +143,8 @@ ViewerWindow::ViewerWindow(int width, int height, const std::string& title) : st
   s.camera.lookat[0] = kCameraLookAtX;
   s.camera.lookat[2] = kCameraLookAtZ;
   s.camera.distance = kCameraDistanceM;
-  s.camera.azimuth = kCameraAzimuthDeg;
-  s.camera.elevation = kCameraElevationDeg;
+  s.camera.azimuth = kThreeQuarterAzimuthDeg;
+  s.camera.elevation = kThreeQuarterElevationDeg;
   glfwSetWindowUserPointer(s.window, &s);
   glfwSetKeyCallback(s.window, on_key);
   glfwSetMouseButtonCallback(s.window, on_button);
