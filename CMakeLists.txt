@@ -81,6 +81,10 @@ target_link_libraries(scarab_sim PUBLIC scarab_core mujoco::mujoco PRIVATE OpenG
 
 # Hardware: Dynamixel Protocol 2.0, the serial port, the bus emulator, IMU
 # sources. Links only the core and POSIX.
+# The one control loop and the fault decorators: the core's types only.
+add_library(scarab_runtime src/runtime/control_loop.cpp src/runtime/plant_faults.cpp)
+target_link_libraries(scarab_runtime PUBLIC scarab_core)
+
 add_library(scarab_hw src/hw/protocol2.cpp src/hw/serial_port.cpp src/hw/bus_emulator.cpp
   src/hw/dynamixel_bus.cpp src/hw/imu_source.cpp src/hw/dynamixel_robot.cpp
   src/hw/realtime_clock.cpp)
@@ -93,7 +97,7 @@ add_library(scarab_experiments src/experiments/scenario.cpp src/experiments/tria
   src/experiments/wall.cpp src/experiments/statistics.cpp src/experiments/claims.cpp
   src/experiments/failure.cpp src/experiments/record.cpp
   src/experiments/measures.cpp src/experiments/sensitivity.cpp)
-target_link_libraries(scarab_experiments PUBLIC scarab_sim scarab_hw scarab_config nlohmann_json::nlohmann_json
+target_link_libraries(scarab_experiments PUBLIC scarab_runtime scarab_sim scarab_hw scarab_config nlohmann_json::nlohmann_json
   PRIVATE TBB::tbb)
 
 # The `scarab` command.
@@ -146,7 +150,8 @@ scarab_test(test_core LIBS scarab_config SOURCES
   tests/core/test_gait.cpp
   tests/core/test_safety.cpp
   tests/core/test_servo_profile.cpp)
-scarab_test(test_alloc LIBS scarab_config SOURCES tests/core/test_allocation.cpp)
+scarab_test(test_alloc LIBS scarab_runtime scarab_config SOURCES tests/core/test_allocation.cpp)
+scarab_test(test_runtime LIBS scarab_runtime scarab_config SOURCES tests/runtime/test_control_loop.cpp)
 scarab_test(test_config LIBS scarab_config SOURCES tests/config/test_controller_yaml.cpp tests/config/test_robot_yaml.cpp)
 # The model's tests build scenarios (experiments) to place the robot.
 scarab_test(test_sim LIBS scarab_experiments SOURCES

@@ -22,14 +22,6 @@ bool launched_by_mpi() {
   return std::getenv("OMPI_COMM_WORLD_SIZE") || std::getenv("PMI_SIZE") || std::getenv("PMIX_RANK");
 }
 
-/// How many processes the launcher started (1 where it does not say).
-int launched_ranks() {
-  for (const char* name : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE"}) {
-    if (const char* s = std::getenv(name)) return std::max(1, std::atoi(s));
-  }
-  return 1;
-}
-
 int local_ranks() {
   const char* s = std::getenv("OMPI_COMM_WORLD_LOCAL_SIZE");
   return s ? std::max(1, std::atoi(s)) : 1;
@@ -59,6 +51,14 @@ void end_mpi() {
   MPI_Finalize();
 }
 #else
+/// How many processes the launcher started (1 where it does not say).
+int launched_ranks() {
+  for (const char* name : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE"}) {
+    if (const char* s = std::getenv(name)) return std::max(1, std::atoi(s));
+  }
+  return 1;
+}
+
 // One process under a launcher runs as if started alone; several would
 // each run every trial, so they are refused.
 void start_mpi(experiments::SweepOptions&) {

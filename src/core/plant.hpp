@@ -13,6 +13,9 @@
 
 namespace scarab {
 
+/// Goals of the body joints (robot_description.hpp's kBodyJointNames), rad.
+using BodyGoals = std::array<double, kBodyJointCount>;
+
 struct PlantReading {
   /// The IMU's roll and pitch in the sensor's axes (the controller maps them).
   Observation imu;
@@ -32,6 +35,22 @@ class Plant {
   /// The simulation then advances to the next control instant; the hardware
   /// sends them and the wall clock advances.
   virtual void write(const JointArray& leg_goals_rad) = 0;
+  /// The body joints' goals, sent with the next write(). The simulated
+  /// ALPHA's body joints are fixed in its model: it ignores them.
+  virtual void set_body_goals(const BodyGoals& /*goals_rad*/) {}
+};
+
+/// Passes everything through to the plant it wraps: the base of the fault
+/// decorators (runtime/plant_faults.hpp, sim::TorsoPush).
+class PlantDecorator : public Plant {
+ public:
+  explicit PlantDecorator(Plant& inner) : inner_(inner) {}
+  PlantReading read() override { return inner_.read(); }
+  void write(const JointArray& leg_goals_rad) override { inner_.write(leg_goals_rad); }
+  void set_body_goals(const BodyGoals& goals_rad) override { inner_.set_body_goals(goals_rad); }
+
+ protected:
+  Plant& inner_;
 };
 
 /// The silent-IMU rule, the robot file's `safety`: a reading at most

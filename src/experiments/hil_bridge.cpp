@@ -7,8 +7,11 @@
 namespace scarab::experiments {
 
 HilBridge::HilBridge(const Scenario& scenario, int imu_port, long wire_baud)
-    : scenario_(scenario), runner_(std::make_unique<TrialRunner>(scenario)), imu_(imu_port) {
-  sim::World& world = runner_->world();
+    : scenario_(scenario), world_(make_world(scenario_)), imu_(imu_port) {
+  // Placed as a trial places the robot; the robot's loop then ramps to the
+  // posture and measures theta_r, as the trial's loop does.
+  sim::World& world = *world_;
+  place_robot(world, scenario_, trial_start_posture(scenario_));
   plant_ = std::make_unique<sim::MujocoRobot>(world, scenario_.controller.control_rate_hz,
                                               scenario_.trial.imu_noise_deg,
                                               stream_seed(scenario_.seed, kImuNoiseStream));
@@ -63,14 +66,34 @@ void HilBridge::advance(hw::BusEmulator& bus) {
     }
   }
   plant_->write(targets);
+  for (auto& [step, position] : kept_) {
+    if (step == plant_->control_steps()) position = world_->ball_position();
+  }
   report_joints(bus);
   send_imu();
 }
 
 double HilBridge::ball_distance_m() {
   return bus_->with([&](hw::BusEmulator&) {
-    const sim::Vec3 b = runner_->world().ball_position();
+    const sim::Vec3 b = world_->ball_position();
     return std::hypot(b.x - ball_start_.x, b.y - ball_start_.y);
+  });
+}
+
+void HilBridge::keep_ball_position_after(std::vector<long> control_steps) {
+  bus_->with([&](hw::BusEmulator&) {
+    kept_.clear();
+    for (long step : control_steps) kept_.emplace_back(step, std::nullopt);
+    return 0;
+  });
+}
+
+std::optional<sim::Vec3> HilBridge::ball_position_at(long control_step) {
+  return bus_->with([&](hw::BusEmulator&) -> std::optional<sim::Vec3> {
+    for (const auto& [step, position] : kept_) {
+      if (step == control_step) return position;
+    }
+    return std::nullopt;
   });
 }
 

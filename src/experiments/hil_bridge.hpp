@@ -1,14 +1,17 @@
 #pragma once
 // Hardware in the loop without hardware: the bus emulator's leg servos are
-// the simulated ALPHA's actuators. The world is placed and settled as in a
-// trial; each SYNC_WRITE of goal positions sets the actuators' targets and
+// the simulated ALPHA's actuators. The robot is placed as in a trial (the
+// robot's loop ramps to the posture and measures theta_r); each SYNC_WRITE of goal positions sets the actuators' targets and
 // advances the physics by one control period (sim::MujocoRobot), the
 // servos then report the simulated joint angles, and an IMU sample of the
 // simulated body (with the trial's noise) goes over UDP to the IMU source
 // of `scarab robot run --imu udp:PORT`. So `scarab robot run` drives the
 // simulation through its real serial, bus, IMU and safety code.
 #include <memory>
+#include <optional>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "experiments/scenario.hpp"
 #include "experiments/trial.hpp"
@@ -32,13 +35,20 @@ class HilBridge {
   double ball_distance_m();
   /// Control periods simulated (SYNC_WRITEs received).
   long control_steps();
+  /// Keeps the ball's position after these control periods (e.g. where the
+  /// robot's loop begins and ends its gait), for ball_position_at. Call
+  /// before the robot runs.
+  void keep_ball_position_after(std::vector<long> control_steps);
+  /// The ball's position after a kept control period, if it was reached.
+  std::optional<sim::Vec3> ball_position_at(long control_step);
 
  private:
   Scenario scenario_;
-  std::unique_ptr<TrialRunner> runner_;  // places and settles the world
+  std::unique_ptr<sim::World> world_;
   std::unique_ptr<sim::MujocoRobot> plant_;
   hw::UdpImuSender imu_;
   sim::Vec3 ball_start_{};
+  std::vector<std::pair<long, std::optional<sim::Vec3>>> kept_;
   std::unique_ptr<hw::PtyBusEmulator> bus_;
 
   void advance(hw::BusEmulator& bus);

@@ -10,7 +10,6 @@
 #include <vector>
 
 #include "core/plant.hpp"
-#include "core/roc.hpp"
 #include "experiments/results.hpp"
 #include "experiments/scenario.hpp"
 #include "experiments/trial.hpp"
@@ -23,6 +22,16 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 /// Thrown inside the session when a second stop request asks for torque off.
 struct EmergencyStop {};
 
+runtime::LoopPlan robot_loop_plan(const RobotRunOptions& o) {
+  runtime::LoopPlan plan;
+  plan.control_rate_hz = o.controller.control_rate_hz;
+  plan.ramp_s = o.robot.safety.pose_duration_s;
+  plan.pitch_reference_s = o.task == RobotTask::Run && o.measure_pitch_reference ? runtime::kPitchReferenceHoldS : 0.0;
+  if (o.task == RobotTask::Pose) plan.gait_steps = 0;
+  else plan.gait_steps = o.duration_s > 0.0 ? std::lround(o.duration_s * o.controller.control_rate_hz) : -1;
+  return plan;
+}
+
 class RobotSession {
  public:
   RobotSession(hw::DynamixelRobot& robot, const RobotRunOptions& options, const std::atomic<int>& stop,
@@ -32,11 +41,9 @@ class RobotSession {
         options_(options),
         stop_(stop),
         safety_(options.robot.safety),
-        control_(std::make_unique<ControlStep>(options.controller, options.robot.legs, options.robot.safety.max_step_rad)),
-        period_s_(1.0 / options.controller.control_rate_hz),
+        loop_(options.controller, options.robot, robot_loop_plan(options)),
         report_{} {
-    report_.timing = hw::LoopTiming(period_s_);
-    pitch_reference_deg_ = options.controller.roc.pitch_reference_deg;
+    report_.timing = hw::LoopTiming(1.0 / options.controller.control_rate_hz);
   }
 
   RobotRunReport run();
@@ -49,23 +56,25 @@ class RobotSession {
   const RobotRunOptions& options_;
   const std::atomic<int>& stop_;
   const SafetyLimits& safety_;
-  std::unique_ptr<ControlStep> control_;
-  double pitch_reference_deg_ = 0.0;
-  double period_s_;
+  runtime::ControlLoop loop_;
   RobotRunReport report_;
-  double deadline_s_ = 0.0, start_s_ = 0.0;
-  std::array<double, kBodyJointCount> body_present_{}, body_hold_{};
+  double start_s_ = 0.0;
+  bool stop_seen_ = false, loop_fault_seen_ = false;
+  std::optional<runtime::Phase> told_;
+  std::array<double, kBodyJointCount> body_present_{};
   std::vector<TrialSample> samples_;
 
   void check_servos();
   void check_start_positions(const JointArray& present) const;
   void check_health();
-  void wait_for_tick();
-  void finish_tick(double tick_start_s);
-  void ramp_to_posture(const JointArray& from_legs, const std::array<double, kBodyJointCount>& from_body);
-  void measure_pitch_reference();
-  void gait();
+  /// Ticks the loop until it is done (the pose task: until the posture is
+  /// reached), with the session's rules around each tick: stop requests,
+  /// phases told, the log, the loop's timing, the servos' health.
+  void run_ticks();
+  /// A fault the loop met (the IMU): exit 3, the loop already on its way back.
+  void note_loop_fault();
   void hold_after_fault();
+  void tell_phase();
   void log_sample(const PlantReading& reading, const JointArray& goals);
   void tell(std::string_view phase) const {
     if (options_.on_phase) options_.on_phase(phase);
@@ -118,110 +127,59 @@ void RobotSession::check_health() {
   throw hw::HardwareFault(problems.front().text);
 }
 
-void RobotSession::wait_for_tick() {
-  const double now = clock_.now_s();
-  // A step that ran past the next deadline is not caught up in a burst.
-  if (now > deadline_s_ + period_s_) deadline_s_ = now;
-  clock_.sleep_until(deadline_s_);
-}
-
-void RobotSession::finish_tick(double tick_start_s) {
-  report_.timing.record(tick_start_s, clock_.now_s());
-  deadline_s_ += period_s_;
-}
-
-void RobotSession::ramp_to_posture(const JointArray& from_legs, const std::array<double, kBodyJointCount>& from_body) {
-  const long steps = std::max(1L, std::lround(safety_.pose_duration_s / period_s_));
-  for (long k = 1; k <= steps; ++k) {
-    check_emergency();
-    wait_for_tick();
-    const double start = clock_.now_s();
-    const double f = static_cast<double>(k) / static_cast<double>(steps);
-    std::array<double, kBodyJointCount> body{};
-    for (std::size_t j = 0; j < kBodyJointCount; ++j) body[j] = from_body[j] + f * (body_hold_[j] - from_body[j]);
-    robot_.set_body_goals(body);
-    const PlantReading reading = robot_.read();
-    const JointArray goals = control_->hold(interpolate(from_legs, control_->posture(), f));
-    robot_.write(goals);
-    log_sample(reading, goals);
-    finish_tick(start);
-  }
-}
-
-void RobotSession::measure_pitch_reference() {
-  tell("pitch reference");
-  // theta_r is the pitch of the static rolling posture (paper, Eq. 7): the
-  // mean IMU pitch while the posture is held.
-  const long steps = std::max(1L, std::lround(kPitchReferenceHoldS / period_s_));
-  double sum = 0.0;
-  long samples = 0;
-  for (long k = 0; k < steps; ++k) {
-    check_emergency();
-    wait_for_tick();
-    const double start = clock_.now_s();
-    const PlantReading reading = robot_.read();
-    if (imu_status(reading.imu_age_s, safety_) == ImuStatus::Fresh) {
-      double roll = 0.0, pitch = 0.0;
-      map_imu(options_.controller.imu, reading.imu.roll_deg, reading.imu.pitch_deg, roll, pitch);
-      sum += pitch;
-      ++samples;
-    }
-    const JointArray goals = control_->hold(control_->posture());
-    robot_.write(goals);
-    log_sample(reading, goals);
-    finish_tick(start);
-  }
-  if (samples == 0) {
-    report_.imu_lost = true;
-    throw hw::HardwareFault("no sample from the IMU while measuring the pitch reference");
-  }
-  pitch_reference_deg_ = sum / static_cast<double>(samples);
-  ControllerParams params = options_.controller;
-  params.roc.pitch_reference_deg = pitch_reference_deg_;
-  const JointArray last = control_->guard().last();
-  control_ = std::make_unique<ControlStep>(params, options_.robot.legs, safety_.max_step_rad);
-  control_->start(last);
-}
-
-void RobotSession::gait() {
-  tell("gait (a stop request: back to the posture and hold)");
-  const long max_steps = options_.duration_s > 0.0 ? std::lround(options_.duration_s / period_s_) : -1;
-  const int health_every = safety_.health_every_steps;
-  for (long k = 0; max_steps < 0 || k < max_steps; ++k) {
-    check_emergency();
-    if (stop_.load() >= 1) {
-      report_.reason = "stopped by a signal";
+void RobotSession::tell_phase() {
+  const runtime::Phase phase = loop_.phase();
+  if (told_ == phase) return;
+  told_ = phase;
+  switch (phase) {
+    case runtime::Phase::Gait: tell("gait (a stop request: back to the posture and hold)"); return;
+    case runtime::Phase::BackToPosture:
+      tell(report_.exit_code == kExitHardwareFault ? "holding after a fault" : "back to the posture");
       return;
-    }
-    wait_for_tick();
-    const double start = clock_.now_s();
-    const PlantReading reading = robot_.read();
-    const ImuStatus imu = imu_status(reading.imu_age_s, safety_);
-    if (imu == ImuStatus::Lost) {
-      report_.imu_lost = true;
-      throw hw::HardwareFault(std::isinf(reading.imu_age_s)
-                                  ? "no sample from the IMU"
-                                  : "IMU silent for " + std::to_string(reading.imu_age_s) + " s");
-    }
-    if (imu == ImuStatus::Silent) ++report_.imu_hold_steps;
-    const JointArray goals = control_->step(reading, imu == ImuStatus::Fresh);
-    robot_.write(goals);
-    log_sample(reading, goals);
-    ++report_.gait_steps;
-    if ((k + 1) % health_every == 0) check_health();
-    finish_tick(start);
+    case runtime::Phase::Done: return;
+    default: tell(runtime::name(phase));
   }
-  report_.reason = "duration reached";
+}
+
+void RobotSession::note_loop_fault() {
+  if (loop_fault_seen_ || loop_.fault() == runtime::LoopFault::None) return;
+  loop_fault_seen_ = true;
+  report_.exit_code = kExitHardwareFault;
+  report_.imu_lost = true;
+  if (loop_.fault() == runtime::LoopFault::NoImuForPitchReference) {
+    report_.reason = "no sample from the IMU while measuring the pitch reference";
+  } else {
+    const double age = loop_.lost_imu_age_s();
+    report_.reason = std::isinf(age) ? "no sample from the IMU" : "IMU silent for " + std::to_string(age) + " s";
+  }
+}
+
+void RobotSession::run_ticks() {
+  const int health_every = safety_.health_every_steps;
+  while (!loop_.done()) {
+    check_emergency();
+    if (stop_.load() >= 1 && !stop_seen_) {
+      stop_seen_ = true;
+      if (loop_.phase() != runtime::Phase::BackToPosture) report_.reason = "stopped by a signal";
+      loop_.stop();
+    }
+    if (options_.task == RobotTask::Pose && loop_.phase() != runtime::Phase::ToPosture) return;
+    tell_phase();
+    const runtime::Tick& tick = loop_.tick(robot_, clock_);
+    log_sample(tick.reading, tick.goals);
+    report_.timing.record(tick.start_s, clock_.now_s());
+    note_loop_fault();
+    if (tick.phase == runtime::Phase::Gait && loop_.gait_steps() % health_every == 0) check_health();
+  }
 }
 
 void RobotSession::hold_after_fault() {
   // Hold the posture if the bus still answers; a servo torqued off by its
   // own error stays off.
   try {
-    const JointArray from = control_->guard().last();
-    std::array<double, kBodyJointCount> body = body_hold_;
-    tell("holding after a fault");
-    ramp_to_posture(from, body);
+    loop_.return_after_fault();
+    told_.reset();
+    run_ticks();
   } catch (const hw::HardwareFault&) {
     // The bus no longer answers: nothing more can be commanded.
   } catch (const EmergencyStop&) {
@@ -240,7 +198,7 @@ void RobotSession::log_sample(const PlantReading& reading, const JointArray& goa
   s.joint_angles = reading.joint_angles_rad;
   s.targets = goals;
   s.contacts.fill(sim::FootContact::None);
-  record_controller(s, control_->controller());
+  record_controller(s, loop_.control().controller());
   s.foot_normal_force_n.fill(kNaN);
   s.ball_load_n.fill(kNaN);
   s.ground_load_n.fill(kNaN);
@@ -253,7 +211,7 @@ void RobotSession::write_log(const RobotRunReport& report) const {
   if (options_.log_dir.empty()) return;
   TrialOutcome outcome;
   outcome.resolved.controller = options_.controller;
-  outcome.resolved.controller.roc.pitch_reference_deg = pitch_reference_deg_;
+  outcome.resolved.controller.roc.pitch_reference_deg = loop_.pitch_reference_deg();
   outcome.resolved.robot = options_.robot;
   outcome.samples = samples_;
   TrialResult& r = outcome.result;
@@ -269,7 +227,7 @@ void RobotSession::write_log(const RobotRunReport& report) const {
   r.orientation = orientation_histogram(samples_);
   r.failure = report.imu_lost ? Failure::ImuLost : Failure::None;
   r.failure_detail = report.reason;
-  r.pitch_reference_deg = pitch_reference_deg_;
+  r.pitch_reference_deg = loop_.pitch_reference_deg();
   r.imu_hold_steps = report.imu_hold_steps;
   GaitCounter counter;
   for (const TrialSample& s : samples_) counter.add(stance_of(s.contacts), s.roll_active, s.pitch_active);
@@ -292,8 +250,7 @@ void RobotSession::write_log(const RobotRunReport& report) const {
 }
 
 RobotRunReport RobotSession::run() {
-  for (std::size_t j = 0; j < kBodyJointCount; ++j) body_hold_[j] = options_.robot.body[j].hold_rad;
-  start_s_ = deadline_s_ = clock_.now_s();
+  start_s_ = clock_.now_s();
   bool torque_on = false;
   try {
     check_servos();
@@ -302,18 +259,12 @@ RobotRunReport RobotSession::run() {
     const JointArray present = robot_.read_leg_angles();
     body_present_ = robot_.read_body_angles();
     check_start_positions(present);
-    control_->start(present);
+    loop_.start(present, body_present_, clock_.now_s());
     robot_.enable_torque();
     torque_on = true;
-    tell("to the posture");
-    ramp_to_posture(present, body_present_);
-    if (options_.task == RobotTask::Run) {
-      if (options_.measure_pitch_reference) measure_pitch_reference();
-      gait();
-      tell("back to the posture");
-      ramp_to_posture(control_->guard().last(), body_hold_);
-    } else {
-      report_.reason = "in the rolling posture";
+    run_ticks();
+    if (report_.reason.empty()) {
+      report_.reason = options_.task == RobotTask::Pose ? "in the rolling posture" : "duration reached";
     }
   } catch (const hw::HardwareFault& fault) {
     report_.exit_code = kExitHardwareFault;
@@ -323,7 +274,9 @@ RobotRunReport RobotSession::run() {
     robot_.torque_off_all();
     report_.reason = "second stop request: torque off";
   }
-  report_.rate_limited_steps = control_->guard().limited_steps();
+  report_.gait_steps = loop_.gait_steps();
+  report_.imu_hold_steps = loop_.imu_hold_steps();
+  report_.rate_limited_steps = loop_.control().guard().limited_steps();
   return report_;
 }
 

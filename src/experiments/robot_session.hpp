@@ -25,11 +25,11 @@
 #include "core/robot_description.hpp"
 #include "hw/dynamixel_robot.hpp"
 #include "hw/realtime_clock.hpp"
+#include "runtime/control_loop.hpp"
 
 namespace scarab::experiments {
 
-/// How long the posture is held, after the ramp to it, to measure theta_r, s.
-inline constexpr double kPitchReferenceHoldS = 1.0;
+using runtime::kPitchReferenceHoldS;
 
 inline constexpr int kExitOk = 0;
 inline constexpr int kExitHardwareFault = 3;

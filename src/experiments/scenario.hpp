@@ -50,10 +50,14 @@ void visit_fields(V& v, FaultParams& f) {
 }
 
 struct TrialParams {
-  /// Simulated time after settling, s. Range (0, 3600].
+  /// Simulated time of gait (after the ramp and the pitch reference), s.
+  /// Range (0, 3600].
   double time_limit_s = 60.0;
-  /// Time the robot stands in its posture before the controller starts, s.
-  /// Range [0, 10].
+  /// The control loop's ramp to the posture, s (runtime::ControlLoop): the
+  /// robot is placed in it with noise, so the ramp is a settling; then the
+  /// posture is held runtime::kPitchReferenceHoldS for theta_r. The robot
+  /// ramps over its robot file's safety.pose_duration_s from wherever it
+  /// stands. Range [0, 10] (at least one control step).
   double settle_time_s = 1.5;
   /// Success: the ball rolled this far from its start, m (paper: 3.0).
   /// Range (0, 100].
@@ -74,7 +78,10 @@ struct TrialParams {
   /// 60 Hz sample), and a fresh uneven terrain.
   double posture_noise_rad = 0.02;  ///< Range [0, 0.5].
   double imu_noise_deg = 0.5;       ///< Range [0, 20].
-  /// Use the settled static pitch as the pitch reference theta_r (paper).
+  /// theta_r is the mean IMU pitch (with its noise) of the posture held for
+  /// runtime::kPitchReferenceHoldS after the ramp, as the robot measures it
+  /// (paper: the pitch of the static rolling posture); false keeps the
+  /// controller's roc.pitch_reference_deg.
   bool measure_pitch_reference = true;
   /// Monitors. Fell sideways: |roll| beyond this, degrees. Range (0, 180].
   double sideways_roll_deg = 50.0;

@@ -60,6 +60,23 @@ void place_robot(sim::World& world, const Scenario& s, const JointArray& posture
   sim::place_robot(world, posture, {s.trial.initial_pitch_deg, s.trial.placement_gap_m});
 }
 
+JointArray trial_start_posture(const Scenario& s) {
+  JointArray noisy = rolling_posture(s.controller, s.robot.legs);
+  std::mt19937_64 posture_rng(stream_seed(s.seed, 2));
+  std::normal_distribution<double> posture_noise(0.0, 1.0);
+  for (double& q : noisy) q += s.trial.posture_noise_rad * posture_noise(posture_rng);
+  return noisy;
+}
+
+runtime::LoopPlan trial_loop_plan(const Scenario& s) {
+  runtime::LoopPlan plan;
+  plan.control_rate_hz = s.controller.control_rate_hz;
+  plan.ramp_s = s.trial.settle_time_s;
+  plan.pitch_reference_s = s.trial.measure_pitch_reference ? runtime::kPitchReferenceHoldS : 0.0;
+  plan.gait_steps = -1;  // the trial's monitors end it
+  return plan;
+}
+
 std::unique_ptr<sim::World> make_world(const Scenario& s) {
   if (!s.world.model_file.empty()) return std::make_unique<sim::World>(s.world.model_file);
   return std::make_unique<sim::World>(s.world, s.robot, stream_seed(s.seed, 1));
@@ -69,63 +86,75 @@ TrialRunner::TrialRunner(const Scenario& scenario)
     : scenario_(scenario),
       world_(make_world(scenario_)),
       wall_(WallRule{scenario.trial.parallel_tolerance_deg, scenario.trial.parallel_window_s,
-                     scenario.trial.parallel_hold_s, scenario.trial.parallel_spread_deg}),
-      imu_dropout_(scenario.trial.faults.imu_dropout_steps,
-                   std::lround(scenario.trial.faults.imu_dropout_period_s * scenario.controller.control_rate_hz)) {
+                     scenario.trial.parallel_hold_s, scenario.trial.parallel_spread_deg}) {
   Scenario& s = scenario_;
-  // Initial posture with per-seed noise.
-  const JointArray posture = rolling_posture(s.controller, s.robot.legs);
-  std::mt19937_64 posture_rng(stream_seed(s.seed, 2));
-  std::normal_distribution<double> posture_noise(0.0, 1.0);
-  JointArray noisy = posture;
-  for (double& q : noisy) q += s.trial.posture_noise_rad * posture_noise(posture_rng);
-  place_robot(*world_, s, noisy);
-  world_->set_joint_targets(posture);
-  settle_targets_ = posture;
-
-  // Settle in the posture; the static pitch becomes theta_r.
-  const int settle_steps = static_cast<int>(std::lround(s.trial.settle_time_s / world_->timestep_s()));
-  for (int k = 0; k < settle_steps; ++k) world_->step();
-  double roll0 = 0.0, pitch0 = 0.0;
-  world_->imu_roll_pitch_deg(roll0, pitch0);
-  if (s.trial.measure_pitch_reference) s.controller.roc.pitch_reference_deg = pitch0;
-  result_.pitch_reference_deg = s.controller.roc.pitch_reference_deg;
-
-  control_ = std::make_unique<ControlStep>(s.controller, s.robot.legs, s.robot.safety.max_step_rad);
-  plant_ = std::make_unique<sim::MujocoRobot>(*world_, s.controller.control_rate_hz, s.trial.imu_noise_deg,
-                                              stream_seed(s.seed, kImuNoiseStream));
-  control_->start(plant_->joint_angles());
+  place_robot(*world_, s, trial_start_posture(s));
+  make_plant();
+  loop_ = std::make_unique<runtime::ControlLoop>(s.controller, s.robot, trial_loop_plan(s));
+  BodyGoals body{};  // fixed in the model at their hold angles
+  for (std::size_t j = 0; j < kBodyJointCount; ++j) body[j] = s.robot.body[j].hold_rad;
+  loop_->start(plant_->joint_angles(), body, clock_.now_s());
+  // As on the robot: the ramp to the posture (from the placed one, so a
+  // settling) and the hold that measures theta_r, through the plant.
+  while (loop_->phase() == runtime::Phase::ToPosture || loop_->phase() == runtime::Phase::PitchReference) {
+    loop_->tick(*plant_input_, clock_);
+  }
+  s.controller.roc.pitch_reference_deg = result_.pitch_reference_deg = loop_->pitch_reference_deg();
   if (const auto servo = faulty_servo_index(s.trial.faults)) {
     world_->scale_servo_torque(*servo, s.trial.faults.servo_torque_factor);
   }
+  // The gait begins: its faults are timed from here.
+  imu_dropout_->arm();
+  latency_->arm();
+  push_->arm();
+  gait_start_s_ = world_->time();
+  work_at_gait_start_j_ = plant_->positive_work_j();
   ball_start_ = world_->ball_position();
   max_steps_ = static_cast<long>(std::ceil(s.trial.time_limit_s * s.controller.control_rate_hz));
   warnings_after_settle_ = world_->warning_count();
   if (warnings_after_settle_ > 0) {
     end(TrialEnd::Unstable);
     result_.failure_detail = world_->first_warning() + " while settling";
+  } else if (loop_->fault() != runtime::LoopFault::None) {
+    end(TrialEnd::ImuLost);
+    result_.failure_detail = "no IMU sample while the pitch reference was measured";
   }
+}
+
+void TrialRunner::make_plant() {
+  const Scenario& s = scenario_;
+  const FaultParams& f = s.trial.faults;
+  const double rate = s.controller.control_rate_hz;
+  plant_ = std::make_unique<sim::MujocoRobot>(*world_, rate, s.trial.imu_noise_deg,
+                                              stream_seed(s.seed, kImuNoiseStream));
+  // The push's window in whole control steps (no rounding at its edges).
+  push_ = std::make_unique<sim::TorsoPush>(*plant_, *world_, f.push_force_n, std::lround(f.push_time_s * rate),
+                                           std::lround((f.push_time_s + f.push_duration_s) * rate));
+  latency_ = std::make_unique<runtime::ControlLatency>(*push_, f.control_latency_steps);
+  imu_dropout_ = std::make_unique<runtime::ImuDropout>(*latency_, f.imu_dropout_steps,
+                                                       std::lround(f.imu_dropout_period_s * rate), rate);
+  plant_input_ = imu_dropout_.get();
 }
 
 TrialRunner::~TrialRunner() = default;
 
-bool TrialRunner::finished() const { return end_ != TrialEnd::Running || steps_ >= max_steps_; }
+bool TrialRunner::finished() const {
+  return end_ != TrialEnd::Running || steps_ >= max_steps_ || loop_->done();
+}
 
 const TrialSample& TrialRunner::step() {
   const Scenario& s = scenario_;
   sim::World& world = *world_;
   const bool wall_scenario = s.world.terrain_kind == sim::TerrainKind::Wall;
-  const PlantReading reading = imu_dropout_.apply(steps_, plant_->read(), s.controller.control_rate_hz);
-  const ImuStatus imu = imu_status(reading.imu_age_s, s.robot.safety);
-  if (imu == ImuStatus::Silent) ++result_.imu_hold_steps;
-  const JointArray targets = control_->step(reading, imu == ImuStatus::Fresh);
-  push_torso();
-  plant_->write(delayed(targets));
-  const BallRollingController& controller = control_->controller();
+  const runtime::Tick& tick = loop_->tick(*plant_input_, clock_);
+  const bool imu_lost = loop_->fault() == runtime::LoopFault::ImuLost;
+  result_.imu_hold_steps = loop_->imu_hold_steps();
+  const JointArray& targets = tick.goals;
+  const BallRollingController& controller = loop_->control().controller();
   ++steps_;
 
   TrialSample sample;
-  sample.time_s = world.time() - plant_->start_time_s();
+  sample.time_s = world.time() - gait_start_s_;
   sample.ball = world.ball_position();
   sample.ball_quat = world.ball_quat();
   sample.body = world.torso_position();
@@ -162,11 +191,11 @@ const TrialSample& TrialRunner::step() {
     // released energy (e.g. deep penetration). Count it as unstable.
     end(TrialEnd::Unstable);
     result_.failure_detail = "implausible ball speed";
-  } else if (imu == ImuStatus::Lost) {
-    // The robot's loop exits 3 here with the posture held; the trial ends
-    // with the fault after the same held step.
+  } else if (imu_lost) {
+    // The robot's loop exits 3 here, its posture held; the trial ends with
+    // the fault after the same held step.
     end(TrialEnd::ImuLost);
-    result_.failure_detail = "IMU silent for " + std::to_string(reading.imu_age_s) + " s";
+    result_.failure_detail = "IMU silent for " + std::to_string(loop_->lost_imu_age_s()) + " s";
   } else if (std::abs(sample.roll_deg) > s.trial.sideways_roll_deg) {
     end(TrialEnd::RollBeyondLimit);
   } else if (sample.time_s - last_ball_contact_ > s.trial.lost_ball_time_s) {
@@ -205,38 +234,6 @@ void TrialRunner::end(TrialEnd how) {
   const FailureThresholds thresholds{s.trial.sideways_roll_deg, 0.5 * s.world.ball.diameter_m,
                                      s.trial.fall_offset_ball_radii, s.trial.pitch_off_deg};
   result_.failure = classify_failure(how, result_.failure_signals, thresholds);
-}
-
-PlantReading ImuDropout::apply(long step, PlantReading reading, double control_rate_hz) {
-  const long into = step % period_;
-  if (steps_ > 0 && step >= period_ && into < steps_) {
-    reading.imu = held_;
-    reading.imu_age_s = static_cast<double>(into + 1) / control_rate_hz;
-  } else {
-    held_ = reading.imu;
-  }
-  return reading;
-}
-
-JointArray TrialRunner::delayed(const JointArray& targets) {
-  const auto latency = static_cast<std::size_t>(scenario_.trial.faults.control_latency_steps);
-  if (latency == 0) return targets;
-  pending_targets_.push_back(targets);
-  if (pending_targets_.size() <= latency) return settle_targets_;
-  const JointArray due = pending_targets_.front();
-  pending_targets_.pop_front();
-  return due;
-}
-
-void TrialRunner::push_torso() {
-  const FaultParams& f = scenario_.trial.faults;
-  if (f.push_force_n == 0.0) return;
-  // The window in whole control steps (no rounding at its edges).
-  const double rate = scenario_.controller.control_rate_hz;
-  const long first = std::lround(f.push_time_s * rate);
-  const long end = std::lround((f.push_time_s + f.push_duration_s) * rate);
-  const bool on = steps_ >= first && steps_ < end;
-  world_->set_torso_push({0.0, on ? f.push_force_n : 0.0, 0.0});
 }
 
 bool TrialRunner::stalled(const TrialSample& sample) {
@@ -299,7 +296,7 @@ TrialOutcome TrialRunner::outcome() const {
                                     ? sim::kBumpPeakToValleySigmas * s.world.terrain.bump_height_m / res.leg_length_m
                                     : 0.0;
   res.cost_of_transport =
-      res.ball_distance_m > 1e-6 ? plant_->positive_work_j() / (res.robot_mass_kg * g * res.ball_distance_m) : 0.0;
+      res.ball_distance_m > 1e-6 ? (plant_->positive_work_j() - work_at_gait_start_j_) / (res.robot_mass_kg * g * res.ball_distance_m) : 0.0;
   res.froude = g > 0.0 ? res.mean_speed_mps * res.mean_speed_mps / (g * res.leg_length_m) : 0.0;
   res.support = {gait_.share(SupportPattern::Tripod), gait_.share(SupportPattern::AtypicalTripod),
                  gait_.share(SupportPattern::Other)};

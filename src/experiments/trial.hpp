@@ -14,12 +14,15 @@
 
 #include "core/controller.hpp"
 #include "core/gait.hpp"
+#include "core/clock.hpp"
 #include "core/plant.hpp"
 #include "experiments/failure.hpp"
 #include "experiments/measures.hpp"
 #include "experiments/scenario.hpp"
 #include "experiments/stroke.hpp"
 #include "experiments/wall.hpp"
+#include "runtime/control_loop.hpp"
+#include "runtime/plant_faults.hpp"
 #include "sim/mujoco_robot.hpp"
 #include "sim/world.hpp"
 
@@ -112,21 +115,6 @@ StanceFlags stance_of(const FootContacts& contacts);
 /// body leaning on the ball is logged, not counted).
 bool robot_on_ball(const FootContacts& contacts);
 
-/// The IMU dropout fault: from the first period on, for `steps` control
-/// steps at the start of every period the reading repeats the last one
-/// before the dropout (its age growing), as a sensor that stops updating.
-class ImuDropout {
- public:
-  ImuDropout(int steps, long period_steps) : steps_(steps), period_(std::max(1L, period_steps)) {}
-  /// The reading the controller gets at control step `step` (0 first).
-  PlantReading apply(long step, PlantReading reading, double control_rate_hz);
-
- private:
-  int steps_;
-  long period_;
-  Observation held_{};
-};
-
 /// One row per control step.
 struct TrialSample {
   double time_s;
@@ -202,18 +190,23 @@ class TrialRunner {
   /// The pushed-in-place monitor: less than stall_distance_m in the last
   /// stall_window_s (keeps the window's progress).
   bool stalled(const TrialSample& sample);
-  /// The faults of trial.faults on this control step (steps_ before it):
-  /// the target delayed, the push set.
-  JointArray delayed(const JointArray& targets);
-  void push_torso();
+  /// The simulated ALPHA behind the decorators of trial.faults.
+  void make_plant();
   /// Ends the trial as `how`: success, or the failure its signals give.
   void end(TrialEnd how);
   WallResult wall_result() const;
 
   Scenario scenario_;
   std::unique_ptr<sim::World> world_;
+  SimulatedClock clock_;
   std::unique_ptr<sim::MujocoRobot> plant_;
-  std::unique_ptr<ControlStep> control_;
+  std::unique_ptr<sim::TorsoPush> push_;
+  std::unique_ptr<runtime::ControlLatency> latency_;
+  std::unique_ptr<runtime::ImuDropout> imu_dropout_;
+  Plant* plant_input_ = nullptr;  // what the loop reads and writes: the outermost decorator
+  std::unique_ptr<runtime::ControlLoop> loop_;
+  double gait_start_s_ = 0.0;         // world time as the gait began, s
+  double work_at_gait_start_j_ = 0.0;  // the actuators' positive work before the gait, J
   TrialResult result_;
   TrialEnd end_ = TrialEnd::Running;
   std::vector<TrialSample> samples_;
@@ -224,9 +217,6 @@ class TrialRunner {
   GaitCounter gait_;
   RealizedStrokeMeter strokes_;
   WallMonitor wall_;
-  JointArray settle_targets_{};            // what the servos hold until a delayed target arrives
-  std::deque<JointArray> pending_targets_;  // control latency
-  ImuDropout imu_dropout_;
   std::deque<std::pair<double, double>> progress_;  // (time, distance)
 };
 
@@ -243,5 +233,14 @@ std::unique_ptr<sim::World> make_world(const Scenario& scenario);
 
 /// Places the robot in the rolling posture against the ball (no settling).
 void place_robot(sim::World& world, const Scenario& scenario, const JointArray& posture);
+/// The rolling posture with the seed's noise (its stream 2,
+/// trial.posture_noise_rad): where a trial places the robot.
+JointArray trial_start_posture(const Scenario& scenario);
+/// A simulated trial's configuration of the control loop: the ramp over
+/// trial.settle_time_s from the placed posture (a settling), theta_r
+/// measured over runtime::kPitchReferenceHoldS (unless
+/// trial.measure_pitch_reference is false), the gait until the monitors end
+/// the trial.
+runtime::LoopPlan trial_loop_plan(const Scenario& scenario);
 
 }  // namespace scarab::experiments

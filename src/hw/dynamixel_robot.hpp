@@ -87,7 +87,7 @@ class DynamixelRobot final : public Plant {
   PlantReading read() override;
   void write(const JointArray& leg_goals_rad) override;
 
-  void set_body_goals(const std::array<double, kBodyJointCount>& body) { body_goals_ = body; }
+  void set_body_goals(const BodyGoals& body) override { body_goals_ = body; }
   bool dry_run() const { return dry_run_; }
   long writes_suppressed() const { return writes_suppressed_; }
   /// Seconds since the IMU's last sample; infinite before the first.

@@ -43,4 +43,16 @@ void MujocoRobot::write(const JointArray& leg_goals_rad) {
   ++steps_;
 }
 
+TorsoPush::TorsoPush(Plant& inner, World& world, double force_n, long first_step, long end_step)
+    : PlantDecorator(inner), world_(world), force_n_(force_n), first_(first_step), end_(end_step) {}
+
+void TorsoPush::write(const JointArray& leg_goals_rad) {
+  if (armed_) {
+    const long step = writes_++;
+    const bool on = step >= first_ && step < end_;
+    world_.set_torso_push({0.0, on ? force_n_ : 0.0, 0.0});
+  }
+  inner_.write(leg_goals_rad);
+}
+
 }  // namespace scarab::sim

@@ -38,4 +38,21 @@ class MujocoRobot final : public Plant {
   std::normal_distribution<double> imu_noise_{0.0, 1.0};
 };
 
+/// A push on the torso (the fault trial.faults.push_*): a horizontal force
+/// along +y in the world frame, on during the writes [first_step, end_step)
+/// counted from arm(), applied before the physics of each of them runs.
+class TorsoPush final : public PlantDecorator {
+ public:
+  TorsoPush(Plant& inner, World& world, double force_n, long first_step, long end_step);
+  void arm() { armed_ = force_n_ != 0.0; }
+  void write(const JointArray& leg_goals_rad) override;
+
+ private:
+  World& world_;
+  double force_n_;
+  long first_, end_;
+  bool armed_ = false;
+  long writes_ = 0;  // since arm()
+};
+
 }  // namespace scarab::sim

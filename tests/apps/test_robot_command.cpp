@@ -6,6 +6,8 @@
 
 #include <atomic>
 #include <chrono>
+#include <cmath>
+#include <optional>
 #include <thread>
 
 #include "experiments/hil_bridge.hpp"
@@ -158,20 +160,20 @@ TEST(RobotCommand, CtrlCReturnsToThePostureHoldsAndExits0) {
 // The test that the hardware path is right: the default trial, run through
 // `scarab robot run` on the emulated bus whose servos are the simulated
 // robot's, rolls the ball at least 90 % as far as the same trial run
-// directly. Seed 1003 (never used to calibrate): the lab's ALPHA loses the
-// ball within seconds on most seeds (1001 and 1002 fall sideways after 2.5
-// and 2.2 s, ending before the comparison does), 1003 keeps it 5.5 s.
+// directly. Both run the one control loop with the same phases (the trial's
+// ramp set to the robot file's pose_duration_s, then theta_r over 1 s); what
+// differs is the path: servo counts, the IMU over UDP, the bus. Seed 1003
+// (never used to calibrate); the lab's ALPHA loses the ball after 2-3 s of
+// gait on every seed, so the comparison ends before that, at 1.5 s.
 TEST(RobotCommand, HardwareInTheLoopRollsTheBallAsFarAsTheDirectTrial) {
   const auto dir = make_temp_dir();
-  constexpr double kGaitS = 5.0;
-  // `scarab robot run` ramps to the posture and holds it for theta_r
-  // before the gait.
-  const double robot_start_s = alpha_robot_description().safety.pose_duration_s + experiments::kPitchReferenceHoldS;
-  // 1.5 times the paper's fastest rolling (20 cm/s), m/s.
-  constexpr double kFastestBallMps = 0.3;
+  constexpr double kGaitS = 1.5;
+  const RobotDescription robot = alpha_robot_description();
+  const double robot_start_s = robot.safety.pose_duration_s + experiments::kPitchReferenceHoldS;
   experiments::Scenario scenario = experiments::default_scenario();
   scenario.seed = 1003;
   scenario.trial.time_limit_s = kGaitS;
+  scenario.trial.settle_time_s = robot.safety.pose_duration_s;
   const experiments::TrialOutcome direct_trial = experiments::run_trial(scenario);
   const double direct = direct_trial.result.ball_distance_m;
   ASSERT_GT(direct, 0.1);
@@ -180,20 +182,26 @@ TEST(RobotCommand, HardwareInTheLoopRollsTheBallAsFarAsTheDirectTrial) {
 
   const int imu_port = free_udp_port();
   experiments::HilBridge bridge(scenario, imu_port);
+  // The ball's gait distance, as the trial's: from the gait's first control
+  // period to its last (the robot's loop then ramps back for 3 s).
+  const long kGaitStartStep = std::lround(robot_start_s * scenario.controller.control_rate_hz);
+  const long kGaitEndStep = kGaitStartStep + std::lround(kGaitS * scenario.controller.control_rate_hz);
+  bridge.keep_ball_position_after({kGaitStartStep, kGaitEndStep});
   const auto r = run_scarab("robot run" + kPatientBus + " --port " + bridge.device() + " --imu udp:" + std::to_string(imu_port) +
                                 " --duration " + std::to_string(kGaitS) + " --log " + (dir / "log").string(),
                             dir);
   ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
-  const double through_robot = bridge.ball_distance_m();
+  const std::optional<sim::Vec3> gait_start = bridge.ball_position_at(kGaitStartStep);
+  const std::optional<sim::Vec3> gait_end = bridge.ball_position_at(kGaitEndStep);
+  ASSERT_TRUE(gait_start && gait_end);
+  const double through_robot = std::hypot(gait_end->x - gait_start->x, gait_end->y - gait_start->y);
   std::printf("direct %.3f m, through scarab robot run %.3f m (%.0f %%)\n%s", direct, through_robot,
               100.0 * through_robot / direct, r.out.c_str());
   EXPECT_GE(through_robot, 0.9 * direct);
-  // And not by some other motion: the ball rolled no faster than rolling
-  // can. (The two paths start the gait differently, a posture ramped to and
-  // held 4 s against one placed and settled 1.5 s, and with a gait that
-  // rolls the ball the trajectories then part: seed 1003 measured 1.69 m
-  // through the bus against 1.28 m directly.)
-  EXPECT_LE(through_robot, kFastestBallMps * (kGaitS + robot_start_s));
+  // And not by some other motion: no further than 10 % beyond it either
+  // (the same loop on both paths; they differ in the servos' counts and the
+  // IMU's path, UDP, the noise on both).
+  EXPECT_LE(through_robot, 1.1 * direct);
   EXPECT_NE(read_file(dir / "log" / "result.json").find("\"reason\": \"duration reached\""), std::string::npos);
 }
 

@@ -10,6 +10,8 @@
 
 #include "config/robot_yaml.hpp"
 #include "core/controller.hpp"
+#include "runtime/control_loop.hpp"
+#include "runtime/plant_faults.hpp"
 
 namespace {
 std::atomic<long> g_allocations{0};
@@ -54,6 +56,49 @@ TEST(Allocation, StepMakesNoHeapAllocation) {
     EXPECT_EQ(g_allocations.load() - before, 0) << "variant " << static_cast<int>(v);
     EXPECT_TRUE(std::isfinite(sum));
   }
+}
+
+/// A plant whose joints follow their goals, and an IMU that swings.
+class EchoPlant final : public Plant {
+ public:
+  PlantReading read() override {
+    ++reads_;
+    PlantReading r;
+    r.imu = {20.0 * std::sin(0.01 * reads_), -70.0 + 10.0 * std::cos(0.013 * reads_)};
+    r.joint_angles_rad = angles_;
+    return r;
+  }
+  void write(const JointArray& goals) override { angles_ = goals; }
+
+ private:
+  long reads_ = 0;
+  JointArray angles_{};
+};
+
+TEST(Allocation, TheControlLoopAndItsFaultsTickWithoutTheHeap) {
+  const RobotDescription robot = alpha_robot_description();
+  ControllerParams params;
+  runtime::LoopPlan plan;
+  plan.ramp_s = 0.25;
+  plan.pitch_reference_s = 0.5;
+  plan.gait_steps = 20000;
+  EchoPlant plant;
+  runtime::ControlLatency latency(plant, 3);
+  runtime::ImuDropout dropout(latency, 12, 200, plan.control_rate_hz);  // held past the silence, not lost
+  SimulatedClock clock;
+  runtime::ControlLoop loop(params, robot, plan);
+  loop.start(JointArray{}, BodyGoals{}, 0.0);
+  // Through the ramp and the pitch reference (the controller is rebuilt in
+  // place with theta_r), then the gait with its faults armed.
+  while (loop.phase() != runtime::Phase::Gait) loop.tick(dropout, clock);
+  latency.arm();
+  dropout.arm();
+  const long before = g_allocations.load();
+  while (loop.phase() == runtime::Phase::Gait) loop.tick(dropout, clock);
+  while (!loop.done()) loop.tick(dropout, clock);
+  EXPECT_EQ(g_allocations.load() - before, 0);
+  EXPECT_EQ(loop.gait_steps(), 20000);
+  EXPECT_GT(loop.imu_hold_steps(), 0);
 }
 
 }  // namespace

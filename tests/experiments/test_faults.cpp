@@ -18,29 +18,6 @@ Scenario short_default(double seconds) {
   return s;
 }
 
-TEST(Faults, ImuDropoutRepeatsTheLastReadingForItsStepsEveryPeriod) {
-  ImuDropout dropout(3, 10);
-  std::vector<double> seen;
-  for (long k = 0; k < 25; ++k) {
-    PlantReading r;
-    r.imu.roll_deg = static_cast<double>(k);
-    seen.push_back(dropout.apply(k, r, 60.0).imu.roll_deg);
-  }
-  for (long k : {0L, 5L, 9L, 13L, 19L, 23L, 24L}) EXPECT_EQ(seen[k], static_cast<double>(k)) << k;
-  for (long k : {10L, 11L, 12L}) EXPECT_EQ(seen[k], 9.0) << k;  // held at the last reading before
-  for (long k : {20L, 21L, 22L}) EXPECT_EQ(seen[k], 19.0) << k;
-  PlantReading r;
-  r.imu.roll_deg = 7.0;
-  EXPECT_EQ(ImuDropout(3, 10).apply(1, r, 60.0).imu.roll_deg, 7.0);  // no dropout before the first period
-  ImuDropout aged(3, 10);
-  for (long k = 0; k < 10; ++k) aged.apply(k, r, 60.0);
-  EXPECT_NEAR(aged.apply(10, r, 60.0).imu_age_s, 1.0 / 60.0, 1e-12);
-  EXPECT_NEAR(aged.apply(11, r, 60.0).imu_age_s, 2.0 / 60.0, 1e-12);
-  ImuDropout off(0, 10);
-  r.imu.roll_deg = 4.0;
-  EXPECT_EQ(off.apply(10, r, 60.0).imu.roll_deg, 4.0);
-}
-
 TEST(Faults, ASilentImuHoldsThePostureAndALostOneEndsTheTrialWithTheFault) {
   // A dropout of 90 steps (1.5 s) from 1.6 s (step 96): the reading's age
   // is (k + 1) / 60 s at its k-th step. Up to 0.1 s (k <= 5) the gait
