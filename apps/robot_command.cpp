@@ -250,7 +250,10 @@ int run_emulate(const RobotOptions& o) {
   while (g_stop_requests.load() == 0 && (o.seconds <= 0.0 || hw::RealTimeClock::now_s() - start < o.seconds)) {
     hw::RealTimeClock::sleep_until(hw::RealTimeClock::now_s() + 0.05);
   }
-  if (bridge) std::printf("ball rolled %.3f m in %ld control steps\n", bridge->ball_distance_m(), bridge->control_steps());
+  if (bridge) {
+    std::printf("ball rolled %.3f m since it was placed (the ramps and the pitch reference included), in %ld control steps\n",
+                bridge->ball_distance_m(), bridge->control_steps());
+  }
   return kExitOk;
 }
 

@@ -3,8 +3,8 @@
 //   build/bin/bench_trial
 // items_per_second is physics steps per second. At the end it prints two
 // ratios to BM_BareMjStep: BM_TrialLoop (the stepping alone; target 0.9)
-// and BM_DefaultTrial (a whole trial with model building, placement and
-// settling included; target 0.85).
+// and BM_DefaultTrial (a whole trial with model building, placement, the
+// loop's ramp and pitch-reference hold included; target 0.85).
 #include <benchmark/benchmark.h>
 
 #include <cstdio>
@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "experiments/trial.hpp"
+#include "runtime/control_loop.hpp"
 
 namespace {
 
@@ -25,8 +26,8 @@ Scenario bench_scenario(double seconds) {
 }
 
 // A whole trial as `scarab run` makes it: the model built and compiled,
-// the robot placed and settled, the loop run to its end. Steps counted:
-// the settling's and the loop's.
+// the robot placed, the loop run to its end. Steps counted: the ramp's,
+// the pitch reference's and the gait's.
 void BM_DefaultTrial(benchmark::State& state) {
   const Scenario s = scarab::experiments::default_scenario();
   long steps = 0;
@@ -34,7 +35,9 @@ void BM_DefaultTrial(benchmark::State& state) {
     const auto outcome = scarab::experiments::run_trial(s);
     benchmark::DoNotOptimize(outcome.result.ball_distance_m);
     state.counters["sim_seconds"] = outcome.result.duration_s;
-    steps += static_cast<long>((s.trial.settle_time_s + outcome.result.duration_s) / s.world.timestep_s + 0.5);
+    // The loop's ramp and pitch-reference hold, then the gait.
+    const double pre_gait_s = s.trial.settle_time_s + (s.trial.measure_pitch_reference ? scarab::runtime::kPitchReferenceHoldS : 0.0);
+    steps += static_cast<long>((pre_gait_s + outcome.result.duration_s) / s.world.timestep_s + 0.5);
   }
   state.SetItemsProcessed(steps);
 }

@@ -100,6 +100,9 @@ class BallRollingController {
   const JointArray& step(const Observation& observation);
 
   const ControllerParams& params() const { return params_; }
+  /// theta_r, deg, from the next step on (the control loop measures it
+  /// before the first step; the state does not depend on it until then).
+  void set_pitch_reference_deg(double theta_r_deg) { params_.roc.pitch_reference_deg = theta_r_deg; }
   const ControllerState& state() const { return state_; }
   const JointArray& targets() const { return state_.targets; }
   long step_count() const { return state_.step_count; }

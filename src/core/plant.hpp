@@ -78,6 +78,7 @@ class ControlStep {
   /// (ramps to and from the posture).
   const JointArray& hold(const JointArray& target) { return guard_.apply(target); }
   const BallRollingController& controller() const { return controller_; }
+  void set_pitch_reference_deg(double theta_r_deg) { controller_.set_pitch_reference_deg(theta_r_deg); }
   const TargetGuard& guard() const { return guard_; }
   const JointArray& posture() const { return posture_; }
 

@@ -3,13 +3,13 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <memory>
 #include <limits>
 #include <optional>
 #include <sstream>
 #include <vector>
 
 #include "core/plant.hpp"
+#include "core/roc.hpp"
 #include "experiments/results.hpp"
 #include "experiments/scenario.hpp"
 #include "experiments/trial.hpp"
@@ -27,8 +27,12 @@ runtime::LoopPlan robot_loop_plan(const RobotRunOptions& o) {
   plan.control_rate_hz = o.controller.control_rate_hz;
   plan.ramp_s = o.robot.safety.pose_duration_s;
   plan.pitch_reference_s = o.task == RobotTask::Run && o.measure_pitch_reference ? runtime::kPitchReferenceHoldS : 0.0;
-  if (o.task == RobotTask::Pose) plan.gait_steps = 0;
-  else plan.gait_steps = o.duration_s > 0.0 ? std::lround(o.duration_s * o.controller.control_rate_hz) : -1;
+  if (o.task == RobotTask::Pose) {
+    plan.gait_steps = 0;  // once in the posture, done (holding it)
+    plan.return_after_gait = false;
+  } else {
+    plan.gait_steps = o.duration_s > 0.0 ? std::lround(o.duration_s * o.controller.control_rate_hz) : -1;
+  }
   return plan;
 }
 
@@ -163,13 +167,12 @@ void RobotSession::run_ticks() {
       if (loop_.phase() != runtime::Phase::BackToPosture) report_.reason = "stopped by a signal";
       loop_.stop();
     }
-    if (options_.task == RobotTask::Pose && loop_.phase() != runtime::Phase::ToPosture) return;
     tell_phase();
     const runtime::Tick& tick = loop_.tick(robot_, clock_);
     log_sample(tick.reading, tick.goals);
-    report_.timing.record(tick.start_s, clock_.now_s());
     note_loop_fault();
     if (tick.phase == runtime::Phase::Gait && loop_.gait_steps() % health_every == 0) check_health();
+    report_.timing.record(tick.start_s, clock_.now_s());  // the health check's reads included
   }
 }
 
@@ -267,9 +270,12 @@ RobotRunReport RobotSession::run() {
       report_.reason = options_.task == RobotTask::Pose ? "in the rolling posture" : "duration reached";
     }
   } catch (const hw::HardwareFault& fault) {
+    // On the way back after the loop's own fault (the IMU), the bus failing
+    // too ends the run: that first fault stays the reason.
+    const bool returning = loop_fault_seen_;
     report_.exit_code = kExitHardwareFault;
-    report_.reason = fault.what();
-    if (torque_on) hold_after_fault();
+    if (!returning) report_.reason = fault.what();
+    if (torque_on && !returning) hold_after_fault();
   } catch (const EmergencyStop&) {
     robot_.torque_off_all();
     report_.reason = "second stop request: torque off";

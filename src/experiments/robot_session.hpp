@@ -45,7 +45,7 @@ struct RobotRunOptions {
   /// Directory for the log; empty writes none.
   std::string log_dir;
   /// Before the gait, hold the posture for 1 s and take its mean IMU pitch
-  /// as theta_r (as a simulated trial measures it after settling); false
+  /// as theta_r (the one control loop's phase, as in a simulated trial); false
   /// keeps the controller's roc.pitch_reference_deg.
   bool measure_pitch_reference = true;
   /// Told as each phase begins: "to the posture", "pitch reference",

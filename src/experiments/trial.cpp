@@ -97,7 +97,7 @@ TrialRunner::TrialRunner(const Scenario& scenario)
   // As on the robot: the ramp to the posture (from the placed one, so a
   // settling) and the hold that measures theta_r, through the plant.
   while (loop_->phase() == runtime::Phase::ToPosture || loop_->phase() == runtime::Phase::PitchReference) {
-    loop_->tick(*plant_input_, clock_);
+    loop_->tick(*imu_dropout_, clock_);
   }
   s.controller.roc.pitch_reference_deg = result_.pitch_reference_deg = loop_->pitch_reference_deg();
   if (const auto servo = faulty_servo_index(s.trial.faults)) {
@@ -115,9 +115,6 @@ TrialRunner::TrialRunner(const Scenario& scenario)
   if (warnings_after_settle_ > 0) {
     end(TrialEnd::Unstable);
     result_.failure_detail = world_->first_warning() + " while settling";
-  } else if (loop_->fault() != runtime::LoopFault::None) {
-    end(TrialEnd::ImuLost);
-    result_.failure_detail = "no IMU sample while the pitch reference was measured";
   }
 }
 
@@ -133,7 +130,6 @@ void TrialRunner::make_plant() {
   latency_ = std::make_unique<runtime::ControlLatency>(*push_, f.control_latency_steps);
   imu_dropout_ = std::make_unique<runtime::ImuDropout>(*latency_, f.imu_dropout_steps,
                                                        std::lround(f.imu_dropout_period_s * rate), rate);
-  plant_input_ = imu_dropout_.get();
 }
 
 TrialRunner::~TrialRunner() = default;
@@ -146,7 +142,7 @@ const TrialSample& TrialRunner::step() {
   const Scenario& s = scenario_;
   sim::World& world = *world_;
   const bool wall_scenario = s.world.terrain_kind == sim::TerrainKind::Wall;
-  const runtime::Tick& tick = loop_->tick(*plant_input_, clock_);
+  const runtime::Tick& tick = loop_->tick(*imu_dropout_, clock_);
   const bool imu_lost = loop_->fault() == runtime::LoopFault::ImuLost;
   result_.imu_hold_steps = loop_->imu_hold_steps();
   const JointArray& targets = tick.goals;
@@ -192,8 +188,8 @@ const TrialSample& TrialRunner::step() {
     end(TrialEnd::Unstable);
     result_.failure_detail = "implausible ball speed";
   } else if (imu_lost) {
-    // The robot's loop exits 3 here, its posture held; the trial ends with
-    // the fault after the same held step.
+    // The robot exits 3 on this tick, the first of its ramp back to the
+    // posture (the same loop); the trial ends with the fault here.
     end(TrialEnd::ImuLost);
     result_.failure_detail = "IMU silent for " + std::to_string(loop_->lost_imu_age_s()) + " s";
   } else if (std::abs(sample.roll_deg) > s.trial.sideways_roll_deg) {

@@ -1,8 +1,10 @@
 #pragma once
-// One ball-rolling trial: place the robot in the rolling posture, let it
-// settle, then run the controller at its rate on the simulated IMU while the
-// physics steps at its own rate; monitors end the trial on success or on a
-// failure of the paper's kinds (Fig. 2F).
+// One ball-rolling trial: place the robot in the rolling posture, then the
+// one control loop (runtime::ControlLoop) on the simulated ALPHA: the ramp
+// into the posture (a settling), the hold that measures theta_r, the gait at
+// the control rate on the simulated IMU while the physics steps at its own
+// rate; monitors end the trial on success or on a failure of the paper's
+// kinds (Fig. 2F).
 #include <algorithm>
 #include <array>
 #include <deque>
@@ -165,7 +167,8 @@ struct TrialOutcome {
 using StepObserver = std::function<void(const sim::World&, const TrialSample&)>;
 
 /// A trial one control step at a time (for viewers and tools); run_trial
-/// drives it to the end. The constructor places the robot and settles it.
+/// drives it to the end. The constructor places the robot and runs the
+/// loop's phases before the gait (the ramp, the pitch reference).
 class TrialRunner {
  public:
   explicit TrialRunner(const Scenario& scenario);
@@ -202,8 +205,7 @@ class TrialRunner {
   std::unique_ptr<sim::MujocoRobot> plant_;
   std::unique_ptr<sim::TorsoPush> push_;
   std::unique_ptr<runtime::ControlLatency> latency_;
-  std::unique_ptr<runtime::ImuDropout> imu_dropout_;
-  Plant* plant_input_ = nullptr;  // what the loop reads and writes: the outermost decorator
+  std::unique_ptr<runtime::ImuDropout> imu_dropout_;  // the outermost: what the loop drives
   std::unique_ptr<runtime::ControlLoop> loop_;
   double gait_start_s_ = 0.0;         // world time as the gait began, s
   double work_at_gait_start_j_ = 0.0;  // the actuators' positive work before the gait, J

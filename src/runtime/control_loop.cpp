@@ -20,16 +20,19 @@ std::string_view name(Phase phase) {
 }
 
 ControlLoop::ControlLoop(const ControllerParams& params, const RobotDescription& robot, const LoopPlan& plan)
-    : params_(params), robot_(robot), plan_(plan), period_s_(1.0 / plan.control_rate_hz) {
-  control_.emplace(params_, robot_.legs, robot_.safety.max_step_rad);
+    : params_(params),
+      robot_(robot),
+      plan_(plan),
+      period_s_(1.0 / plan.control_rate_hz),
+      control_(params_, robot_.legs, robot_.safety.max_step_rad) {
   for (std::size_t j = 0; j < kBodyJointCount; ++j) body_hold_[j] = robot_.body[j].hold_rad;
 }
 
 long ControlLoop::ticks_of(double seconds) const { return std::max(1L, std::lround(seconds / period_s_)); }
 
 void ControlLoop::start(const JointArray& legs_present_rad, const BodyGoals& body_present_rad, double now_s) {
-  control_->start(legs_present_rad);
-  ramp_from_ = control_->guard().last();  // the present angles, clamped into the limits
+  control_.start(legs_present_rad);
+  ramp_from_ = control_.guard().last();  // the present angles, clamped into the limits
   body_from_ = body_goals_ = body_present_rad;
   deadline_s_ = now_s;
   enter(Phase::ToPosture);
@@ -41,7 +44,7 @@ void ControlLoop::enter(Phase phase) {
 }
 
 void ControlLoop::begin_return() {
-  ramp_from_ = control_->guard().last();
+  ramp_from_ = control_.guard().last();
   body_from_ = body_goals_;
   enter(Phase::BackToPosture);
 }
@@ -50,14 +53,16 @@ void ControlLoop::stop() {
   if (phase_ == Phase::ToPosture || phase_ == Phase::PitchReference || phase_ == Phase::Gait) begin_return();
 }
 
-void ControlLoop::return_after_fault() { begin_return(); }
+void ControlLoop::return_after_fault() {
+  if (phase_ != Phase::Done) begin_return();
+}
 
 void ControlLoop::ramp_goals(long step, long steps) {
   const double f = static_cast<double>(step + 1) / static_cast<double>(steps);
   BodyGoals body{};
   for (std::size_t j = 0; j < kBodyJointCount; ++j) body[j] = body_from_[j] + f * (body_hold_[j] - body_from_[j]);
   body_goals_ = body;
-  tick_.goals = control_->hold(interpolate(ramp_from_, control_->posture(), f));
+  tick_.goals = control_.hold(interpolate(ramp_from_, control_.posture(), f));
 }
 
 void ControlLoop::measure_pitch(const PlantReading& reading) {
@@ -67,13 +72,11 @@ void ControlLoop::measure_pitch(const PlantReading& reading) {
     pitch_sum_deg_ += pitch;
     ++pitch_samples_;
   }
-  tick_.goals = control_->hold(control_->posture());
+  tick_.goals = control_.hold(control_.posture());
 }
 
 void ControlLoop::gait_goals() {
-  if (tick_.imu == ImuStatus::Silent) ++imu_hold_steps_;
-  tick_.goals = control_->step(tick_.reading, tick_.imu == ImuStatus::Fresh);
-  ++gait_steps_;
+  tick_.goals = control_.step(tick_.reading, tick_.imu == ImuStatus::Fresh);
 }
 
 const Tick& ControlLoop::tick(Plant& plant, Clock& clock) {
@@ -96,11 +99,16 @@ const Tick& ControlLoop::tick(Plant& plant, Clock& clock) {
     case Phase::BackToPosture: ramp_goals(step_in_phase_, ramp_steps); break;
     case Phase::PitchReference: measure_pitch(tick_.reading); break;
     case Phase::Gait: gait_goals(); break;
-    case Phase::Done: tick_.goals = control_->hold(control_->posture()); break;
+    case Phase::Done: tick_.goals = control_.hold(control_.posture()); break;
   }
   if (phase_ != Phase::ToPosture && phase_ != Phase::BackToPosture) body_goals_ = body_hold_;
   plant.set_body_goals(body_goals_);
   plant.write(tick_.goals);
+  // Counted once written: a write that throws (a bus fault) sent no step.
+  if (phase_ == Phase::Gait) {
+    ++gait_steps_;
+    if (tick_.imu == ImuStatus::Silent) ++imu_hold_steps_;
+  }
   deadline_s_ += period_s_;
   ++step_in_phase_;
   advance_phase(ramp_steps);
@@ -121,18 +129,13 @@ void ControlLoop::advance_phase(long ramp_steps) {
         begin_return();
         return;
       }
+      // The controller, not yet stepped, starts with the measured theta_r.
       params_.roc.pitch_reference_deg = pitch_sum_deg_ / static_cast<double>(pitch_samples_);
-      {
-        // The controller starts with the measured theta_r; the guard goes on
-        // from the held posture.
-        const JointArray last = control_->guard().last();
-        control_.emplace(params_, robot_.legs, robot_.safety.max_step_rad);
-        control_->start(last);
-      }
+      control_.set_pitch_reference_deg(params_.roc.pitch_reference_deg);
       enter_gait();
       return;
     case Phase::Gait:
-      if (plan_.gait_steps >= 0 && gait_steps_ >= plan_.gait_steps) begin_return();
+      if (plan_.gait_steps >= 0 && gait_steps_ >= plan_.gait_steps) end_gait();
       return;
     case Phase::BackToPosture:
       if (step_in_phase_ >= ramp_steps) enter(Phase::Done);
@@ -142,8 +145,13 @@ void ControlLoop::advance_phase(long ramp_steps) {
 }
 
 void ControlLoop::enter_gait() {
-  if (plan_.gait_steps == 0) begin_return();
+  if (plan_.gait_steps == 0) end_gait();
   else enter(Phase::Gait);
+}
+
+void ControlLoop::end_gait() {
+  if (plan_.return_after_gait) begin_return();
+  else enter(Phase::Done);
 }
 
 }  // namespace scarab::runtime

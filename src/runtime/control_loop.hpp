@@ -17,10 +17,10 @@
 //                    ramp_s, then done (after the gait's steps, a stop(),
 //                    or a fault).
 // What a task monitors (the ball, contacts, the robot's health) is the
-// caller's: it reads the Tick each call returns. Nothing in tick() touches
-// the heap.
+// caller's: it reads the Tick each call returns. The loop itself allocates
+// nothing in tick() (tests/core/test_allocation.cpp); the robot's plant
+// still does, in its bus (DynamixelRobot::send_goals, the replies).
 #include <array>
-#include <optional>
 #include <string_view>
 
 #include "core/clock.hpp"
@@ -61,6 +61,10 @@ struct LoopPlan {
   /// Control steps of gait; negative: until stop() (or the caller stops
   /// ticking, as a simulated trial does when its monitors end it).
   long gait_steps = -1;
+  /// After the planned gait, back to the posture; false: done as soon as the
+  /// gait's steps are (with gait_steps 0: once the posture is reached, the
+  /// robot's pose task). A stop or a fault always ramps back.
+  bool return_after_gait = true;
 };
 
 /// What one tick did.
@@ -101,12 +105,13 @@ class ControlLoop {
   long imu_hold_steps() const { return imu_hold_steps_; }
   /// Age of the reading that ended the gait on a lost IMU, s.
   double lost_imu_age_s() const { return lost_imu_age_s_; }
-  const ControlStep& control() const { return *control_; }
+  const ControlStep& control() const { return control_; }
   const LoopPlan& plan() const { return plan_; }
 
  private:
   void enter(Phase phase);
   void enter_gait();
+  void end_gait();
   void begin_return();
   /// After a tick: the next phase once this one's steps are done.
   void advance_phase(long ramp_steps);
@@ -119,7 +124,7 @@ class ControlLoop {
   RobotDescription robot_;
   LoopPlan plan_;
   double period_s_;
-  std::optional<ControlStep> control_;
+  ControlStep control_;
   Phase phase_ = Phase::ToPosture;
   LoopFault fault_ = LoopFault::None;
   long step_in_phase_ = 0;

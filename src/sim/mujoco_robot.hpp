@@ -25,7 +25,6 @@ class MujocoRobot final : public Plant {
   /// Positive mechanical work of all actuators since the start, J.
   double positive_work_j() const { return positive_work_j_; }
   long control_steps() const { return steps_; }
-  double start_time_s() const { return t0_; }
 
  private:
   World& world_;

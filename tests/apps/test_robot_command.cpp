@@ -149,8 +149,11 @@ TEST(RobotCommand, CtrlCReturnsToThePostureHoldsAndExits0) {
   const std::string out = read_file(dir / "out.txt");
   EXPECT_EQ(code, 0) << out;
   EXPECT_NE(out.find("robot:     done (stopped by a signal)"), std::string::npos) << out;
-  EXPECT_LT(out.find("phase:     pitch reference"), out.find("phase:     gait")) << out;
-  EXPECT_LT(out.find("phase:     gait"), out.find("phase:     back to the posture")) << out;
+  const auto reference = out.find("phase:     pitch reference"), gait = out.find("phase:     gait"),
+             back = out.find("phase:     back to the posture");
+  ASSERT_NE(back, std::string::npos) << out;
+  EXPECT_LT(reference, gait) << out;
+  EXPECT_LT(gait, back) << out;
   alpha.bus.with([](hw::BusEmulator& e) {
     EXPECT_TRUE(e.servo(51)->torque_on());  // holding the posture
     return 0;

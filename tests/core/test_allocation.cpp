@@ -88,12 +88,12 @@ TEST(Allocation, TheControlLoopAndItsFaultsTickWithoutTheHeap) {
   SimulatedClock clock;
   runtime::ControlLoop loop(params, robot, plan);
   loop.start(JointArray{}, BodyGoals{}, 0.0);
-  // Through the ramp and the pitch reference (the controller is rebuilt in
-  // place with theta_r), then the gait with its faults armed.
+  // Every phase: the ramp, the pitch reference (theta_r set in the
+  // controller), the gait with its faults armed, the way back.
+  const long before = g_allocations.load();
   while (loop.phase() != runtime::Phase::Gait) loop.tick(dropout, clock);
   latency.arm();
   dropout.arm();
-  const long before = g_allocations.load();
   while (loop.phase() == runtime::Phase::Gait) loop.tick(dropout, clock);
   while (!loop.done()) loop.tick(dropout, clock);
   EXPECT_EQ(g_allocations.load() - before, 0);

@@ -332,6 +332,56 @@ TEST(RobotSession, ASilentImuHoldsThePostureThenExits3) {
   }
 }
 
+TEST(RobotSession, ThePhasesAreToldInTheLoopsOrder) {
+  Rig rig;
+  std::vector<std::string> told;
+  rig.options.on_phase = [&](std::string_view phase) { told.emplace_back(phase); };
+  ASSERT_EQ(rig.run().exit_code, kExitOk);
+  EXPECT_EQ(told, (std::vector<std::string>{"to the posture", "pitch reference",
+                                            "gait (a stop request: back to the posture and hold)",
+                                            "back to the posture"}));
+}
+
+/// Whether every leg servo's last goal is the rolling posture's.
+bool goals_are_the_posture(Rig& rig) {
+  const JointArray posture = rolling_posture(rig.options.controller, rig.robot.legs);
+  return rig.on_emulator([&](hw::BusEmulator& e) {
+    for (std::size_t k = 0; k < kJointCount; ++k) {
+      const ServoJoint& j = rig.robot.legs[k];
+      if (e.servo(static_cast<std::uint8_t>(j.id))->get(hw::xm430::kGoalPosition) !=
+          static_cast<std::uint32_t>(hw::goal_count(j, posture[k]))) {
+        return false;
+      }
+    }
+    return true;
+  });
+}
+
+TEST(RobotSession, APoseEndsInThePostureEvenWhenStoppedOnTheWay) {
+  {
+    Rig rig;
+    rig.options.task = RobotTask::Pose;
+    const RobotRunReport report = rig.run();
+    EXPECT_EQ(report.exit_code, kExitOk);
+    EXPECT_EQ(report.reason, "in the rolling posture");
+    EXPECT_EQ(report.gait_steps, 0);
+    EXPECT_TRUE(goals_are_the_posture(rig));
+  }
+  {
+    Rig rig;  // a first stop request in the middle of the 15-tick ramp
+    rig.options.task = RobotTask::Pose;
+    rig.clock.at(between_ticks(6), [&] { rig.stop = 1; });
+    const RobotRunReport report = rig.run();
+    EXPECT_EQ(report.exit_code, kExitOk);
+    EXPECT_EQ(report.reason, "stopped by a signal");
+    EXPECT_TRUE(goals_are_the_posture(rig));
+    rig.on_emulator([](hw::BusEmulator& e) {
+      EXPECT_TRUE(e.servo(51)->torque_on());  // holding
+      return 0;
+    });
+  }
+}
+
 TEST(RobotSession, OneStopRequestReturnsToThePostureASecondTurnsTorqueOff) {
   {
     Rig rig;

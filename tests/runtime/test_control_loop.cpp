@@ -176,41 +176,52 @@ TEST(ControlLoop, AStopInAnyPhaseBeforeTheWayBackRampsBackFromTheLastGoals) {
   for (const long stop_after : {5L, 40L, 90L}) {  // in the ramp, the reference, the gait
     Rig rig;
     rig.plan.gait_steps = -1;
+    rig.robot.safety.max_step_rad = 10.0;  // no rate limit: the ramp itself is seen
     ControlLoop loop(rig.params, rig.robot, rig.plan);
     loop.start(rig.present, rig.body_present, 0.0);
     for (long k = 0; k < stop_after; ++k) loop.tick(rig.plant, rig.clock);
     const JointArray last = rig.plant.writes.back();
+    const BodyGoals last_body = rig.plant.body_writes.back();
     loop.stop();
     ASSERT_EQ(loop.phase(), Phase::BackToPosture) << stop_after;
     const std::vector<Phase> rest = rig.run(loop);
     EXPECT_EQ(rest.size(), 15u) << stop_after;
     loop.stop();  // nothing once done
+    loop.return_after_fault();
     EXPECT_TRUE(loop.done());
-    // The first step back is a fifteenth of the way from the last goals
-    // (the guard's rate limit aside, which these small steps stay under).
-    const JointArray expected = interpolate(last, loop.control().posture(), 1.0 / 15.0);
-    const JointArray& first_back = rig.plant.writes[static_cast<std::size_t>(stop_after)];
-    for (std::size_t j = 0; j < kJointCount; ++j) {
-      EXPECT_NEAR(first_back[j], expected[j], rig.robot.safety.max_step_rad + 1e-12) << stop_after << " " << j;
+    // Each step back is the straight ramp from the last goals (legs and
+    // body joints) to the posture.
+    const JointArray posture = loop.control().posture();
+    for (int k = 0; k < 15; ++k) {
+      const std::size_t n = static_cast<std::size_t>(stop_after + k);
+      const JointArray expected = interpolate(last, posture, (k + 1) / 15.0);
+      for (std::size_t j = 0; j < kJointCount; ++j) {
+        EXPECT_NEAR(rig.plant.writes[n][j], expected[j], 1e-12) << stop_after << " " << k << " " << j;
+      }
+      for (std::size_t b = 0; b < kBodyJointCount; ++b) {
+        const double hold = rig.robot.body[b].hold_rad;
+        EXPECT_NEAR(rig.plant.body_writes[n][b], last_body[b] + (k + 1) / 15.0 * (hold - last_body[b]), 1e-12);
+      }
     }
   }
 }
 
-/// A clock on which each tick's work takes `work_s`.
-class SlowClock final : public SimulatedClock {
- public:
-  double work_s = 0.0;
-  double now_s() override {
-    const double t = SimulatedClock::now_s();
-    advance(work_s);
-    return t;
-  }
-};
+TEST(ControlLoop, WithoutTheWayBackTheLoopIsDoneOnceInThePosture) {
+  Rig rig;  // the robot's pose task
+  rig.plan.pitch_reference_s = 0.0;
+  rig.plan.gait_steps = 0;
+  rig.plan.return_after_gait = false;
+  ControlLoop loop(rig.params, rig.robot, rig.plan);
+  loop.start(rig.present, rig.body_present, 0.0);
+  const std::vector<Phase> phases = rig.run(loop);
+  EXPECT_EQ(phases, std::vector<Phase>(15, Phase::ToPosture));
+  EXPECT_EQ(loop.gait_steps(), 0);
+}
 
 TEST(ControlLoop, ALateTickIsNotCaughtUpInABurst) {
   Rig rig;
   ControlLoop loop(rig.params, rig.robot, rig.plan);
-  SlowClock clock;
+  SimulatedClock clock;
   loop.start(rig.present, rig.body_present, clock.now_s());
   std::vector<double> starts;
   for (int k = 0; k < 3; ++k) starts.push_back(loop.tick(rig.plant, clock).start_s);
