@@ -65,11 +65,16 @@ target_include_directories(scarab_core PUBLIC src)
 # YAML reading/writing of typed parameter structs. The committed robot files
 # are compiled in (the default robot is the file, not C++ defaults); editing
 # one reconfigures the build.
-file(READ ${CMAKE_SOURCE_DIR}/configs/robots/alpha.yaml SCARAB_ALPHA_ROBOT_FILE)
-set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/configs/robots/alpha.yaml)
-configure_file(src/config/robot_files.hpp.in ${CMAKE_BINARY_DIR}/generated/config/robot_files.hpp @ONLY)
+# The committed robot and task files, compiled in (config/builtin_files.hpp).
+foreach(builtin IN ITEMS "ALPHA_ROBOT;robots/alpha.yaml" "ROLLING_TASK;tasks/rolling.yaml" "WALKING_TASK;tasks/walking.yaml")
+  list(GET builtin 0 builtin_name)
+  list(GET builtin 1 builtin_path)
+  file(READ ${CMAKE_SOURCE_DIR}/configs/${builtin_path} SCARAB_${builtin_name}_FILE)
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/configs/${builtin_path})
+endforeach()
+configure_file(src/config/builtin_files.hpp.in ${CMAKE_BINARY_DIR}/generated/config/builtin_files.hpp @ONLY)
 add_library(scarab_config src/config/yaml_io.cpp src/config/controller_yaml.cpp
-  src/config/robot_yaml.cpp)
+  src/config/robot_yaml.cpp src/config/task_files.cpp)
 target_include_directories(scarab_config PRIVATE ${CMAKE_BINARY_DIR}/generated)
 target_link_libraries(scarab_config PUBLIC scarab_core yaml-cpp)
 
@@ -157,7 +162,7 @@ scarab_test(test_config LIBS scarab_config SOURCES tests/config/test_controller_
 scarab_test(test_sim LIBS scarab_experiments SOURCES
   tests/sim/test_world.cpp tests/sim/test_heightfield_contact.cpp tests/sim/test_lab_alpha.cpp)
 scarab_test(test_hw LIBS scarab_hw SOURCES tests/hw/test_protocol2.cpp tests/hw/test_bus.cpp tests/hw/test_imu.cpp)
-scarab_test(test_trial LIBS scarab_experiments SOURCES tests/experiments/test_trial.cpp)
+scarab_test(test_trial LIBS scarab_experiments SOURCES tests/experiments/test_trial.cpp tests/experiments/test_walking.cpp)
 scarab_test(test_outcomes LIBS scarab_experiments SOURCES tests/experiments/test_outcomes.cpp tests/experiments/test_stroke.cpp
   tests/experiments/test_wall.cpp tests/experiments/test_faults.cpp
   tests/experiments/test_statistics.cpp tests/experiments/test_claims.cpp tests/experiments/test_measures.cpp

@@ -91,8 +91,16 @@ std::pair<int, int> parse_id_range(const std::string& text) {
 /// The robot's description: --robot (a whole robot file), else the
 /// scenario's (the lab's ALPHA unless a --scenario file says otherwise);
 /// --port and --baud win.
+/// The scenario with the --robot file read first, so that a task's preset
+/// (its body pose) and --set apply over it.
+experiments::Scenario resolve_robot_scenario(const RobotOptions& o) {
+  ScenarioOptions with_robot = o.scenario;
+  if (!o.robot_file.empty()) with_robot.robot_file = o.robot_file;
+  return resolve_scenario(with_robot);
+}
+
 RobotDescription resolve_robot(const RobotOptions& o, const experiments::Scenario& scenario) {
-  RobotDescription robot = o.robot_file.empty() ? scenario.robot : config::load_robot_file(o.robot_file);
+  RobotDescription robot = scenario.robot;
   if (!o.port.empty()) robot.port = o.port;
   if (o.baud > 0) robot.baud = o.baud;
   if (hw::xm430::baud_register(robot.baud) < 0 || !hw::supported_baud(robot.baud)) {
@@ -139,7 +147,7 @@ int run_scan(const RobotOptions& o) {
 }
 
 int run_check(const RobotOptions& o) {
-  const experiments::Scenario scenario = resolve_scenario(o.scenario);
+  const experiments::Scenario scenario = resolve_robot_scenario(o);
   const RobotDescription robot = resolve_robot(o, scenario);
   auto port = open_port(robot.port, robot.baud);
   hw::WallClock clock;
@@ -181,7 +189,7 @@ int run_check(const RobotOptions& o) {
 }
 
 int run_on_robot(const RobotOptions& o, experiments::RobotTask task) {
-  const experiments::Scenario scenario = resolve_scenario(o.scenario);
+  const experiments::Scenario scenario = resolve_robot_scenario(o);
   const RobotDescription robot = resolve_robot(o, scenario);
   if (const std::string problem = posture_problem(scenario.controller, robot.legs); !problem.empty()) {
     throw UsageError(problem);
@@ -227,7 +235,7 @@ int run_on_robot(const RobotOptions& o, experiments::RobotTask task) {
 }
 
 int run_emulate(const RobotOptions& o) {
-  const experiments::Scenario scenario = resolve_scenario(o.scenario);
+  const experiments::Scenario scenario = resolve_robot_scenario(o);
   const RobotDescription robot = resolve_robot(o, scenario);
   install_stop_handlers();
   std::unique_ptr<experiments::HilBridge> bridge;
@@ -269,6 +277,7 @@ void add_port_options(CLI::App* cmd, RobotOptions& o, bool with_robot_file = tru
 void add_controller_options(CLI::App* cmd, ScenarioOptions& o) {
   cmd->add_option("--scenario", o.scenario_file, "Controller or scenario YAML, e.g. configs/controller/authors_simulation.yaml")
       ->check(CLI::ExistingFile);
+  cmd->add_option("--task", o.task, "rolling | walking: the task's controller and body pose (configs/tasks/NAME.yaml)");
   cmd->add_option("--controller", o.controller, "lcpg | lcpg+roc | lcpg+roll | lcpg+pitch");
   cmd->add_option("--set", o.overrides, "KEY=VALUE for any controller or robot field (repeatable)");
 }

@@ -32,11 +32,13 @@ struct RunOptions {
   double camera_elevation_deg = sim::kThreeQuarterElevationDeg;
 };
 
-/// Camera that follows the robot and the ball from a three-quarter side view.
+/// Camera that follows the robot and the ball (the robot alone where there
+/// is none) from a three-quarter side view.
 sim::CameraPose follow_camera(const experiments::TrialSample& sample, const RunOptions& o) {
   sim::CameraPose cam;
-  cam.lookat[0] = 0.5 * (sample.ball.x + sample.body.x);
-  cam.lookat[1] = 0.5 * (sample.ball.y + sample.body.y);
+  const bool ball = std::isfinite(sample.ball.x);
+  cam.lookat[0] = ball ? 0.5 * (sample.ball.x + sample.body.x) : sample.body.x;
+  cam.lookat[1] = ball ? 0.5 * (sample.ball.y + sample.body.y) : sample.body.y;
   cam.lookat[2] = 0.3;
   cam.distance = 2.1;
   cam.azimuth_deg = o.camera_azimuth_deg;
@@ -56,7 +58,9 @@ class TrialRecorder {
   }
 
   void operator()(const sim::World& world, const experiments::TrialSample& sample) {
-    history_.push_back({sample.time_s, sample.ball_distance_m});
+    const bool walking = !std::isfinite(sample.ball.x);
+    const double distance_m = walking ? sample.body_distance_m : sample.ball_distance_m;
+    history_.push_back({sample.time_s, distance_m});
     while (history_.size() > 1 && history_.front().first < sample.time_s - 1.0) history_.erase(history_.begin());
     const bool video_due = frame_period_ > 0.0 && sample.time_s + 1e-9 >= next_video_;
     const bool still_due = o_.frames_every_s > 0.0 && sample.time_s + 1e-9 >= next_still_;
@@ -67,10 +71,10 @@ class TrialRecorder {
       if (frame_period_ > 0.0) video_ = std::make_unique<sim::VideoWriter>(o_.video, width_, height_, o_.fps);
     }
     const double span = sample.time_s - history_.front().first;
-    const double speed = span > 0.0 ? (sample.ball_distance_m - history_.front().second) / span : 0.0;
+    const double speed = span > 0.0 ? (distance_m - history_.front().second) / span : 0.0;
     char text[256];
-    std::snprintf(text, sizeof(text), "t %.1f s   ball %.2f m   %.1f cm/s   roll control %s   pitch control %s",
-                  sample.time_s, sample.ball_distance_m, 100.0 * speed,
+    std::snprintf(text, sizeof(text), "t %.1f s   %s %.2f m   %.1f cm/s   roll control %s   pitch control %s",
+                  sample.time_s, walking ? "walked" : "ball", distance_m, 100.0 * speed,
                   sample.roll_active ? "ON" : "off", sample.pitch_active ? "ON" : "off");
     const auto& rgb = renderer_->render(w.model(), w.data(), follow_camera(sample, o_), text);
     if (video_due) {

@@ -28,6 +28,8 @@ void add_scenario_options(CLI::App* cmd, ScenarioOptions& o) {
       ->check(CLI::ExistingFile);
   cmd->add_option("--robot", o.robot_file, "Robot file (default: ALPHA's, configs/robots/alpha.yaml, built in)")
       ->check(CLI::ExistingFile);
+  cmd->add_option("--task", o.task,
+                  "rolling | walking: the task's preset (configs/tasks/NAME.yaml: its controller, object, body pose)");
   cmd->add_option("--ball", o.ball, "soft | rigid");
   cmd->add_option("--terrain", o.terrain, "flat | uneven | wall");
   cmd->add_option("--legs", o.legs, "NL | FL | FL+SM");
@@ -42,6 +44,9 @@ experiments::Scenario resolve_scenario(const ScenarioOptions& o) {
   experiments::Scenario s = o.scenario_file.empty() ? experiments::default_scenario()
                                                     : experiments::load_scenario(o.scenario_file);
   if (!o.robot_file.empty()) experiments::set_robot_file(s, o.robot_file);
+  if (!o.task.empty()) {
+    experiments::set_task(s, parse_choice<experiments::TaskKind>("--task", o.task, config::kTaskNames));
+  }
   if (!o.ball.empty()) experiments::set_ball(s, parse_choice<sim::BallKind>("--ball", o.ball, sim::kBallKindNames));
   if (!o.terrain.empty()) {
     s.world.terrain_kind = parse_choice<sim::TerrainKind>("--terrain", o.terrain, sim::kTerrainKindNames);

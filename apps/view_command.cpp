@@ -5,6 +5,7 @@
 // to select it, then ctrl + right drag pushes it (a viewer perturbation
 // only: trials never apply forces).
 #include <cstdio>
+#include <cmath>
 #include <memory>
 #include <optional>
 #include <string>
@@ -33,8 +34,10 @@ constexpr int kWindowWidth = 1024, kWindowHeight = 768;
 
 std::string status_line(const experiments::TrialSample& s, bool finished) {
   char text[200];
-  std::snprintf(text, sizeof(text), "t %.1f s  ball %.2f m  roll %.1f  pitch %.1f%s", s.time_s, s.ball_distance_m,
-                s.roll_deg, s.pitch_deg, finished ? "  (trial ended: backspace resets)" : "");
+  const bool walking = !std::isfinite(s.ball.x);
+  std::snprintf(text, sizeof(text), "t %.1f s  %s %.2f m  roll %.1f  pitch %.1f%s", s.time_s, walking ? "walked" : "ball",
+                walking ? s.body_distance_m : s.ball_distance_m, s.roll_deg, s.pitch_deg,
+                finished ? "  (trial ended: backspace resets)" : "");
   return text;
 }
 
@@ -120,7 +123,8 @@ int run_view(const ViewOptions& o) {
       }
       const experiments::TrialSample& s = runner->step();
       status = status_line(s, runner->finished());
-      window->look_at(0.5 * (s.ball.x + s.body.x), 0.5 * (s.ball.y + s.body.y));
+      if (std::isfinite(s.ball.x)) window->look_at(0.5 * (s.ball.x + s.body.x), 0.5 * (s.ball.y + s.body.y));
+      else window->look_at(s.body.x, s.body.y);  // walking: no ball
     }
     window->render(status);
     if (o.quit_after_s > 0.0 && now - start >= o.quit_after_s) {

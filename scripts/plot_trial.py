@@ -4,14 +4,16 @@
 Usage: plot_trial.py RUN_DIR [OUT_DIR]
 Writes gait.png (stance bars per leg, ground or ball contact), neural.png
 (CPG, PSN drives and motor targets of L1 and L2, like the paper's Fig. 5C),
-orientation.png (roll, pitch and ROC signals) and distance.png (ball
-distance over time) into OUT_DIR (default RUN_DIR).
+orientation.png (roll, pitch and ROC signals) and distance.png (the
+task's distance over time: the ball's, or the body's walking) into OUT_DIR
+(default RUN_DIR).
 """
 import csv
 import os
 import sys
 
 import matplotlib
+import yaml
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
@@ -109,13 +111,23 @@ def orientation(rows, out_dir, formats):
     save(fig, out_dir, "orientation", formats)
 
 
-def distance(rows, out_dir, formats):
+def task_of(run_dir):
+    """The run's task (config.yaml's task: rolling or walking)."""
+    path = os.path.join(run_dir, "config.yaml")
+    if not os.path.exists(path):
+        return "rolling"
+    with open(path) as f:
+        return (yaml.safe_load(f) or {}).get("task", "rolling")
+
+
+def distance(rows, out_dir, formats, task="rolling"):
     t = col(rows, "time_s")
     fig, ax = plt.subplots(figsize=(8, 3))
-    ax.plot(t, col(rows, "ball_distance_m"))
+    walking = task == "walking"
+    ax.plot(t, col(rows, "body_distance_m" if walking else "ball_distance_m"))
     ax.axhline(3.0, color="gray", linestyle=":", label="success (3 m)")
     ax.set_xlabel("time (s)")
-    ax.set_ylabel("ball distance (m)")
+    ax.set_ylabel("body travel forward (m)" if walking else "ball distance (m)")
     ax.legend()
     save(fig, out_dir, "distance", formats)
 
@@ -131,7 +143,7 @@ def main(argv):
     gait_diagram(rows, out_dir, formats)
     neural_traces(rows, out_dir, formats)
     orientation(rows, out_dir, formats)
-    distance(rows, out_dir, formats)
+    distance(rows, out_dir, formats, task_of(run_dir))
 
 
 if __name__ == "__main__":

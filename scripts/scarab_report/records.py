@@ -10,15 +10,15 @@ import os
 
 import yaml
 
-SCHEMA = 3
+SCHEMA = 4
 
 # Key paths of a trial record (result.json, a line of trials.jsonl).
 KEYS = {
-    "schema": ("schema",), "id": ("id",), "condition_name": ("condition_name",), "seed": ("seed",),
+    "schema": ("schema",), "id": ("id",), "condition_name": ("condition_name",), "task": ("task",), "seed": ("seed",),
     "ball": ("condition", "ball"), "terrain": ("condition", "terrain"), "legs": ("condition", "legs"),
     "controller": ("condition", "controller"),
     "success": ("success",), "failure": ("failure",),
-    "ball_distance_m": ("ball_distance_m",), "mean_speed_mps": ("mean_speed_mps",),
+    "ball_distance_m": ("ball_distance_m",), "body_distance_m": ("body_distance_m",), "mean_speed_mps": ("mean_speed_mps",),
     "mean_speed_leg_lengths_per_s": ("mean_speed_leg_lengths_per_s",), "duration_s": ("duration_s",),
     "roll_activation": ("roc_activation", "roll"), "pitch_activation": ("roc_activation", "pitch"),
     "ball_ahead_m": ("failure_signals", "ball_ahead_m"), "ball_aside_m": ("failure_signals", "ball_aside_m"),

@@ -1,6 +1,6 @@
 #include "config/robot_yaml.hpp"
 
-#include "config/robot_files.hpp"
+#include "config/builtin_files.hpp"
 #include "config/yaml_io.hpp"
 
 namespace scarab {

@@ -50,6 +50,8 @@ Failure classify_failure(TrialEnd end, const FailureSignals& s, const FailureThr
       return Failure::Timeout;
     case TrialEnd::ImuLost:
       return Failure::ImuLost;
+    case TrialEnd::Fell:
+      return Failure::FellOver;
     case TrialEnd::RollBeyondLimit:
     case TrialEnd::LostBall:
     case TrialEnd::BodyOnGround:

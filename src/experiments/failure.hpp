@@ -23,12 +23,19 @@
 
 namespace scarab::experiments {
 
-enum class Failure { None, FellOffPitch, FellSideways, PushedInPlace, SimUnstable, Timeout, LostBall, ImuLost };
-inline constexpr std::array<std::string_view, 8> kFailureNames = {
-    "none", "fell_off_pitch", "fell_sideways", "pushed_in_place", "sim_unstable", "timeout", "lost_ball", "imu_lost"};
+/// The walking task's own: fell_over (tipped beyond the roll or pitch
+/// limit, or the body on the ground) and stalled (no progress).
+enum class Failure {
+  None, FellOffPitch, FellSideways, PushedInPlace, SimUnstable, Timeout, LostBall, ImuLost, FellOver, Stalled
+};
+inline constexpr std::array<std::string_view, 10> kFailureNames = {
+    "none",    "fell_off_pitch", "fell_sideways", "pushed_in_place", "sim_unstable",
+    "timeout", "lost_ball",      "imu_lost",      "fell_over",       "stalled"};
 
-/// What ended the trial.
-enum class TrialEnd { Running, Success, RollBeyondLimit, LostBall, BodyOnGround, Stalled, TimeLimit, Unstable, ImuLost };
+/// What ended the trial (Fell: the walking task's fall).
+enum class TrialEnd {
+  Running, Success, RollBeyondLimit, LostBall, BodyOnGround, Stalled, TimeLimit, Unstable, ImuLost, Fell
+};
 
 /// The signals a failure is classified by, measured over the trial's
 /// control steps (m, degrees, s).

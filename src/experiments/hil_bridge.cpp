@@ -11,7 +11,7 @@ HilBridge::HilBridge(const Scenario& scenario, int imu_port, long wire_baud)
   // Placed as a trial places the robot; the robot's loop then ramps to the
   // posture and measures theta_r, as the trial's loop does.
   sim::World& world = *world_;
-  place_robot(world, scenario_, trial_start_posture(scenario_));
+  place_for_task(world, scenario_);
   plant_ = std::make_unique<sim::MujocoRobot>(world, scenario_.controller.control_rate_hz,
                                               scenario_.trial.imu_noise_deg,
                                               stream_seed(scenario_.seed, kImuNoiseStream));
@@ -67,7 +67,7 @@ void HilBridge::advance(hw::BusEmulator& bus) {
   }
   plant_->write(targets);
   for (auto& [step, position] : kept_) {
-    if (step == plant_->control_steps()) position = world_->ball_position();
+    if (step == plant_->control_steps()) position = KeptPositions{world_->ball_position(), world_->torso_position(), world_->torso_yaw_deg()};
   }
   report_joints(bus);
   send_imu();
@@ -80,7 +80,7 @@ double HilBridge::ball_distance_m() {
   });
 }
 
-void HilBridge::keep_ball_position_after(std::vector<long> control_steps) {
+void HilBridge::keep_positions_after(std::vector<long> control_steps) {
   bus_->with([&](hw::BusEmulator&) {
     kept_.clear();
     for (long step : control_steps) kept_.emplace_back(step, std::nullopt);
@@ -88,8 +88,8 @@ void HilBridge::keep_ball_position_after(std::vector<long> control_steps) {
   });
 }
 
-std::optional<sim::Vec3> HilBridge::ball_position_at(long control_step) {
-  return bus_->with([&](hw::BusEmulator&) -> std::optional<sim::Vec3> {
+std::optional<HilBridge::KeptPositions> HilBridge::positions_at(long control_step) {
+  return bus_->with([&](hw::BusEmulator&) -> std::optional<KeptPositions> {
     for (const auto& [step, position] : kept_) {
       if (step == control_step) return position;
     }

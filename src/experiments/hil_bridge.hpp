@@ -1,7 +1,8 @@
 #pragma once
 // Hardware in the loop without hardware: the bus emulator's leg servos are
-// the simulated ALPHA's actuators. The robot is placed as in a trial (the
-// robot's loop ramps to the posture and measures theta_r); each SYNC_WRITE of goal positions sets the actuators' targets and
+// the simulated ALPHA's actuators. The robot is placed as its task's trial
+// places it (the robot's loop ramps to the posture and measures theta_r);
+// each SYNC_WRITE of goal positions sets the actuators' targets and
 // advances the physics by one control period (sim::MujocoRobot), the
 // servos then report the simulated joint angles, and an IMU sample of the
 // simulated body (with the trial's noise) goes over UDP to the IMU source
@@ -35,12 +36,18 @@ class HilBridge {
   double ball_distance_m();
   /// Control periods simulated (SYNC_WRITEs received).
   long control_steps();
-  /// Keeps the ball's position after these control periods (e.g. where the
-  /// robot's loop begins and ends its gait), for ball_position_at. Call
-  /// before the robot runs.
-  void keep_ball_position_after(std::vector<long> control_steps);
-  /// The ball's position after a kept control period, if it was reached.
-  std::optional<sim::Vec3> ball_position_at(long control_step);
+  /// Where the ball (NaN without one) and the torso were after a control
+  /// period.
+  struct KeptPositions {
+    sim::Vec3 ball, body;
+    double yaw_deg = 0.0;  ///< the torso's heading
+  };
+  /// Keeps the positions after these control periods (e.g. where the
+  /// robot's loop begins and ends its gait), for positions_at. Call before
+  /// the robot runs.
+  void keep_positions_after(std::vector<long> control_steps);
+  /// The positions after a kept control period, if it was reached.
+  std::optional<KeptPositions> positions_at(long control_step);
 
  private:
   Scenario scenario_;
@@ -48,7 +55,7 @@ class HilBridge {
   std::unique_ptr<sim::MujocoRobot> plant_;
   hw::UdpImuSender imu_;
   sim::Vec3 ball_start_{};
-  std::vector<std::pair<long, std::optional<sim::Vec3>>> kept_;
+  std::vector<std::pair<long, std::optional<KeptPositions>>> kept_;
   std::unique_ptr<hw::PtyBusEmulator> bus_;
 
   void advance(hw::BusEmulator& bus);

@@ -18,7 +18,8 @@ std::size_t orientation_bin(double angle_deg, std::size_t bins) {
 
 }  // namespace
 
-LoadShares mean_loads(const std::vector<TrialSample>& samples) {
+LoadShares mean_loads(const std::vector<TrialSample>& samples, TaskKind task) {
+  const FootContacts supports = supports_of(task);
   LoadShares out;
   out.support_load_in_swing_n.fill(std::nan(""));
   out.support_load_in_stance_n.fill(std::nan(""));
@@ -31,7 +32,7 @@ LoadShares mean_loads(const std::vector<TrialSample>& samples) {
       const std::size_t l = index(leg);
       out.ball_load_n[l] += s.ball_load_n[l];
       out.ground_load_n[l] += s.ground_load_n[l];
-      const double support = support_of(leg) == sim::FootContact::Ground ? s.ground_load_n[l] : s.ball_load_n[l];
+      const double support = supports[l] == sim::FootContact::Ground ? s.ground_load_n[l] : s.ball_load_n[l];
       if (s.commanded_swing[l]) {
         swing_sum[l] += support;
         ++swing_steps[l];

@@ -10,6 +10,7 @@
 namespace scarab::experiments {
 
 struct TrialSample;
+enum class TaskKind;
 
 /// Mean over the trial's control steps of each foot's vertical load on the
 /// ball and on the ground (zero while it does not touch), N (paper Fig. 3).
@@ -19,15 +20,15 @@ struct LoadShares {
   /// Share of control steps in which the body (thorax, head, abdomen)
   /// touches the ball.
   double body_on_ball_share = 0.0;
-  /// Mean vertical load of each foot on its own support (support_of: front
-  /// the ground, middle and hind the ball), N, over the control steps in which
+  /// Mean vertical load of each foot on its own support (supports_of: in
+  /// rolling the front the ground, middle and hind the ball), N, over the control steps in which
   /// the controller commands the leg to swing, and over the others (NaN
   /// where there are none). A foot that keeps its stance load while it is
   /// commanded to swing has not lifted: the body tipped onto it instead.
   std::array<double, kLegCount> support_load_in_swing_n{};
   std::array<double, kLegCount> support_load_in_stance_n{};
 };
-LoadShares mean_loads(const std::vector<TrialSample>& samples);
+LoadShares mean_loads(const std::vector<TrialSample>& samples, TaskKind task);
 
 /// ROC activity (the share of control steps with roll / pitch control
 /// active, the flags of roll_control_active() and pitch_control_active())

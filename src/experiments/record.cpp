@@ -8,6 +8,7 @@ TrialRecord make_record(const TrialOutcome& o, double wall_time_s) {
   const Scenario& s = o.resolved;
   TrialRecord r;
   r.seed = s.seed;
+  r.task = std::string(config::kTaskNames[static_cast<std::size_t>(s.task)]);
   r.condition = {std::string(sim::kBallKindNames[static_cast<std::size_t>(s.world.ball_kind)]),
                  std::string(sim::kTerrainKindNames[static_cast<std::size_t>(s.world.terrain_kind)]),
                  std::string(sim::kLegSetupNames[static_cast<std::size_t>(s.world.leg_setup)]),

@@ -22,10 +22,11 @@
 namespace scarab::experiments {
 
 /// The record's schema: raised whenever a key is added, renamed or removed.
-/// 3: the wall's spread bound (parallel_spread_deg), imu_hold_steps and the
+/// 4: the task and body_distance_m, the failures fell_over and stalled
+/// (walking); 3: the wall's spread bound (parallel_spread_deg), imu_hold_steps and the
 /// failure imu_lost; 2: failure_signals, the wall's window rule, schema and
 /// identity in every record (2026-12-17); 1 (implicit): before.
-inline constexpr int kTrialRecordSchema = 3;
+inline constexpr int kTrialRecordSchema = 4;
 
 /// The condition a trial ran in, by the names of its levels.
 struct TrialCondition {
@@ -38,6 +39,8 @@ struct TrialRecord {
   /// single run.
   std::string id;
   std::string condition_name;
+  /// The task's name (config::kTaskNames).
+  std::string task = "rolling";
   long seed = 0;
   TrialCondition condition;
   TrialResult result;
@@ -225,6 +228,7 @@ void visit_fields(V& v, TrialResult& r) {
   v.text("failure_detail", r.failure_detail);
   v.section("failure_signals", [&] { visit_fields(v, r.failure_signals); });
   v.number("ball_distance_m", r.ball_distance_m);
+  v.number("body_distance_m", r.body_distance_m);
   v.number("mean_speed_mps", r.mean_speed_mps);
   v.number("mean_speed_leg_lengths_per_s", r.mean_speed_leg_lengths_per_s);
   v.number("duration_s", r.duration_s);
@@ -265,6 +269,7 @@ void visit_fields(V& v, TrialRecord& t) {
   v.integer("schema", t.schema);
   v.text("id", t.id);
   v.text("condition_name", t.condition_name);
+  v.text("task", t.task);
   v.integer("seed", t.seed);
   v.section("condition", [&] {
     v.text("ball", t.condition.ball);

@@ -63,7 +63,7 @@ void write_timeseries_csv(const std::string& path, const TrialOutcome& o) {
     for (const char* sig : {"cpg0", "cpg1", "P11", "P12"}) std::fprintf(f, ",%s.%s", std::string(name(leg)).c_str(), sig);
   }
   for (Leg leg : kAllLegs) std::fprintf(f, ",swing.%s", std::string(name(leg)).c_str());
-  std::fputc('\n', f);
+  std::fputs(",body_distance_m\n", f);
   for (const TrialSample& s : o.samples) {
     std::fprintf(f, "%.4f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.4f,%.4f,%.4f,%.6f", s.time_s,
                  s.ball.x, s.ball.y, s.ball.z, s.ball_quat[0], s.ball_quat[1], s.ball_quat[2], s.ball_quat[3],
@@ -82,7 +82,7 @@ void write_timeseries_csv(const std::string& path, const TrialOutcome& o) {
       for (double v : leg) std::fprintf(f, ",%.5f", v);
     }
     for (bool swing : s.commanded_swing) std::fprintf(f, ",%d", swing ? 1 : 0);
-    std::fputc('\n', f);
+    std::fprintf(f, ",%.6f\n", s.body_distance_m);
   }
   if (std::fflush(f) != 0 || std::ferror(f)) throw std::runtime_error(path + ": write failed");
 }
@@ -109,12 +109,19 @@ std::string trial_summary(const TrialOutcome& o) {
   std::ostringstream s;
   s.setf(std::ios::fixed);
   s.precision(2);
-  s << "condition: ball " << c.ball << ", terrain " << c.terrain << ", legs " << c.legs << ", controller "
-    << c.controller << ", seed " << o.resolved.seed << "\n";
+  const bool walking = o.resolved.task == TaskKind::Walking;
+  if (walking) {
+    s << "task:      walking, terrain " << c.terrain << ", legs " << c.legs << ", controller " << c.controller
+      << ", seed " << o.resolved.seed << "\n";
+  } else {
+    s << "condition: ball " << c.ball << ", terrain " << c.terrain << ", legs " << c.legs << ", controller "
+      << c.controller << ", seed " << o.resolved.seed << "\n";
+  }
   s << "result:    " << (r.success ? "SUCCESS" : "FAILED (" + name_of(r.failure) + ")");
   if (!r.failure_detail.empty()) s << " " << r.failure_detail;
   s << " after " << r.duration_s << " s\n";
-  s << "ball:      rolled " << r.ball_distance_m << " m at " << 100.0 * r.mean_speed_mps << " cm/s ("
+  s << (walking ? "body:      walked " : "ball:      rolled ") << (walking ? r.body_distance_m : r.ball_distance_m)
+    << " m at " << 100.0 * r.mean_speed_mps << " cm/s ("
     << r.mean_speed_mps / r.leg_length_m << " leg lengths/s), Froude " << std::setprecision(4) << r.froude
     << std::setprecision(2) << "\n";
   s.precision(1);

@@ -233,7 +233,8 @@ void RobotSession::write_log(const RobotRunReport& report) const {
   r.pitch_reference_deg = loop_.pitch_reference_deg();
   r.imu_hold_steps = report.imu_hold_steps;
   GaitCounter counter;
-  for (const TrialSample& s : samples_) counter.add(stance_of(s.contacts), s.roll_active, s.pitch_active);
+  // The robot senses no foot contacts: no stance is counted.
+  for (const TrialSample& s : samples_) counter.add(StanceFlags{}, s.roll_active, s.pitch_active);
   r.roll_activation = counter.roll_activity();
   r.pitch_activation = counter.pitch_activity();
   nlohmann::json hardware = {

@@ -27,6 +27,17 @@ void set_ball(Scenario& s, sim::BallKind kind) {
   s.world.ball = sim::ball_preset(kind);
 }
 
+void set_task(Scenario& s, TaskKind kind) {
+  const std::string name(config::kTaskNames[static_cast<std::size_t>(kind)]);
+  s.task = kind;
+  s.controller = ControllerParams{};
+  s.world.object = sim::ObjectKind::Ball;
+  const RobotDescription file_robot =
+      s.robot_file.empty() ? alpha_robot_description() : config::load_robot_file(s.robot_file);
+  for (std::size_t k = 0; k < kBodyJointCount; ++k) s.robot.body[k].hold_rad = file_robot.body[k].hold_rad;
+  config::read_document(YAML::Load(config::builtin_task_file(name)), "configs/tasks/" + name + ".yaml (built in)", s);
+}
+
 void set_robot_file(Scenario& s, const std::string& path) {
   s.robot = path.empty() ? alpha_robot_description() : config::load_robot_file(path);
   // Absolute, so that a trial's config.yaml replays from any directory.
@@ -35,22 +46,29 @@ void set_robot_file(Scenario& s, const std::string& path) {
 
 namespace {
 
-/// Reads a document into s. A ball named in it (world.ball) first sets that
-/// ball's preset, and a robot file named in it (robot_file) the robot, so
-/// that the document's own values then override them.
+/// Reads a document into s. A robot file named in it (robot_file) first
+/// sets the robot, a task named in it (task) that task's preset, a ball
+/// named in it (world.ball) that ball's, so that the document's own values
+/// then override them.
 void read_with_presets(const YAML::Node& doc, const std::string& source, Scenario& s) {
-  if (doc.IsMap() && doc["world"] && doc["world"].IsMap() && doc["world"]["ball"]) {
-    sim::WorldParams probe;
-    config::YamlReader reader(doc["world"], source, "world");
-    reader.choice("ball", probe.ball_kind, sim::kBallKindNames);
-    set_ball(s, probe.ball_kind);
-  }
   if (doc.IsMap() && doc["robot_file"] && doc["robot_file"].IsScalar()) {
     // A relative path is the scenario file's neighbour, not the working
     // directory's.
     std::filesystem::path file = doc["robot_file"].Scalar();
     if (!file.empty() && file.is_relative()) file = std::filesystem::path(source).parent_path() / file;
     set_robot_file(s, file.string());
+  }
+  if (doc.IsMap() && doc["task"]) {
+    Scenario probe;
+    config::YamlReader reader(doc, source, "");
+    reader.choice("task", probe.task, config::kTaskNames);
+    set_task(s, probe.task);
+  }
+  if (doc.IsMap() && doc["world"] && doc["world"].IsMap() && doc["world"]["ball"]) {
+    sim::WorldParams probe;
+    config::YamlReader reader(doc["world"], source, "world");
+    reader.choice("ball", probe.ball_kind, sim::kBallKindNames);
+    set_ball(s, probe.ball_kind);
   }
   config::read_document(doc, source, s);
 }
@@ -136,6 +154,13 @@ std::optional<std::size_t> faulty_servo_index(const FaultParams& f) {
 
 void check_scenario(const Scenario& s, const std::string& source) {
   config::check_controller_params(s.controller, source);
+  const sim::ObjectKind object = s.task == TaskKind::Walking ? sim::ObjectKind::None : sim::ObjectKind::Ball;
+  if (s.world.object != object) {
+    throw ConfigError(source + ": world.object: " +
+                      std::string(sim::kObjectKindNames[static_cast<std::size_t>(s.world.object)]) + " does not suit task " +
+                      std::string(config::kTaskNames[static_cast<std::size_t>(s.task)]) + " (allowed: " +
+                      std::string(sim::kObjectKindNames[static_cast<std::size_t>(object)]) + ")");
+  }
   if (const std::string problem = validate(s.robot); !problem.empty()) {
     throw ConfigError(source + ": robot." + problem);
   }

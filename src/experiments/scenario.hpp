@@ -10,10 +10,16 @@
 
 #include "core/controller_params.hpp"
 #include "config/robot_yaml.hpp"
+#include "config/task_files.hpp"
 #include "core/robot_description.hpp"
 #include "sim/world_params.hpp"
 
 namespace scarab::experiments {
+
+/// What the robot does (configs/tasks/<name>.yaml): rolls the ball (the
+/// paper's task; the default), or walks forward on the ground without an
+/// object (the authors' walking). Names: config::kTaskNames.
+enum class TaskKind { Rolling, Walking };
 
 /// Faults beyond the paper, each off by default, so that a trial can test
 /// the controller's robustness (issue "scarab paper"). IMU noise is
@@ -125,6 +131,9 @@ struct TrialParams {
 };
 
 struct Scenario {
+  /// The task. A document that names it reads its task file first
+  /// (set_task), then its own values over it.
+  TaskKind task = TaskKind::Rolling;
   /// Seed of every random draw of the trial. Range [0, 2^31 - 1].
   long seed = 1;
   sim::WorldParams world;
@@ -213,6 +222,7 @@ void visit_fields(V& v, sim::SolverParams& s) {
 template <class V>
 void visit_fields(V& v, sim::WorldParams& w) {
   v.text("model_file", w.model_file);
+  v.choice("object", w.object, sim::kObjectKindNames);
   v.choice("ball", w.ball_kind, sim::kBallKindNames);
   v.choice("terrain", w.terrain_kind, sim::kTerrainKindNames);
   v.choice("legs", w.leg_setup, sim::kLegSetupNames);
@@ -251,6 +261,7 @@ void visit_fields(V& v, TrialParams& t) {
 
 template <class V>
 void visit_fields(V& v, Scenario& s) {
+  v.choice("task", s.task, config::kTaskNames);
   v.integer("seed", s.seed, 0L, 2147483647L);
   v.section("world", [&] { visit_fields(v, s.world); });
   v.section("controller", [&] { visit_fields(v, s.controller); });
@@ -272,6 +283,12 @@ Scenario load_scenario(const std::string& path);
 
 /// Sets the ball kind and its preset values.
 void set_ball(Scenario& s, sim::BallKind kind);
+
+/// Sets the task and its preset: the controller back to its defaults (the
+/// rolling one), the object a ball, the body joints at the robot file's
+/// angles, then the task file's values (configs/tasks/<name>.yaml, built
+/// in) over them.
+void set_task(Scenario& s, TaskKind kind);
 
 /// Sets the robot from a robot file ("" for ALPHA's, built in); throws
 /// config::ConfigError naming the file and key.

@@ -10,11 +10,18 @@
 namespace scarab::experiments {
 namespace {
 
+constexpr double kPi = 3.14159265358979323846;
+/// Below this distance, m, the cost of transport is not defined (reported 0).
+constexpr double kMinTransportDistanceM = 1e-6;
 
 double horizontal_distance(const sim::Vec3& a, const sim::Vec3& b) {
   return std::hypot(a.x - b.x, a.y - b.y);
 }
 
+/// b's offset from a along the horizontal heading (yaw, rad), m.
+double distance_along(const sim::Vec3& a, const sim::Vec3& b, double heading_rad) {
+  return (b.x - a.x) * std::cos(heading_rad) + (b.y - a.y) * std::sin(heading_rad);
+}
 
 }  // namespace
 
@@ -41,17 +48,23 @@ void record_controller(TrialSample& sample, const BallRollingController& control
   }
 }
 
-StanceFlags stance_of(const FootContacts& contacts) {
-  StanceFlags stance{};
+FootContacts supports_of(TaskKind task) {
+  FootContacts supports{};
   for (Leg leg : kAllLegs) {
-    const sim::FootContact c = contacts[index(leg)];
-    stance[index(leg)] = c == support_of(leg);
+    const bool on_ball = task == TaskKind::Rolling && group_of(leg) != LegGroup::Front;
+    supports[index(leg)] = on_ball ? sim::FootContact::Ball : sim::FootContact::Ground;
   }
+  return supports;
+}
+
+StanceFlags stance_of(const FootContacts& contacts, const FootContacts& supports) {
+  StanceFlags stance{};
+  for (Leg leg : kAllLegs) stance[index(leg)] = contacts[index(leg)] == supports[index(leg)];
   return stance;
 }
 
 bool robot_on_ball(const FootContacts& contacts) {
-  const StanceFlags stance = stance_of(contacts);
+  const StanceFlags stance = stance_of(contacts, supports_of(TaskKind::Rolling));
   return std::any_of(kAllLegs.begin(), kAllLegs.end(),
                      [&](Leg l) { return group_of(l) != LegGroup::Front && stance[index(l)]; });
 }
@@ -88,7 +101,8 @@ TrialRunner::TrialRunner(const Scenario& scenario)
       wall_(WallRule{scenario.trial.parallel_tolerance_deg, scenario.trial.parallel_window_s,
                      scenario.trial.parallel_hold_s, scenario.trial.parallel_spread_deg}) {
   Scenario& s = scenario_;
-  place_robot(*world_, s, trial_start_posture(s));
+  supports_ = supports_of(s.task);
+  place_for_task(*world_, s);
   make_plant();
   loop_ = std::make_unique<runtime::ControlLoop>(s.controller, s.robot, trial_loop_plan(s));
   BodyGoals body{};  // fixed in the model at their hold angles
@@ -110,11 +124,22 @@ TrialRunner::TrialRunner(const Scenario& scenario)
   gait_start_s_ = world_->time();
   work_at_gait_start_j_ = plant_->positive_work_j();
   ball_start_ = world_->ball_position();
+  body_start_ = world_->torso_position();
+  heading_start_rad_ = world_->torso_yaw_deg() * kPi / 180.0;
   max_steps_ = static_cast<long>(std::ceil(s.trial.time_limit_s * s.controller.control_rate_hz));
   warnings_after_settle_ = world_->warning_count();
   if (warnings_after_settle_ > 0) {
     end(TrialEnd::Unstable);
     result_.failure_detail = world_->first_warning() + " while settling";
+  }
+}
+
+void place_for_task(sim::World& world, const Scenario& s) {
+  const JointArray posture = trial_start_posture(s);
+  if (s.task == TaskKind::Walking) {
+    world.stand_on_ground(posture, 0.0);
+  } else {
+    place_robot(world, s, posture);
   }
 }
 
@@ -141,7 +166,6 @@ bool TrialRunner::finished() const {
 const TrialSample& TrialRunner::step() {
   const Scenario& s = scenario_;
   sim::World& world = *world_;
-  const bool wall_scenario = s.world.terrain_kind == sim::TerrainKind::Wall;
   const runtime::Tick& tick = loop_->tick(*imu_dropout_, clock_);
   const bool imu_lost = loop_->fault() == runtime::LoopFault::ImuLost;
   result_.imu_hold_steps = loop_->imu_hold_steps();
@@ -166,23 +190,21 @@ const TrialSample& TrialRunner::step() {
   sample.foot_normal_force_n = feet.normal_force_n;
   sample.ball_load_n = feet.ball_load_n;
   sample.ground_load_n = feet.ground_load_n;
-  sample.ball_distance_m = horizontal_distance(sample.ball, ball_start_);
+  sample.ball_distance_m = world.has_ball() ? horizontal_distance(sample.ball, ball_start_) : 0.0;
+  sample.body_distance_m = distance_along(body_start_, sample.body, heading_start_rad_);
 
-  const StanceFlags stance = stance_of(sample.contacts);
+  const StanceFlags stance = stance_of(sample.contacts, supports_);
   gait_.add(stance, sample.roll_active, sample.pitch_active);
   sample.feet = world.foot_positions();
-  strokes_.add(sample.ball, sample.ball_quat, sample.body, sample.feet, stance);
-  const bool any_ball = robot_on_ball(sample.contacts);
+  if (world.has_ball()) strokes_.add(sample.ball, sample.ball_quat, sample.body, sample.feet, stance);
   samples_.push_back(sample);
 
-  // Monitors.
-  if (any_ball) last_ball_contact_ = sample.time_s;
-  const bool finite = std::isfinite(sample.ball.x) && std::isfinite(sample.body.x) && world.state_is_finite();
-  const double ball_speed = world.ball_horizontal_speed_mps();
+  // Monitors: the simulation's sanity and the loop's faults, then the task's.
+  const bool finite = std::isfinite(sample.body.x) && world.state_is_finite();
   if (!finite || world.warning_count() > warnings_after_settle_) {
     end(TrialEnd::Unstable);
     result_.failure_detail = finite ? world.first_warning() : "non-finite state";
-  } else if (ball_speed > s.trial.max_ball_speed_mps) {
+  } else if (world.ball_horizontal_speed_mps() > s.trial.max_ball_speed_mps) {
     // A legged robot cannot throw a ball this fast: the contact solver has
     // released energy (e.g. deep penetration). Count it as unstable.
     end(TrialEnd::Unstable);
@@ -192,24 +214,49 @@ const TrialSample& TrialRunner::step() {
     // posture (the same loop); the trial ends with the fault here.
     end(TrialEnd::ImuLost);
     result_.failure_detail = "IMU silent for " + std::to_string(loop_->lost_imu_age_s()) + " s";
-  } else if (std::abs(sample.roll_deg) > s.trial.sideways_roll_deg) {
+  } else if (s.task == TaskKind::Walking) {
+    walking_monitors(sample);
+  } else {
+    rolling_monitors(sample);
+  }
+  return samples_.back();
+}
+
+void TrialRunner::rolling_monitors(const TrialSample& sample) {
+  const Scenario& s = scenario_;
+  if (robot_on_ball(sample.contacts)) last_ball_contact_ = sample.time_s;
+  if (std::abs(sample.roll_deg) > s.trial.sideways_roll_deg) {
     end(TrialEnd::RollBeyondLimit);
   } else if (sample.time_s - last_ball_contact_ > s.trial.lost_ball_time_s) {
     end(TrialEnd::LostBall);
   } else if (sample.body_on_ground) {
     end(TrialEnd::BodyOnGround);
-  } else if (wall_scenario) {
+  } else if (s.world.terrain_kind == sim::TerrainKind::Wall) {
     wall_.add(sample.time_s, yaw_to_wall_deg(sample.yaw_deg, s.world.terrain.wall_angle_deg),
-              world.ball_touches_wall());
+              world_->ball_touches_wall());
     // Before the ball meets the wall, the trial can still stall.
     if (wall_.parallel()) end(TrialEnd::Success);
-    else if (!wall_.contact_time_s() && stalled(sample)) end(TrialEnd::Stalled);
+    else if (!wall_.contact_time_s() && stalled(sample.time_s, sample.ball_distance_m)) end(TrialEnd::Stalled);
   } else if (sample.ball_distance_m >= s.trial.success_distance_m) {
     end(TrialEnd::Success);
-  } else if (stalled(sample)) {
+  } else if (stalled(sample.time_s, sample.ball_distance_m)) {
     end(TrialEnd::Stalled);
   }
-  return samples_.back();
+}
+
+void TrialRunner::walking_monitors(const TrialSample& sample) {
+  const TrialParams& t = scenario_.trial;
+  // Fell: tipped over sideways or end over end (its pitch that far from the
+  // standing pitch measured before the gait), or the body down on the ground.
+  const bool tipped = std::abs(sample.roll_deg) > t.sideways_roll_deg ||
+                      std::abs(sample.pitch_deg - result_.pitch_reference_deg) > t.pitch_off_deg;
+  if (tipped || sample.body_on_ground) {
+    end(TrialEnd::Fell);
+  } else if (sample.body_distance_m >= t.success_distance_m) {
+    end(TrialEnd::Success);
+  } else if (stalled(sample.time_s, sample.body_distance_m)) {
+    end(TrialEnd::Stalled);
+  }
 }
 
 static std::vector<FailureSample> failure_samples(const std::vector<TrialSample>& samples) {
@@ -230,13 +277,15 @@ void TrialRunner::end(TrialEnd how) {
   const FailureThresholds thresholds{s.trial.sideways_roll_deg, 0.5 * s.world.ball.diameter_m,
                                      s.trial.fall_offset_ball_radii, s.trial.pitch_off_deg};
   result_.failure = classify_failure(how, result_.failure_signals, thresholds);
+  // Walking has no ball to push in place: no progress is a stall.
+  if (s.task == TaskKind::Walking && result_.failure == Failure::PushedInPlace) result_.failure = Failure::Stalled;
 }
 
-bool TrialRunner::stalled(const TrialSample& sample) {
+bool TrialRunner::stalled(double time_s, double distance_m) {
   const TrialParams& t = scenario_.trial;
-  progress_.emplace_back(sample.time_s, sample.ball_distance_m);
-  while (progress_.front().first < sample.time_s - t.stall_window_s) progress_.pop_front();
-  return sample.time_s >= t.stall_window_s && sample.ball_distance_m - progress_.front().second < t.stall_distance_m;
+  progress_.emplace_back(time_s, distance_m);
+  while (progress_.front().first < time_s - t.stall_window_s) progress_.pop_front();
+  return time_s >= t.stall_window_s && distance_m - progress_.front().second < t.stall_distance_m;
 }
 
 WallResult TrialRunner::wall_result() const {
@@ -281,29 +330,39 @@ TrialOutcome TrialRunner::outcome() const {
   const double g = s.world.gravity_mps2;
   res.duration_s = samples_.empty() ? 0.0 : samples_.back().time_s;
   res.ball_distance_m = samples_.empty() ? 0.0 : samples_.back().ball_distance_m;
-  res.mean_speed_mps = res.duration_s > 0.0 ? res.ball_distance_m / res.duration_s : 0.0;
+  res.body_distance_m = samples_.empty() ? 0.0 : samples_.back().body_distance_m;
+  const bool walking = s.task == TaskKind::Walking;
+  // The task's distance: the ball's, or the body's forward travel.
+  const double distance_m = walking ? res.body_distance_m : res.ball_distance_m;
+  res.mean_speed_mps = res.duration_s > 0.0 ? distance_m / res.duration_s : 0.0;
   res.robot_mass_kg = world_->robot_mass_kg();
   res.ball_mass_kg = world_->ball_mass_kg();
   res.leg_length_m = s.robot.leg_length_m;
   res.mean_speed_leg_lengths_per_s = res.mean_speed_mps / res.leg_length_m;
-  res.size_ratio = s.world.ball.diameter_m / res.leg_length_m;
+  res.size_ratio = walking ? 0.0 : s.world.ball.diameter_m / res.leg_length_m;
   res.weight_ratio = res.ball_mass_kg / res.robot_mass_kg;
   res.terrain_roughness_ratio = s.world.terrain_kind == sim::TerrainKind::Uneven
                                     ? sim::kBumpPeakToValleySigmas * s.world.terrain.bump_height_m / res.leg_length_m
                                     : 0.0;
-  res.cost_of_transport =
-      res.ball_distance_m > 1e-6 ? (plant_->positive_work_j() - work_at_gait_start_j_) / (res.robot_mass_kg * g * res.ball_distance_m) : 0.0;
+  const double work_j = plant_->positive_work_j() - work_at_gait_start_j_;
+  res.cost_of_transport = distance_m > kMinTransportDistanceM ? work_j / (res.robot_mass_kg * g * distance_m) : 0.0;
   res.froude = g > 0.0 ? res.mean_speed_mps * res.mean_speed_mps / (g * res.leg_length_m) : 0.0;
   res.support = {gait_.share(SupportPattern::Tripod), gait_.share(SupportPattern::AtypicalTripod),
                  gait_.share(SupportPattern::Other)};
   res.roll_activation = gait_.roll_activity();
   res.pitch_activation = gait_.pitch_activity();
   for (Leg leg : kAllLegs) res.duty_factor[index(leg)] = gait_.duty_factor(leg);
-  res.stance_speed_mps = strokes_.stance_speed_mps(res.duration_s);
-  res.slip_speed_mps = strokes_.slip_speed_mps(res.duration_s);
-  res.loads = mean_loads(samples_);
+  if (walking) {
+    // The stroke is measured against the ball's surface: none here.
+    res.stance_speed_mps.fill(std::nan(""));
+    res.slip_speed_mps.fill(std::nan(""));
+  } else {
+    res.stance_speed_mps = strokes_.stance_speed_mps(res.duration_s);
+    res.slip_speed_mps = strokes_.slip_speed_mps(res.duration_s);
+  }
+  res.loads = mean_loads(samples_, s.task);
   res.orientation = orientation_histogram(samples_);
-  if (s.world.terrain_kind == sim::TerrainKind::Wall && !samples_.empty()) res.wall = wall_result();
+  if (!walking && s.world.terrain_kind == sim::TerrainKind::Wall && !samples_.empty()) res.wall = wall_result();
   return out;
 }
 

@@ -69,7 +69,14 @@ struct TrialResult {
   std::string failure_detail;  // e.g. which MuJoCo warning
   /// What the failure was classified by (failure.hpp).
   FailureSignals failure_signals;
+  /// Rolling: how far the ball rolled from its start at the gait's
+  /// beginning, m (horizontal). Walking: 0 (no ball).
   double ball_distance_m = 0.0;
+  /// How far the torso travelled forward, along its heading at the gait's
+  /// beginning, m (walking's distance; also measured while rolling).
+  double body_distance_m = 0.0;
+  /// The task's distance (the ball's rolling, the body's walking) over the
+  /// trial's duration.
   double mean_speed_mps = 0.0;
   double mean_speed_leg_lengths_per_s = 0.0;
   double duration_s = 0.0;
@@ -106,13 +113,12 @@ struct TrialResult {
 
 using FootContacts = std::array<sim::FootContact, kLegCount>;
 
-/// What a leg stands on in stance, as the paper counts it (Fig. 1E): the
-/// ground for a front leg, the ball for a middle or hind leg.
-constexpr sim::FootContact support_of(Leg leg) {
-  return group_of(leg) == LegGroup::Front ? sim::FootContact::Ground : sim::FootContact::Ball;
-}
-/// Stance: each foot on its support (support_of).
-StanceFlags stance_of(const FootContacts& contacts);
+/// What each leg stands on in stance: rolling, as the paper counts it
+/// (Fig. 1E), the ground for a front leg and the ball for a middle or hind
+/// leg; walking, the ground for every leg.
+FootContacts supports_of(TaskKind task);
+/// Stance: each foot on its support.
+StanceFlags stance_of(const FootContacts& contacts, const FootContacts& supports);
 /// The one definition of "on the ball": a middle or hind foot on it (the
 /// body leaning on the ball is logged, not counted).
 bool robot_on_ball(const FootContacts& contacts);
@@ -149,6 +155,8 @@ struct TrialSample {
   /// Each foot's centre, world frame, m (NaN on the robot).
   std::array<sim::Vec3, kLegCount> feet;
   double ball_distance_m;
+  /// The torso's travel along its heading at the gait's beginning, m.
+  double body_distance_m;
 };
 
 /// The controller's part of a sample (ROC signals, CPG and PSN outputs),
@@ -190,9 +198,13 @@ class TrialRunner {
   const Scenario& resolved() const { return scenario_; }
 
  private:
-  /// The pushed-in-place monitor: less than stall_distance_m in the last
-  /// stall_window_s (keeps the window's progress).
-  bool stalled(const TrialSample& sample);
+  /// The pushed-in-place (rolling) or stalled (walking) monitor: the task's
+  /// distance grew less than stall_distance_m in the last stall_window_s
+  /// (keeps the window's progress).
+  bool stalled(double time_s, double distance_m);
+  /// The task's monitors on this step's sample (the trial ends on them).
+  void rolling_monitors(const TrialSample& sample);
+  void walking_monitors(const TrialSample& sample);
   /// The simulated ALPHA behind the decorators of trial.faults.
   void make_plant();
   /// Ends the trial as `how`: success, or the failure its signals give.
@@ -213,6 +225,9 @@ class TrialRunner {
   TrialEnd end_ = TrialEnd::Running;
   std::vector<TrialSample> samples_;
   sim::Vec3 ball_start_;
+  sim::Vec3 body_start_{};
+  double heading_start_rad_ = 0.0;  // the torso's yaw as the gait begins
+  FootContacts supports_{};
   long steps_ = 0, max_steps_ = 0;
   int warnings_after_settle_ = 0;
   double last_ball_contact_ = 0.0;
@@ -235,6 +250,9 @@ std::unique_ptr<sim::World> make_world(const Scenario& scenario);
 
 /// Places the robot in the rolling posture against the ball (no settling).
 void place_robot(sim::World& world, const Scenario& scenario, const JointArray& posture);
+/// Places the robot as the task starts it, in trial_start_posture: against
+/// the ball (rolling), standing on the ground (walking). No settling.
+void place_for_task(sim::World& world, const Scenario& scenario);
 /// The rolling posture with the seed's noise (its stream 2,
 /// trial.posture_noise_rad): where a trial places the robot.
 JointArray trial_start_posture(const Scenario& scenario);

@@ -417,14 +417,19 @@ std::string contact_pairs(const WorldParams& p, const std::vector<Collider>& col
   const BallSurfaceFriction& ball_on = rigid ? t.fibreglass_ball : t.pvc_ball;
   const double c_rr = ball_on.rolling_laminate + (uneven ? t.soil_rolling_added : 0.0);
   const double ball_ground = uneven ? ball_on.soil : ball_on.laminate;
-  pair(x, kBallGeom, kFloorGeom, ball_ground, 6, c_rr * r, ball_ref.str(), ball_imp.str());
+  const bool with_ball = p.object == ObjectKind::Ball;
+  if (with_ball) pair(x, kBallGeom, kFloorGeom, ball_ground, 6, c_rr * r, ball_ref.str(), ball_imp.str());
   const bool wall = p.terrain_kind == TerrainKind::Wall;
-  if (wall) pair(x, kBallGeom, kWallGeom, ball_on.wall, 3, kNoRollingFrictionM, ball_ref.str(), ball_imp.str());
+  if (wall && with_ball) {
+    pair(x, kBallGeom, kWallGeom, ball_on.wall, 3, kNoRollingFrictionM, ball_ref.str(), ball_imp.str());
+  }
   for (const Collider& g : colliders) {
     pair(x, g.geom, kFloorGeom, friction_between(t, g.material, ground), 3, kNoRollingFrictionM,
          g.soft_pad ? pad_ground.str() : "");
-    pair(x, g.geom, kBallGeom, friction_between(t, g.material, ball), 3, kNoRollingFrictionM,
-         g.soft_pad ? pad_ref.str() : ball_ref.str(), ball_imp.str());
+    if (with_ball) {
+      pair(x, g.geom, kBallGeom, friction_between(t, g.material, ball), 3, kNoRollingFrictionM,
+           g.soft_pad ? pad_ref.str() : ball_ref.str(), ball_imp.str());
+    }
     if (wall) pair(x, g.geom, kWallGeom, friction_between(t, g.material, Material::Wall));
   }
   self_pairs(x, t, colliders);
@@ -514,6 +519,7 @@ std::string terrain_and_ball(const WorldParams& p) {
       << "\" pos=\"" << text(Vec{-d, 0.0, 0.4}) << "\" quat=\"" << text(axis_angle({0, 0, 1}, a))
       << "\" rgba=\"0.75 0.75 0.8 1\"/>\n";
   }
+  if (p.object != ObjectKind::Ball) return x.str();
   // The ball: a free body with a thin shell's inertia; its compliance is set
   // on its contact pairs.
   const double shell_inertia = 2.0 / 3.0 * ball.mass_kg * ball_r * ball_r;

@@ -74,6 +74,7 @@ double first_touching_x(World& world, double gap_m, std::size_t stride) {
 }  // namespace
 
 void place_robot(World& world, const JointArray& posture, const Placement& placement) {
+  if (!world.has_ball()) throw SimError("the rolling placement needs a ball (world.object: ball)");
   mjModel* m = world.model();
   mjData* d = world.data();
   mj_resetData(m, d);

@@ -16,6 +16,7 @@
 
 namespace scarab::sim {
 namespace {
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 constexpr double kRadToDeg = 57.29577951308232;
 
@@ -145,8 +146,9 @@ void World::bind() {
     foot_geom_[index(leg)] = require_id(m, mjOBJ_GEOM, foot_geom_name(leg));
   }
   torso_body_ = require_id(m, mjOBJ_BODY, kTorsoBody);
-  ball_body_ = require_id(m, mjOBJ_BODY, kBallBody);
-  ball_geom_ = require_id(m, mjOBJ_GEOM, kBallGeom);
+  // A world without a ball (the walking task) has neither: -1.
+  ball_body_ = mj_name2id(m, mjOBJ_BODY, kBallBody);
+  ball_geom_ = ball_body_ >= 0 ? require_id(m, mjOBJ_GEOM, kBallGeom) : -1;
   floor_geom_ = require_id(m, mjOBJ_GEOM, kFloorGeom);
   wall_geom_ = mj_name2id(m, mjOBJ_GEOM, kWallGeom);  // -1: no wall in this world
   const int profile = mj_name2id(m, mjOBJ_NUMERIC, kServoProfileNumeric);
@@ -155,7 +157,7 @@ void World::bind() {
     profile_acceleration_radps2_ = m->numeric_data[m->numeric_adr[profile] + 1];
   }
   torso_qpos_ = m->jnt_qposadr[m->body_jntadr[torso_body_]];
-  ball_qpos_ = m->jnt_qposadr[m->body_jntadr[ball_body_]];
+  ball_qpos_ = ball_body_ >= 0 ? m->jnt_qposadr[m->body_jntadr[ball_body_]] : -1;
   data_ = mj_makeData(model_);
   if (!data_) throw SimError("cannot allocate MuJoCo data");
   mj_forward(model_, data_);
@@ -297,6 +299,7 @@ double World::torso_yaw_deg() const {
 }
 
 Vec3 World::ball_position() const {
+  if (!has_ball()) return {kNaN, kNaN, kNaN};
   const mjtNum* p = data_->xpos + 3 * ball_body_;
   return {p[0], p[1], p[2]};
 }
@@ -311,14 +314,16 @@ Vec3 World::robot_com() const {
   return {p[0], p[1], p[2]};
 }
 
-double World::ball_radius() const { return model_->geom_size[3 * ball_geom_]; }
+double World::ball_radius() const { return has_ball() ? model_->geom_size[3 * ball_geom_] : 0.0; }
 
 std::array<double, 4> World::ball_quat() const {
+  if (!has_ball()) return {kNaN, kNaN, kNaN, kNaN};
   const mjtNum* q = data_->xquat + 4 * ball_body_;
   return {q[0], q[1], q[2], q[3]};
 }
 
 double World::ball_horizontal_speed_mps() const {
+  if (!has_ball()) return 0.0;
   const int dof = model_->jnt_dofadr[model_->body_jntadr[ball_body_]];
   return std::hypot(data_->qvel[dof], data_->qvel[dof + 1]);
 }
@@ -331,7 +336,7 @@ double World::robot_mass_kg() const {
   return mass;
 }
 
-double World::ball_mass_kg() const { return model_->body_mass[ball_body_]; }
+double World::ball_mass_kg() const { return has_ball() ? model_->body_mass[ball_body_] : 0.0; }
 
 bool World::state_is_finite() const {
   for (int k = 0; k < model_->nq; ++k) {

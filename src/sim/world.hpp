@@ -154,6 +154,9 @@ class World {
 
   int torso_body() const { return torso_body_; }
   int ball_body() const { return ball_body_; }
+  /// False in a world without a ball (WorldParams::object none): its
+  /// position and orientation are then NaN, its radius, mass and speed 0.
+  bool has_ball() const { return ball_body_ >= 0; }
   /// qpos address of the torso's and the ball's free joints.
   int torso_qpos() const { return torso_qpos_; }
   int ball_qpos() const { return ball_qpos_; }

@@ -101,6 +101,10 @@ struct BallParams {
 /// The preset of a ball kind (paper section 2.2).
 BallParams ball_preset(BallKind kind);
 
+/// The object of the task: the ball (rolling), or none (walking).
+enum class ObjectKind { Ball, None };
+inline constexpr std::array<std::string_view, 2> kObjectKindNames = {"ball", "none"};
+
 enum class TerrainKind { Flat, Uneven, Wall };
 inline constexpr std::array<std::string_view, 3> kTerrainKindNames = {"flat", "uneven", "wall"};
 
@@ -195,6 +199,9 @@ struct WorldParams {
   double timestep_s = 0.002;
   double gravity_mps2 = 9.81;  ///< Range [0, 100].
   SolverParams solver;
+  /// With none, the world has no ball (and nothing of the ball's: its
+  /// contact pairs, its mass); the ball's readings are NaN.
+  ObjectKind object = ObjectKind::Ball;
   BallKind ball_kind = BallKind::Soft;
   TerrainKind terrain_kind = TerrainKind::Flat;
   LegSetup leg_setup = LegSetup::FL;

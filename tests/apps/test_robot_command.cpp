@@ -160,52 +160,80 @@ TEST(RobotCommand, CtrlCReturnsToThePostureHoldsAndExits0) {
   });
 }
 
-// The test that the hardware path is right: the default trial, run through
-// `scarab robot run` on the emulated bus whose servos are the simulated
-// robot's, rolls the ball at least 90 % as far as the same trial run
-// directly. Both run the one control loop with the same phases (the trial's
-// ramp set to the robot file's pose_duration_s, then theta_r over 1 s); what
-// differs is the path: servo counts, the IMU over UDP, the bus. Seed 1003
-// (never used to calibrate); the lab's ALPHA loses the ball after 2-3 s of
-// gait on every seed, so the comparison ends before that, at 1.5 s.
-TEST(RobotCommand, HardwareInTheLoopRollsTheBallAsFarAsTheDirectTrial) {
+// The test that the hardware path is right: a trial run through `scarab
+// robot run` on the emulated bus whose servos are the simulated robot's
+// covers at least 90 % of the distance of the same trial run directly, and
+// at most 110 %. Both run the one control loop with the same phases (the
+// trial's ramp set to the robot file's pose_duration_s, then theta_r over
+// 1 s); what differs is the path: servo counts, the IMU over UDP, the bus.
+struct HilComparison {
+  double direct_m = 0.0, through_robot_m = 0.0;
+  std::string out;
+};
+
+HilComparison hil_against_direct(experiments::TaskKind task, long seed, double gait_s) {
   const auto dir = make_temp_dir();
-  constexpr double kGaitS = 1.5;
   const RobotDescription robot = alpha_robot_description();
   const double robot_start_s = robot.safety.pose_duration_s + experiments::kPitchReferenceHoldS;
   experiments::Scenario scenario = experiments::default_scenario();
-  scenario.seed = 1003;
-  scenario.trial.time_limit_s = kGaitS;
+  experiments::set_task(scenario, task);
+  scenario.seed = seed;
+  scenario.trial.time_limit_s = gait_s;
   scenario.trial.settle_time_s = robot.safety.pose_duration_s;
+  const bool walking = task == experiments::TaskKind::Walking;
   const experiments::TrialOutcome direct_trial = experiments::run_trial(scenario);
-  const double direct = direct_trial.result.ball_distance_m;
-  ASSERT_GT(direct, 0.1);
+  HilComparison c;
+  c.direct_m = walking ? direct_trial.result.body_distance_m : direct_trial.result.ball_distance_m;
   // The comparison needs the whole gait time on both paths.
-  ASSERT_EQ(direct_trial.result.failure, experiments::Failure::Timeout);
+  EXPECT_EQ(direct_trial.result.failure, experiments::Failure::Timeout);
 
   const int imu_port = free_udp_port();
   experiments::HilBridge bridge(scenario, imu_port);
-  // The ball's gait distance, as the trial's: from the gait's first control
+  // The gait's distance, as the trial's: from the gait's first control
   // period to its last (the robot's loop then ramps back for 3 s).
-  const long kGaitStartStep = std::lround(robot_start_s * scenario.controller.control_rate_hz);
-  const long kGaitEndStep = kGaitStartStep + std::lround(kGaitS * scenario.controller.control_rate_hz);
-  bridge.keep_ball_position_after({kGaitStartStep, kGaitEndStep});
-  const auto r = run_scarab("robot run" + kPatientBus + " --port " + bridge.device() + " --imu udp:" + std::to_string(imu_port) +
-                                " --duration " + std::to_string(kGaitS) + " --log " + (dir / "log").string(),
+  const long gait_start_step = std::lround(robot_start_s * scenario.controller.control_rate_hz);
+  const long gait_end_step = gait_start_step + std::lround(gait_s * scenario.controller.control_rate_hz);
+  bridge.keep_positions_after({gait_start_step, gait_end_step});
+  const auto r = run_scarab("robot run" + kPatientBus + " --task " + std::string(config::kTaskNames[static_cast<std::size_t>(task)]) +
+                                " --port " + bridge.device() + " --imu udp:" + std::to_string(imu_port) +
+                                " --duration " + std::to_string(gait_s) + " --log " + (dir / "log").string(),
                             dir);
-  ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
-  const std::optional<sim::Vec3> gait_start = bridge.ball_position_at(kGaitStartStep);
-  const std::optional<sim::Vec3> gait_end = bridge.ball_position_at(kGaitEndStep);
-  ASSERT_TRUE(gait_start && gait_end);
-  const double through_robot = std::hypot(gait_end->x - gait_start->x, gait_end->y - gait_start->y);
-  std::printf("direct %.3f m, through scarab robot run %.3f m (%.0f %%)\n%s", direct, through_robot,
-              100.0 * through_robot / direct, r.out.c_str());
-  EXPECT_GE(through_robot, 0.9 * direct);
-  // And not by some other motion: no further than 10 % beyond it either
-  // (the same loop on both paths; they differ in the servos' counts and the
-  // IMU's path, UDP, the noise on both).
-  EXPECT_LE(through_robot, 1.1 * direct);
+  EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
   EXPECT_NE(read_file(dir / "log" / "result.json").find("\"reason\": \"duration reached\""), std::string::npos);
+  const auto start = bridge.positions_at(gait_start_step), end = bridge.positions_at(gait_end_step);
+  EXPECT_TRUE(start && end);
+  if (!start || !end) return c;
+  if (walking) {
+    // The torso's travel along its heading as the gait began.
+    const double heading = start->yaw_deg * 3.14159265358979323846 / 180.0;
+    c.through_robot_m = (end->body.x - start->body.x) * std::cos(heading) + (end->body.y - start->body.y) * std::sin(heading);
+  } else {
+    c.through_robot_m = std::hypot(end->ball.x - start->ball.x, end->ball.y - start->ball.y);
+  }
+  c.out = r.out;
+  return c;
+}
+
+/// The distance through the robot's path within 10 % of the direct one,
+/// which must be at least min_direct_m (a trial that went somewhere).
+void expect_within_a_tenth(const HilComparison& c, const char* task, double min_direct_m) {
+  std::printf("%s: direct %.3f m, through scarab robot run %.3f m (%.0f %%)\n%s", task, c.direct_m, c.through_robot_m,
+              100.0 * c.through_robot_m / c.direct_m, c.out.c_str());
+  ASSERT_GT(c.direct_m, min_direct_m);
+  EXPECT_GE(c.through_robot_m, 0.9 * c.direct_m);
+  EXPECT_LE(c.through_robot_m, 1.1 * c.direct_m);
+}
+
+// Rolling: seed 1003 (never used to calibrate); the lab's ALPHA loses the
+// ball after 2-3 s of gait on every seed, so the comparison ends at 1.5 s.
+TEST(RobotCommand, HardwareInTheLoopRollsTheBallAsFarAsTheDirectTrial) {
+  expect_within_a_tenth(hil_against_direct(experiments::TaskKind::Rolling, 1003, 1.5), "rolling", 0.1);
+}
+
+// Walking: seed 1003; 5 s of gait, before the robot's right turn has taken
+// much of its heading (docs/results/walking.md).
+TEST(RobotCommand, HardwareInTheLoopWalksAsFarAsTheDirectTrial) {
+  expect_within_a_tenth(hil_against_direct(experiments::TaskKind::Walking, 1003, 5.0), "walking", 0.05);
 }
 
 }  // namespace

@@ -77,6 +77,18 @@ TEST(RunCommand, ConditionOptionsReachTheResult) {
   EXPECT_DOUBLE_EQ(j["ball_mass_kg"].get<double>(), 4.6);
 }
 
+TEST(RunCommand, TheWalkingTaskWalksWithoutABallAndSaysSo) {
+  const auto dir = make_temp_dir();
+  const Result r = scarab_cmd("run --task walking --set trial.time_limit_s=1 --out " + (dir / "w").string(), dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("task:      walking, terrain flat, legs NL, controller lcpg, seed 1"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("body:      walked "), std::string::npos) << r.out;
+  const auto j = nlohmann::json::parse(read_file(dir / "w" / "result.json"));
+  EXPECT_EQ(j["task"], "walking");
+  EXPECT_EQ(j["ball_mass_kg"], 0.0);
+  EXPECT_NE(read_file(dir / "w" / "config.yaml").find("task: walking"), std::string::npos);
+}
+
 TEST(RunCommand, SaveModelWritesALoadableModel) {
   const auto dir = make_temp_dir();
   const auto model = dir / "model.xml";
@@ -119,6 +131,8 @@ TEST(RunCommand, BadInputGivesOneLineAndExitCodeTwo) {
     std::string args, expected;
   } cases[] = {
       {"run --ball glass" + out, "--ball: unknown value 'glass' (allowed: soft|rigid)"},
+      {"run --task swimming" + out, "--task: unknown value 'swimming' (allowed: rolling|walking)"},
+      {"run --set world.object=none" + out, "world.object: none does not suit task rolling (allowed: ball)"},
       {"run --terrain moon" + out, "--terrain"},
       {"run --legs XL" + out, "--legs"},
       {"run --controller pid" + out, "--controller"},

@@ -220,7 +220,7 @@ TEST(RealizedStroke, EveryTrialReportsItPerLeg) {
   // was has moved against its support (real feet slip a little).
   std::array<int, kLegCount> stance_steps{};
   for (const TrialSample& sample : o.samples) {
-    const StanceFlags stance = stance_of(sample.contacts);
+    const StanceFlags stance = stance_of(sample.contacts, supports_of(TaskKind::Rolling));
     for (Leg leg : kAllLegs) stance_steps[index(leg)] += stance[index(leg)] ? 1 : 0;
   }
   int legs_in_stance = 0;
