@@ -5,6 +5,7 @@
 // Exit codes: 0 done; 2 bad configuration or options (nothing moved);
 // 3 a hardware fault (a servo or the IMU), the robot left holding its
 // posture where the bus still answers.
+#include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
@@ -218,6 +219,7 @@ int run_on_robot(const RobotOptions& o, experiments::RobotTask task) {
   experiments::RobotRunOptions options;
   options.controller = scenario.controller;
   options.robot = robot;
+  options.scenario_task = scenario.task;
   options.task = task;
   options.duration_s = o.duration_s;
   options.log_dir = o.log_dir;
@@ -258,9 +260,12 @@ int run_emulate(const RobotOptions& o) {
   while (g_stop_requests.load() == 0 && (o.seconds <= 0.0 || hw::RealTimeClock::now_s() - start < o.seconds)) {
     hw::RealTimeClock::sleep_until(hw::RealTimeClock::now_s() + 0.05);
   }
-  if (bridge) {
+  if (bridge && std::isfinite(bridge->ball_distance_m())) {
     std::printf("ball rolled %.3f m since it was placed (the ramps and the pitch reference included), in %ld control steps\n",
                 bridge->ball_distance_m(), bridge->control_steps());
+  } else if (bridge) {
+    std::printf("no ball (task %s): %ld control steps\n",
+                std::string(config::kTaskNames[static_cast<std::size_t>(scenario.task)]).c_str(), bridge->control_steps());
   }
   return kExitOk;
 }

@@ -1,5 +1,7 @@
 #include "apps/scenario_options.hpp"
 
+#include <optional>
+
 #include "apps/commands.hpp"
 
 namespace scarab::app {
@@ -41,12 +43,20 @@ void add_scenario_options(CLI::App* cmd, ScenarioOptions& o) {
 }
 
 experiments::Scenario resolve_scenario(const ScenarioOptions& o) {
-  experiments::Scenario s = o.scenario_file.empty() ? experiments::default_scenario()
-                                                    : experiments::load_scenario(o.scenario_file);
-  if (!o.robot_file.empty()) experiments::set_robot_file(s, o.robot_file);
+  // The task's preset first, then the scenario file over it (a file that
+  // names another task is refused), then the robot file.
+  experiments::Scenario s = experiments::default_scenario();
+  std::optional<experiments::TaskKind> task;
   if (!o.task.empty()) {
-    experiments::set_task(s, parse_choice<experiments::TaskKind>("--task", o.task, config::kTaskNames));
+    task = parse_choice<experiments::TaskKind>("--task", o.task, config::kTaskNames);
+    experiments::set_task(s, *task);
   }
+  if (!o.scenario_file.empty()) experiments::read_scenario_file(s, o.scenario_file);
+  if (task && s.task != *task) {
+    throw UsageError("--task " + o.task + ": the scenario file " + o.scenario_file + " names task " +
+                     std::string(config::kTaskNames[static_cast<std::size_t>(s.task)]));
+  }
+  if (!o.robot_file.empty()) experiments::set_robot_file(s, o.robot_file);
   if (!o.ball.empty()) experiments::set_ball(s, parse_choice<sim::BallKind>("--ball", o.ball, sim::kBallKindNames));
   if (!o.terrain.empty()) {
     s.world.terrain_kind = parse_choice<sim::TerrainKind>("--terrain", o.terrain, sim::kTerrainKindNames);

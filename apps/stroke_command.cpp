@@ -92,7 +92,11 @@ Command add_stroke_command(CLI::App& app) {
   add_scenario_options(cmd, o->scenario);
   cmd->add_option("--json", o->json, "Also write the strokes to this JSON file");
   return {cmd, [o] {
-            const auto report = experiments::measure_stance_strokes(resolve_scenario(o->scenario));
+            const experiments::Scenario scenario = resolve_scenario(o->scenario);
+            if (scenario.task != experiments::TaskKind::Rolling) {
+              throw UsageError("stroke: the stroke is measured against the ball's surface; --task rolling only");
+            }
+            const auto report = experiments::measure_stance_strokes(scenario);
             print_strokes(report);
             if (!o->json.empty()) write_json(report, o->json);
             return 0;

@@ -41,9 +41,11 @@ std::string status_line(const experiments::TrialSample& s, bool finished) {
   return text;
 }
 
-std::unique_ptr<sim::ViewerWindow> open_window() {
+/// The window's title names the task: "scarab: ball rolling", "scarab: walking".
+std::unique_ptr<sim::ViewerWindow> open_window(experiments::TaskKind task) {
+  const std::string title = task == experiments::TaskKind::Walking ? "scarab: walking" : "scarab: ball rolling";
   try {
-    return std::make_unique<sim::ViewerWindow>(kWindowWidth, kWindowHeight, "scarab: ball rolling");
+    return std::make_unique<sim::ViewerWindow>(kWindowWidth, kWindowHeight, title);
   } catch (const sim::SimError& e) {
     throw UsageError(e.what());
   }
@@ -54,7 +56,7 @@ std::unique_ptr<sim::ViewerWindow> open_window() {
 /// the pose, no controller; the physics in real time, space pauses.
 int run_stand_view(const ViewOptions& o) {
   const experiments::Scenario scenario = resolve_scenario(o.scenario);
-  std::unique_ptr<sim::ViewerWindow> window = open_window();
+  std::unique_ptr<sim::ViewerWindow> window = open_window(scenario.task);
   sim::World world(scenario.world, scenario.robot, scenario.seed);
   JointArray drawn{};
   for (std::size_t j = 0; j < kJointCount; ++j) drawn[j] = scenario.robot.legs[j].drawn_rad;
@@ -90,7 +92,7 @@ int run_stand_view(const ViewOptions& o) {
 int run_view(const ViewOptions& o) {
   if (o.stand) return run_stand_view(o);
   const experiments::Scenario scenario = resolve_scenario(o.scenario);
-  std::unique_ptr<sim::ViewerWindow> window = open_window();
+  std::unique_ptr<sim::ViewerWindow> window = open_window(scenario.task);
   auto runner = std::make_unique<experiments::TrialRunner>(scenario);
   window->attach(runner->world());
 

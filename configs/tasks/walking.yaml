@@ -7,8 +7,8 @@
 # a scenario does. Success: the torso travelled trial.success_distance_m
 # forward (along its heading at the start) without falling (its roll beyond
 # trial.sideways_roll_deg, its pitch trial.pitch_off_deg off the standing
-# pitch, or the body on the ground); no progress of trial.stall_distance_m
-# in trial.stall_window_s is a stall.
+# pitch, or the body on the ground); less than trial.stall_distance_m
+# forward along that heading in trial.stall_window_s is a stall.
 task: walking
 world:
   object: none               # nothing to roll

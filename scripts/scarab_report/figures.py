@@ -10,7 +10,7 @@ from . import records as R  # noqa: E402
 
 FAILURE_COLOURS = {"fell_off_pitch": "#4c72b0", "fell_sideways": "#dd8452", "pushed_in_place": "#8172b3",
                    "lost_ball": "#64b5cd", "sim_unstable": "#c44e52", "timeout": "#937860",
-                   "imu_lost": "#8c8c8c"}
+                   "imu_lost": "#8c8c8c", "fell_over": "#55a868", "stalled": "#da8bc3"}
 SETUPS = ("NL/LCPG", "NL/LCPG+ROC", "FL/LCPG", "FL/LCPG+ROC", "FL+SM/LCPG+ROC")
 PANELS = ("soft/flat", "soft/uneven", "rigid/flat", "rigid/uneven")
 VERDICT_COLOURS = {"reproduced": "#cdebd0", "not reproduced": "#f7d0d0", "inconclusive at this N": "#f8efc8"}

@@ -28,6 +28,10 @@ def failure_meanings(monitors):
         "sim_unstable": "the simulation became unstable (a MuJoCo warning or an implausible ball speed)",
         "imu_lost": "the IMU was silent beyond the robot file's safety.imu_lost_s (the fault the robot stops on; "
                     "a simulated dropout)",
+        "fell_over": f"walking: fell over (roll beyond {m['sideways_roll_deg']:g} degrees, pitch "
+                     f"{m['pitch_off_deg']:g} degrees off the standing pitch, or the body on the ground)",
+        "stalled": f"walking: less than {m['stall_distance_m']:g} m forward, along the heading at the gait's start, in "
+                   f"{m['stall_window_s']:g} s",
         "timeout": f"still going at the time limit ({m['time_limit_s']:g} s) without reaching "
                    f"{m['success_distance_m']:g} m",
     }

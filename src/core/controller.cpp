@@ -49,8 +49,8 @@ LegTargets motor_neurons(const ControllerParams& p, Leg leg, const PfnState& pfn
 }
 
 /// The leg's commanded swing: the PC neuron whose ramp drives its CF is high
-/// (PC1 for every leg in the authors' wiring; for a wiring in which CF
-/// follows PC2, PC2's undelayed step).
+/// (PC1 for every leg in the authors' rolling; PC2's undelayed step where CF
+/// follows PC2, as the front legs' in their walking).
 bool commanded_swing(const LegGroupParams& g, const PfnState& pfn) {
   return (g.bc_from_p12 == g.walk_backward ? pfn.pc2 : pfn.pc1) > 0.0;
 }

@@ -36,9 +36,11 @@ struct LegGroupParams {
   /// ground), false = walk forward (middle and hind legs on the ball).
   bool walk_backward = false;
   /// Which PSN output drives BC; CF and FT take the other. The authors' code
-  /// drives the front BC from P11 and the middle and hind BC from P12, so
-  /// that with either direction input BC follows the PC2 ramp and CF/FT the
-  /// PC1 ramp. true: BC from P12.
+  /// drives the front BC from P11 and the middle and hind BC from P12, in
+  /// rolling and walking alike. While rolling (front legs backward, the
+  /// others forward) BC so follows the PC2 ramp and CF/FT the PC1 ramp on
+  /// every leg; while walking (all forward) the front BC follows PC1 and its
+  /// CF/FT PC2. true: BC from P12.
   bool bc_from_p12 = false;
   /// Biases b_BC, b_CF, b_FT, rad: the rolling posture.
   double bc_bias_rad = 0.0;

@@ -9,7 +9,8 @@ TrialRecord make_record(const TrialOutcome& o, double wall_time_s) {
   TrialRecord r;
   r.seed = s.seed;
   r.task = std::string(config::kTaskNames[static_cast<std::size_t>(s.task)]);
-  r.condition = {std::string(sim::kBallKindNames[static_cast<std::size_t>(s.world.ball_kind)]),
+  const bool ball = s.world.object == sim::ObjectKind::Ball;
+  r.condition = {ball ? std::string(sim::kBallKindNames[static_cast<std::size_t>(s.world.ball_kind)]) : "none",
                  std::string(sim::kTerrainKindNames[static_cast<std::size_t>(s.world.terrain_kind)]),
                  std::string(sim::kLegSetupNames[static_cast<std::size_t>(s.world.leg_setup)]),
                  std::string(kControllerVariantNames[static_cast<std::size_t>(s.controller.variant)])};

@@ -133,11 +133,13 @@ std::string trial_summary(const TrialOutcome& o) {
   s << "ROC:       roll control active " << 100.0 * r.roll_activation << " % of steps, pitch "
     << 100.0 * r.pitch_activation << " %; theta_r = " << r.pitch_reference_deg << " deg\n";
   if (r.imu_hold_steps > 0) s << "IMU:       the gait held for a silent IMU " << r.imu_hold_steps << " control steps\n";
-  s << "feet:      stance stroke / slip, cm/s:";
-  for (Leg leg : kAllLegs) {
-    s << " " << name(leg) << " " << 100.0 * r.stance_speed_mps[index(leg)] << "/" << 100.0 * r.slip_speed_mps[index(leg)];
+  if (!walking) {  // strokes against the ball's surface
+    s << "feet:      stance stroke / slip, cm/s:";
+    for (Leg leg : kAllLegs) {
+      s << " " << name(leg) << " " << 100.0 * r.stance_speed_mps[index(leg)] << "/" << 100.0 * r.slip_speed_mps[index(leg)];
+    }
+    s << "\n";
   }
-  s << "\n";
   s << "loads:     on own support in commanded swing / stance, N:";
   for (Leg leg : kAllLegs) {
     s << " " << name(leg) << " " << r.loads.support_load_in_swing_n[index(leg)] << "/"
@@ -160,7 +162,11 @@ std::string trial_summary(const TrialOutcome& o) {
         << (w.parallel_by_hold ? "parallel" : "not parallel") << "\n";
     }
   }
-  if (!r.success) {
+  if (!r.success && walking) {
+    const FailureSignals& f = r.failure_signals;
+    s << "signals:   roll " << f.end_roll_deg << " deg (max " << f.max_abs_roll_deg << "), pitch " << f.pitch_change_deg
+      << " deg from the standing pitch" << (f.body_on_ground ? ", body on the ground" : "") << "\n";
+  } else if (!r.success) {
     const FailureSignals& f = r.failure_signals;
     s << "signals:   ball ahead " << f.ball_ahead_m << " m, aside " << f.ball_aside_m << " m; roll " << f.end_roll_deg
       << " deg (max " << f.max_abs_roll_deg << "), pitch " << f.pitch_change_deg << " deg from theta_r; "

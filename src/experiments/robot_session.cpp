@@ -207,12 +207,14 @@ void RobotSession::log_sample(const PlantReading& reading, const JointArray& goa
   s.ground_load_n.fill(kNaN);
   s.feet.fill({kNaN, kNaN, kNaN});
   s.ball_distance_m = kNaN;
+  s.body_distance_m = kNaN;
   if (!options_.log_dir.empty()) samples_.push_back(s);
 }
 
 void RobotSession::write_log(const RobotRunReport& report) const {
   if (options_.log_dir.empty()) return;
   TrialOutcome outcome;
+  set_task(outcome.resolved, options_.scenario_task);
   outcome.resolved.controller = options_.controller;
   outcome.resolved.controller.roc.pitch_reference_deg = loop_.pitch_reference_deg();
   outcome.resolved.robot = options_.robot;
@@ -220,6 +222,7 @@ void RobotSession::write_log(const RobotRunReport& report) const {
   TrialResult& r = outcome.result;
   r.duration_s = samples_.empty() ? 0.0 : samples_.back().time_s;
   r.ball_distance_m = kNaN;
+  r.body_distance_m = kNaN;
   r.stance_speed_mps.fill(kNaN);  // the robot senses no foot positions
   r.slip_speed_mps.fill(kNaN);
   r.loads.ball_load_n.fill(kNaN);  // nor the feet's forces

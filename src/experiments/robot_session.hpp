@@ -23,6 +23,7 @@
 #include "core/clock.hpp"
 #include "core/controller_params.hpp"
 #include "core/robot_description.hpp"
+#include "experiments/scenario.hpp"
 #include "hw/dynamixel_robot.hpp"
 #include "hw/realtime_clock.hpp"
 #include "runtime/control_loop.hpp"
@@ -40,6 +41,9 @@ struct RobotRunOptions {
   ControllerParams controller;
   RobotDescription robot;
   RobotTask task = RobotTask::Run;
+  /// The scenario's task (its controller and body pose are already in
+  /// controller and robot): named in the log, so that it replays.
+  TaskKind scenario_task = TaskKind::Rolling;
   /// Seconds of gait; 0 runs until a stop request.
   double duration_s = 0.0;
   /// Directory for the log; empty writes none.

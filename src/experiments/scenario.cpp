@@ -42,6 +42,14 @@ void set_robot_file(Scenario& s, const std::string& path) {
   s.robot = path.empty() ? alpha_robot_description() : config::load_robot_file(path);
   // Absolute, so that a trial's config.yaml replays from any directory.
   s.robot_file = path.empty() ? path : std::filesystem::absolute(path).lexically_normal().string();
+  // The task's own robot values (walking: its body pose) stay the task's.
+  const std::string name(config::kTaskNames[static_cast<std::size_t>(s.task)]);
+  const YAML::Node task = YAML::Load(config::builtin_task_file(name));
+  if (task["robot"]) {
+    YAML::Node robot_only(YAML::NodeType::Map);
+    robot_only["robot"] = task["robot"];
+    config::read_document(robot_only, "configs/tasks/" + name + ".yaml (built in)", s);
+  }
 }
 
 namespace {
@@ -77,9 +85,13 @@ void read_with_presets(const YAML::Node& doc, const std::string& source, Scenari
 
 Scenario load_scenario(const std::string& path) {
   Scenario s = default_scenario();
+  read_scenario_file(s, path);
+  return s;
+}
+
+void read_scenario_file(Scenario& s, const std::string& path) {
   read_with_presets(config::load_yaml_file(path), path, s);
   check_scenario(s, path);
-  return s;
 }
 
 namespace {

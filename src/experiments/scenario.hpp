@@ -280,6 +280,9 @@ std::optional<std::size_t> faulty_servo_index(const FaultParams& f);
 /// Reads a scenario file: the named ball's preset first, then every value
 /// the file gives. Throws config::ConfigError naming file, key and range.
 Scenario load_scenario(const std::string& path);
+/// The same over s (e.g. after a task's preset): a robot file or task the
+/// file names is read first, then its values.
+void read_scenario_file(Scenario& s, const std::string& path);
 
 /// Sets the ball kind and its preset values.
 void set_ball(Scenario& s, sim::BallKind kind);
@@ -290,8 +293,9 @@ void set_ball(Scenario& s, sim::BallKind kind);
 /// in) over them.
 void set_task(Scenario& s, TaskKind kind);
 
-/// Sets the robot from a robot file ("" for ALPHA's, built in); throws
-/// config::ConfigError naming the file and key.
+/// Sets the robot from a robot file ("" for ALPHA's, built in), then the
+/// current task file's robot values over it (walking: the body pose);
+/// throws config::ConfigError naming the file and key.
 void set_robot_file(Scenario& s, const std::string& path);
 
 /// Applies "KEY=VALUE" (KEY a dotted path such as trial.time_limit_s or

@@ -173,8 +173,20 @@ std::string trial_id(const Experiment& e, const TrialKey& key) {
 
 Scenario scenario_for(const Experiment& e, const TrialKey& key) {
   Scenario s = default_scenario();
-  for (const auto& o : e.base) apply_override(s, o);
-  for (const auto& o : e.conditions[key.condition].overrides) apply_override(s, o);
+  // A task's preset resets the controller and the body pose: it comes
+  // first, wherever the experiment names it, so that no other value it set
+  // is lost.
+  const auto is_task = [](const std::string& o) { return o.rfind("task=", 0) == 0; };
+  for (const auto* list : {&e.base, &e.conditions[key.condition].overrides}) {
+    for (const auto& o : *list) {
+      if (is_task(o)) apply_override(s, o);
+    }
+  }
+  for (const auto* list : {&e.base, &e.conditions[key.condition].overrides}) {
+    for (const auto& o : *list) {
+      if (!is_task(o)) apply_override(s, o);
+    }
+  }
   s.seed = key.seed;
   return s;
 }

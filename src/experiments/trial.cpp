@@ -269,11 +269,20 @@ static std::vector<FailureSample> failure_samples(const std::vector<TrialSample>
   return out;
 }
 
+FailureSignals TrialRunner::task_signals() const {
+  FailureSignals f = failure_signals(failure_samples(samples_), result_.pitch_reference_deg);
+  if (scenario_.task == TaskKind::Walking) {
+    // No ball: what is measured against it is not defined.
+    f.ball_ahead_m = f.ball_aside_m = f.time_off_ball_s = std::nan("");
+  }
+  return f;
+}
+
 void TrialRunner::end(TrialEnd how) {
   end_ = how;
   const Scenario& s = scenario_;
   result_.success = how == TrialEnd::Success;
-  result_.failure_signals = failure_signals(failure_samples(samples_), result_.pitch_reference_deg);
+  result_.failure_signals = task_signals();
   const FailureThresholds thresholds{s.trial.sideways_roll_deg, 0.5 * s.world.ball.diameter_m,
                                      s.trial.fall_offset_ball_radii, s.trial.pitch_off_deg};
   result_.failure = classify_failure(how, result_.failure_signals, thresholds);
@@ -324,7 +333,7 @@ TrialOutcome TrialRunner::outcome() const {
   res = result_;
   if (end_ == TrialEnd::Running) {
     // Ran to its time limit (or was asked for its outcome before the end).
-    res.failure_signals = failure_signals(failure_samples(samples_), res.pitch_reference_deg);
+    res.failure_signals = task_signals();
     res.failure = Failure::Timeout;
   }
   const double g = s.world.gravity_mps2;

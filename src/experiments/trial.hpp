@@ -207,6 +207,8 @@ class TrialRunner {
   void walking_monitors(const TrialSample& sample);
   /// The simulated ALPHA behind the decorators of trial.faults.
   void make_plant();
+  /// The failure signals of the samples so far (the ball's NaN in walking).
+  FailureSignals task_signals() const;
   /// Ends the trial as `how`: success, or the failure its signals give.
   void end(TrialEnd how);
   WallResult wall_result() const;

@@ -89,11 +89,17 @@ class World {
   void set_joint_angles(const JointArray& angles);
 
   /// Resets the world (the ball back where the model puts it) and puts the
-  /// robot upright (level, facing +x) at x_m on flat ground, its lowest
-  /// point kStandGapM above z = 0, every joint at `angles` and its servo
-  /// holding them. Then MuJoCo's forward pass (step() lets it settle).
+  /// robot upright (level, facing +x) at x_m, its lowest point kStandGapM
+  /// above z = 0 (the mean ground) and then clear of the ground's bumps,
+  /// every joint at `angles` and its servo holding them. Then MuJoCo's
+  /// forward pass (step() lets it settle).
   void stand_on_ground(const JointArray& angles, double x_m);
   static constexpr double kStandGapM = 0.002;
+  /// Then raised in steps of kRaiseStepM (at most kMaxRaiseSteps) until no
+  /// contact is deeper than kStartPenetrationM (uneven ground), m.
+  static constexpr double kRaiseStepM = 0.002;
+  static constexpr int kMaxRaiseSteps = 200;
+  static constexpr double kStartPenetrationM = 1e-4;
 
   /// One physics step: the servos' profiles, then MuJoCo's step.
   void step();

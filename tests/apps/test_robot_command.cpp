@@ -185,7 +185,10 @@ HilComparison hil_against_direct(experiments::TaskKind task, long seed, double g
   HilComparison c;
   c.direct_m = walking ? direct_trial.result.body_distance_m : direct_trial.result.ball_distance_m;
   // The comparison needs the whole gait time on both paths.
-  EXPECT_EQ(direct_trial.result.failure, experiments::Failure::Timeout);
+  if (direct_trial.result.failure != experiments::Failure::Timeout) {
+    ADD_FAILURE() << "the direct trial ended before its gait time";
+    return c;
+  }
 
   const int imu_port = free_udp_port();
   experiments::HilBridge bridge(scenario, imu_port);

@@ -86,7 +86,20 @@ TEST(RunCommand, TheWalkingTaskWalksWithoutABallAndSaysSo) {
   const auto j = nlohmann::json::parse(read_file(dir / "w" / "result.json"));
   EXPECT_EQ(j["task"], "walking");
   EXPECT_EQ(j["ball_mass_kg"], 0.0);
-  EXPECT_NE(read_file(dir / "w" / "config.yaml").find("task: walking"), std::string::npos);
+  // Its config.yaml replays it, and a scenario file read after --task keeps
+  // its own values over the task's.
+  const Result replay = scarab_cmd("run --scenario " + (dir / "w" / "config.yaml").string() + " --out " +
+                                       (dir / "r").string(), dir);
+  ASSERT_EQ(replay.exit_code, 0) << replay.err;
+  EXPECT_EQ(without_wall_time(j), without_wall_time(nlohmann::json::parse(read_file(dir / "r" / "result.json"))));
+  write_file(dir / "slower.yaml", "controller:\n  cpg: {modulatory_input: 0.02}\ntrial: {time_limit_s: 0.5}\n");
+  const Result over = scarab_cmd("run --task walking --scenario " + (dir / "slower.yaml").string() + " --out " +
+                                     (dir / "o").string(), dir);
+  ASSERT_EQ(over.exit_code, 0) << over.err;
+  const std::string config = read_file(dir / "o" / "config.yaml");
+  EXPECT_NE(config.find("modulatory_input: 0.02"), std::string::npos);
+  EXPECT_NE(config.find("task: walking"), std::string::npos);
+  EXPECT_NE(config.find("walk_backward: false"), std::string::npos);
 }
 
 TEST(RunCommand, SaveModelWritesALoadableModel) {
@@ -126,12 +139,16 @@ TEST(RunCommand, BadInputGivesOneLineAndExitCodeTwo) {
   const auto dir = make_temp_dir();
   write_file(dir / "bad.yaml", "world:\n  ball_params: {mass_kg: -2}\n");
   write_file(dir / "broken.yaml", "world: [\n");
+  write_file(dir / "rolling.yaml", "task: rolling\n");
   const std::string out = " --out " + (dir / "o").string();
   const struct {
     std::string args, expected;
   } cases[] = {
       {"run --ball glass" + out, "--ball: unknown value 'glass' (allowed: soft|rigid)"},
       {"run --task swimming" + out, "--task: unknown value 'swimming' (allowed: rolling|walking)"},
+      {"run --task walking --scenario " + (dir / "rolling.yaml").string() + out,
+       "--task walking: the scenario file " + (dir / "rolling.yaml").string() + " names task rolling"},
+      {"stroke --task walking", "--task rolling only"},
       {"run --set world.object=none" + out, "world.object: none does not suit task rolling (allowed: ball)"},
       {"run --terrain moon" + out, "--terrain"},
       {"run --legs XL" + out, "--legs"},

@@ -12,7 +12,10 @@
 #include <map>
 #include <utility>
 
+#include <nlohmann/json.hpp>
+
 #include "config/robot_yaml.hpp"
+#include "config/yaml_io.hpp"
 #include "experiments/robot_session.hpp"
 #include "hw/bus_emulator.hpp"
 #include "hw/dynamixel_bus.hpp"
@@ -464,6 +467,27 @@ TEST(RobotSession, DryRunWritesNothingAndLogsTheTrialSchema) {
   const std::string json = testing::read_file(dir / "result.json");
   EXPECT_NE(json.find("\"plant\": \"dynamixel\""), std::string::npos);
   EXPECT_NE(testing::read_file(dir / "config.yaml").find("robot:"), std::string::npos);
+}
+
+TEST(RobotSession, TheLogNamesTheTaskItRanSoThatItReplays) {
+  Rig rig(/*dry_run=*/true);
+  const auto dir = testing::make_temp_dir();
+  Scenario walking = default_scenario();
+  set_task(walking, TaskKind::Walking);
+  rig.options.controller = walking.controller;
+  rig.options.scenario_task = TaskKind::Walking;
+  rig.options.robot.safety.pose_duration_s = 2.0;  // the robot file's least, so that the log loads
+  rig.options.log_dir = dir.string();
+  ASSERT_EQ(rig.run().exit_code, kExitOk);
+  const auto record = nlohmann::json::parse(testing::read_file(dir / "result.json"));
+  EXPECT_EQ(record["task"], "walking");
+  EXPECT_TRUE(record["body_distance_m"].is_null());  // the robot does not sense where it is
+  const Scenario replayed = load_scenario((dir / "config.yaml").string());
+  EXPECT_EQ(replayed.task, TaskKind::Walking);
+  EXPECT_EQ(replayed.world.object, sim::ObjectKind::None);
+  EXPECT_DOUBLE_EQ(replayed.controller.roc.pitch_reference_deg, -70.0);  // measured: the scripted IMU's pitch
+  walking.controller.roc.pitch_reference_deg = -70.0;
+  EXPECT_EQ(config::write_document(replayed.controller), config::write_document(walking.controller));
 }
 
 }  // namespace

@@ -5,12 +5,15 @@
 // code (the file's comments); the measures are recomputed from the samples.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <memory>
 
 #include "config/yaml_io.hpp"
 #include "experiments/record.hpp"
 #include "experiments/results.hpp"
 #include "experiments/trial.hpp"
+#include "support/temp_dir.hpp"
 
 namespace scarab::experiments {
 namespace {
@@ -50,6 +53,49 @@ TEST(Walking, ThePresetIsTheAuthorsWalkingAndRollingPutsTheDefaultsBack) {
   Scenario rolling = default_scenario();
   rolling.trial = s.trial;  // the time limit set above
   EXPECT_TRUE(config::write_document(s) == config::write_document(rolling));
+}
+
+TEST(Walking, TheMotorNeuronsGiveTheAuthorsWalkingFormulas) {
+  // Their walking branch: front BC 1.35 lift + 0.2, CF 0.825 down - 1.3,
+  // FT 1.65 down; middle BC 0.6 down + 0.2, CF -1.05 lift - 0.4, FT -1.05
+  // lift - 0.1; hind BC 0.6 down - 0.1, CF -1.05 lift - 0.5, FT -1.05 lift
+  // (lift = tanh P11, down = tanh P12), clipped to the joint limits.
+  const Scenario s = walking(1.0);
+  BallRollingController c(s.controller, s.robot.legs);
+  struct Formula {
+    double bc_factor, bc_bias;
+    bool bc_from_down;
+    double cf_factor, cf_bias, ft_factor, ft_bias;
+    bool cf_from_down;
+  };
+  const std::array<Formula, kLegGroupCount> f = {{{1.35, 0.2, false, 0.825, -1.3, 1.65, 0.0, true},
+                                                 {0.6, 0.2, true, -1.05, -0.4, -1.05, -0.1, false},
+                                                 {0.6, -0.1, true, -1.05, -0.5, -1.05, 0.0, false}}};
+  for (int step = 0; step < 200; ++step) {
+    const JointArray& q = c.step(Observation{3.0, -2.0});  // no ROC: the IMU changes nothing
+    for (Leg leg : kAllLegs) {
+      const PfnState& pfn = c.state().pfn[index(leg)];
+      const Formula& g = f[index(group_of(leg))];
+      const double lift = pfn.bc_drive, down = pfn.cf_drive;
+      const double expected[3] = {g.bc_bias + g.bc_factor * (g.bc_from_down ? down : lift),
+                                  g.cf_bias + g.cf_factor * (g.cf_from_down ? down : lift),
+                                  g.ft_bias + g.ft_factor * (g.cf_from_down ? down : lift)};
+      for (Joint j : kAllJoints) {
+        const ServoJoint& limits = s.robot.legs[joint_index(leg, j)];
+        const double want = std::clamp(expected[index(j)], limits.min_rad, limits.max_rad);
+        ASSERT_NEAR(q[joint_index(leg, j)], want, 1e-12) << step << " " << name(leg) << " " << name(j);
+      }
+    }
+  }
+}
+
+TEST(Walking, NoProgressAlongTheStartHeadingIsAStall) {
+  Scenario s = walking(5.0);
+  s.trial.stall_window_s = 1.0;
+  s.trial.stall_distance_m = 5.0;  // more than any robot walks in 1 s
+  const TrialOutcome o = run_trial(s);
+  EXPECT_EQ(o.result.failure, Failure::Stalled);
+  EXPECT_NEAR(o.result.duration_s, 1.0, 0.02);
 }
 
 TEST(Walking, TheTaskAndItsObjectMustAgree) {
@@ -108,15 +154,38 @@ TEST(Walking, RunsOnUnevenGroundWithoutAMujocoWarningAndReplaysBitForBit) {
   const Scenario s = walking(3.0, sim::TerrainKind::Uneven);
   const TrialOutcome a = run_trial(s);
   EXPECT_NE(a.result.failure, Failure::SimUnstable) << a.result.failure_detail;
-  // The resolved scenario, written and read back, runs the same trial.
-  const Scenario replayed = [&] {
-    Scenario r = default_scenario();
-    apply_override(r, "task=walking");
-    config::read_document(YAML::Load(scenario_to_yaml(a.resolved)), "replay", r);
-    return r;
-  }();
-  const TrialOutcome b = run_trial(replayed);
+  // The resolved scenario, written to a file and loaded, runs the same trial.
+  const auto dir = testing::make_temp_dir();
+  testing::write_file(dir / "config.yaml", scenario_to_yaml(a.resolved));
+  const TrialOutcome b = run_trial(load_scenario((dir / "config.yaml").string()));
   EXPECT_EQ(result_to_json(a).dump(), result_to_json(b).dump());
+}
+
+TEST(Walking, ARobotFileReadAfterTheTaskKeepsTheTasksBodyPose) {
+  Scenario s = walking(1.0);
+  set_robot_file(s, std::string(SCARAB_SOURCE_DIR) + "/configs/robots/alpha.yaml");
+  EXPECT_DOUBLE_EQ(s.robot.body[1].hold_rad, -0.35);
+  set_task(s, TaskKind::Rolling);
+  EXPECT_DOUBLE_EQ(s.robot.body[1].hold_rad, 0.16);  // the robot file's rolling angle
+}
+
+TEST(Walking, OnUnevenGroundItStartsClearOfTheBumps) {
+  for (long seed : {1L, 2L, 3L}) {
+    Scenario s = walking(1.0, sim::TerrainKind::Uneven);
+    s.seed = seed;
+    std::unique_ptr<sim::World> world = make_world(s);
+    place_for_task(*world, s);
+    const mjModel* m = world->model();
+    const mjData* d = world->data();
+    for (int c = 0; c < d->ncon; ++c) {
+      const mjContact& con = d->contact[c];
+      if (m->geom_bodyid[con.geom1] != 0 && m->geom_bodyid[con.geom2] != 0) continue;  // not the ground
+      EXPECT_GT(con.dist, -sim::World::kStartPenetrationM - 1e-9) << seed;
+    }
+    // Raised no more than the bumps need: 4 deviations above the mean.
+    const double standing_z = walking(1.0).robot.leg_length_m;  // a scale only
+    EXPECT_LT(world->torso_position().z, standing_z + 4.0 * s.world.terrain.bump_height_m) << seed;
+  }
 }
 
 }  // namespace
