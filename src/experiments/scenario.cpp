@@ -27,15 +27,27 @@ void set_ball(Scenario& s, sim::BallKind kind) {
   s.world.ball = sim::ball_preset(kind);
 }
 
-void set_task(Scenario& s, TaskKind kind) {
+namespace {
+
+/// A task's built-in file as a YAML document, and its name for messages.
+YAML::Node task_document(TaskKind kind, std::string& source) {
   const std::string name(config::kTaskNames[static_cast<std::size_t>(kind)]);
+  source = "configs/tasks/" + name + ".yaml (built in)";
+  return YAML::Load(config::builtin_task_file(name));
+}
+
+}  // namespace
+
+void set_task(Scenario& s, TaskKind kind) {
   s.task = kind;
   s.controller = ControllerParams{};
   s.world.object = sim::ObjectKind::Ball;
   const RobotDescription file_robot =
       s.robot_file.empty() ? alpha_robot_description() : config::load_robot_file(s.robot_file);
   for (std::size_t k = 0; k < kBodyJointCount; ++k) s.robot.body[k].hold_rad = file_robot.body[k].hold_rad;
-  config::read_document(YAML::Load(config::builtin_task_file(name)), "configs/tasks/" + name + ".yaml (built in)", s);
+  std::string source;
+  const YAML::Node task = task_document(kind, source);
+  config::read_document(task, source, s);
 }
 
 void set_robot_file(Scenario& s, const std::string& path) {
@@ -43,12 +55,12 @@ void set_robot_file(Scenario& s, const std::string& path) {
   // Absolute, so that a trial's config.yaml replays from any directory.
   s.robot_file = path.empty() ? path : std::filesystem::absolute(path).lexically_normal().string();
   // The task's own robot values (walking: its body pose) stay the task's.
-  const std::string name(config::kTaskNames[static_cast<std::size_t>(s.task)]);
-  const YAML::Node task = YAML::Load(config::builtin_task_file(name));
+  std::string source;
+  const YAML::Node task = task_document(s.task, source);
   if (task["robot"]) {
     YAML::Node robot_only(YAML::NodeType::Map);
     robot_only["robot"] = task["robot"];
-    config::read_document(robot_only, "configs/tasks/" + name + ".yaml (built in)", s);
+    config::read_document(robot_only, source, s);
   }
 }
 

@@ -10,7 +10,6 @@
 namespace scarab::experiments {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 /// Below this distance, m, the cost of transport is not defined (reported 0).
 constexpr double kMinTransportDistanceM = 1e-6;
 
@@ -125,7 +124,7 @@ TrialRunner::TrialRunner(const Scenario& scenario)
   work_at_gait_start_j_ = plant_->positive_work_j();
   ball_start_ = world_->ball_position();
   body_start_ = world_->torso_position();
-  heading_start_rad_ = world_->torso_yaw_deg() * kPi / 180.0;
+  heading_start_rad_ = deg_to_rad(world_->torso_yaw_deg());
   max_steps_ = static_cast<long>(std::ceil(s.trial.time_limit_s * s.controller.control_rate_hz));
   warnings_after_settle_ = world_->warning_count();
   if (warnings_after_settle_ > 0) {

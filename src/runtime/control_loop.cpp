@@ -20,12 +20,11 @@ std::string_view name(Phase phase) {
 }
 
 ControlLoop::ControlLoop(const ControllerParams& params, const RobotDescription& robot, const LoopPlan& plan)
-    : params_(params),
-      robot_(robot),
+    : safety_(robot.safety),
       plan_(plan),
       period_s_(1.0 / plan.control_rate_hz),
-      control_(params_, robot_.legs, robot_.safety.max_step_rad) {
-  for (std::size_t j = 0; j < kBodyJointCount; ++j) body_hold_[j] = robot_.body[j].hold_rad;
+      control_(params, robot.legs, robot.safety.max_step_rad) {
+  for (std::size_t j = 0; j < kBodyJointCount; ++j) body_hold_[j] = robot.body[j].hold_rad;
 }
 
 long ControlLoop::ticks_of(double seconds) const { return std::max(1L, std::lround(seconds / period_s_)); }
@@ -68,7 +67,7 @@ void ControlLoop::ramp_goals(long step, long steps) {
 void ControlLoop::measure_pitch(const PlantReading& reading) {
   if (tick_.imu == ImuStatus::Fresh) {
     double roll = 0.0, pitch = 0.0;
-    map_imu(params_.imu, reading.imu.roll_deg, reading.imu.pitch_deg, roll, pitch);
+    map_imu(control_.controller().params().imu, reading.imu.roll_deg, reading.imu.pitch_deg, roll, pitch);
     pitch_sum_deg_ += pitch;
     ++pitch_samples_;
   }
@@ -84,7 +83,7 @@ const Tick& ControlLoop::tick(Plant& plant, Clock& clock) {
   clock.sleep_until(deadline_s_);
   tick_.start_s = clock.now_s();
   tick_.reading = plant.read();
-  tick_.imu = imu_status(tick_.reading.imu_age_s, robot_.safety);
+  tick_.imu = imu_status(tick_.reading.imu_age_s, safety_);
   if (phase_ == Phase::Gait && tick_.imu == ImuStatus::Lost) {
     // The robot's posture is held from this tick on: the way back begins.
     fault_ = LoopFault::ImuLost;
@@ -130,8 +129,7 @@ void ControlLoop::advance_phase(long ramp_steps) {
         return;
       }
       // The controller, not yet stepped, starts with the measured theta_r.
-      params_.roc.pitch_reference_deg = pitch_sum_deg_ / static_cast<double>(pitch_samples_);
-      control_.set_pitch_reference_deg(params_.roc.pitch_reference_deg);
+      control_.set_pitch_reference_deg(pitch_sum_deg_ / static_cast<double>(pitch_samples_));
       enter_gait();
       return;
     case Phase::Gait:

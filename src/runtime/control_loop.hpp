@@ -99,7 +99,7 @@ class ControlLoop {
   bool done() const { return phase_ == Phase::Done; }
   LoopFault fault() const { return fault_; }
   /// theta_r: measured, or the controller's when not measured, deg.
-  double pitch_reference_deg() const { return params_.roc.pitch_reference_deg; }
+  double pitch_reference_deg() const { return control_.controller().params().roc.pitch_reference_deg; }
   /// Gait steps run (each stepped the controller or held for a silent IMU).
   long gait_steps() const { return gait_steps_; }
   long imu_hold_steps() const { return imu_hold_steps_; }
@@ -120,8 +120,7 @@ class ControlLoop {
   void measure_pitch(const PlantReading& reading);
   void gait_goals();
 
-  ControllerParams params_;
-  RobotDescription robot_;
+  SafetyLimits safety_;  // the robot file's: the silent-IMU rule
   LoopPlan plan_;
   double period_s_;
   ControlStep control_;
