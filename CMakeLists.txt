@@ -162,7 +162,8 @@ scarab_test(test_config LIBS scarab_config SOURCES tests/config/test_controller_
 scarab_test(test_sim LIBS scarab_experiments SOURCES
   tests/sim/test_world.cpp tests/sim/test_heightfield_contact.cpp tests/sim/test_lab_alpha.cpp)
 scarab_test(test_hw LIBS scarab_hw SOURCES tests/hw/test_protocol2.cpp tests/hw/test_bus.cpp tests/hw/test_imu.cpp)
-scarab_test(test_trial LIBS scarab_experiments SOURCES tests/experiments/test_trial.cpp tests/experiments/test_walking.cpp)
+scarab_test(test_trial LIBS scarab_experiments SOURCES tests/experiments/test_trial.cpp tests/experiments/test_walking.cpp
+  tests/experiments/test_quadruped.cpp)
 scarab_test(test_outcomes LIBS scarab_experiments SOURCES tests/experiments/test_outcomes.cpp tests/experiments/test_stroke.cpp
   tests/experiments/test_wall.cpp tests/experiments/test_faults.cpp
   tests/experiments/test_statistics.cpp tests/experiments/test_claims.cpp tests/experiments/test_measures.cpp
@@ -179,6 +180,10 @@ add_dependencies(test_sweep scarab)
 # The importer of the lab's model (scripts/import_lab_usd.py) on an excerpt.
 add_test(NAME Scripts.ImportLabUsdReproducesTheRobotFile
   COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/scripts/test_import_lab_usd.py -v)
+# The quadruped's robot file is ALPHA's less its middle legs, as the script derives it.
+add_test(NAME Scripts.QuadrupedFileIsDerivedFromAlpha
+  COMMAND sh -c "/usr/bin/python3 scripts/derive_quadruped.py \"$1\" >/dev/null && cmp configs/robots/alpha-quadruped.yaml \"$1\"" sh ${CMAKE_BINARY_DIR}/alpha-quadruped.yaml
+  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 # The report's record keys (scripts/scarab_report/records.py) against a wall
 # trial's result.json as scarab writes it.
 add_test(NAME Scripts.ReportReadsTheKeysScarabWrites
@@ -192,6 +197,7 @@ endif()
 
 add_executable(bench_controller bench/bench_controller.cpp)
 target_link_libraries(bench_controller PRIVATE scarab_config benchmark::benchmark)
+target_compile_definitions(bench_controller PRIVATE SCARAB_CONFIGS_DIR="${CMAKE_SOURCE_DIR}/configs")
 
 add_executable(bench_bus bench/bench_bus.cpp)
 target_link_libraries(bench_bus PRIVATE scarab_hw scarab_config benchmark::benchmark)

@@ -192,7 +192,7 @@ int run_check(const RobotOptions& o) {
 int run_on_robot(const RobotOptions& o, experiments::RobotTask task) {
   const experiments::Scenario scenario = resolve_robot_scenario(o);
   const RobotDescription robot = resolve_robot(o, scenario);
-  if (const std::string problem = posture_problem(scenario.controller, robot.legs); !problem.empty()) {
+  if (const std::string problem = posture_problem(scenario.controller, leg_layout(robot)); !problem.empty()) {
     throw UsageError(problem);
   }
   std::unique_ptr<hw::ImuSource> imu;

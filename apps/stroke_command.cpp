@@ -34,10 +34,9 @@ void print_strokes(const experiments::StrokeReport& report) {
   std::printf("(> 0 rolls the ball the right way; front: horizontal, away from the ball;\n");
   std::printf(" middle/hind: with the ball's surface as it rolls away; cm, and cm/s = cm / period)\n");
   std::printf("leg   all joints        BC alone   CF alone   FT alone   into/out   swing clearance   settled on, N\n");
-  for (Leg leg : kAllLegs) {
-    const std::size_t l = index(leg);
+  for (std::size_t l = 0; l < report.legs.size(); ++l) {
     std::printf("%s  %6.1f (%6.1f cm/s)  %8.1f   %8.1f   %8.1f   %8.1f   %15.1f   %6s %5.1f\n",
-                std::string(name(leg)).c_str(), kCmPerM * rows[0][l].along_m, kCmPerM * rows[0][l].speed_mps,
+                report.legs[l].name.c_str(), kCmPerM * rows[0][l].along_m, kCmPerM * rows[0][l].speed_mps,
                 kCmPerM * rows[1][l].along_m, kCmPerM * rows[2][l].along_m, kCmPerM * rows[3][l].along_m,
                 kCmPerM * rows[0][l].normal_m, kCmPerM * rows[0][l].clearance_m,
                 std::string(sim::kFootContactNames[static_cast<std::size_t>(p.feet.contact[l])]).c_str(),
@@ -54,19 +53,19 @@ void write_json(const experiments::StrokeReport& report, const std::string& path
       "all", "BC", "CF", "FT"};
   nlohmann::json j;
   for (std::size_t r = 0; r < rows.size(); ++r) {
-    for (Leg leg : kAllLegs) {
-      const experiments::StanceStroke& s = rows[r][index(leg)];
-      j[kRowNames[r]][std::string(name(leg))] = {{"along_m", s.along_m},
+    for (std::size_t l = 0; l < report.legs.size(); ++l) {
+      const experiments::StanceStroke& s = rows[r][l];
+      j[kRowNames[r]][report.legs[l].name] = {{"along_m", s.along_m},
                                                   {"normal_m", s.normal_m},
                                                   {"speed_mps", s.speed_mps},
                                                   {"clearance_m", s.clearance_m}};
     }
   }
   const experiments::SettledPosture& p = report.posture;
-  for (Leg leg : kAllLegs) {
-    j["posture"]["contact"][std::string(name(leg))] =
-        std::string(sim::kFootContactNames[static_cast<std::size_t>(p.feet.contact[index(leg)])]);
-    j["posture"]["normal_force_n"][std::string(name(leg))] = p.feet.normal_force_n[index(leg)];
+  for (std::size_t l = 0; l < report.legs.size(); ++l) {
+    const std::string& leg = report.legs[l].name;
+    j["posture"]["contact"][leg] = std::string(sim::kFootContactNames[static_cast<std::size_t>(p.feet.contact[l])]);
+    j["posture"]["normal_force_n"][leg] = p.feet.normal_force_n[l];
   }
   j["posture"]["body_on_ball"] = p.body_on_ball;
   j["posture"]["pitch_deg"] = p.pitch_deg;
@@ -93,8 +92,8 @@ Command add_stroke_command(CLI::App& app) {
   cmd->add_option("--json", o->json, "Also write the strokes to this JSON file");
   return {cmd, [o] {
             const experiments::Scenario scenario = resolve_scenario(o->scenario);
-            if (scenario.task != experiments::TaskKind::Rolling) {
-              throw UsageError("stroke: the stroke is measured against the ball's surface; --task rolling only");
+            if (scenario.task != experiments::TaskKind::Rolling || scenario.world.object != sim::ObjectKind::Ball) {
+              throw UsageError("stroke: the stroke is measured against the ball's surface; --task rolling with the ball only");
             }
             const auto report = experiments::measure_stance_strokes(scenario);
             print_strokes(report);

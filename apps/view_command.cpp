@@ -59,7 +59,7 @@ int run_stand_view(const ViewOptions& o) {
   std::unique_ptr<sim::ViewerWindow> window = open_window(scenario.task);
   sim::World world(scenario.world, scenario.robot, scenario.seed);
   JointArray drawn{};
-  for (std::size_t j = 0; j < kJointCount; ++j) drawn[j] = scenario.robot.legs[j].drawn_rad;
+  for (std::size_t j = 0; j < scenario.robot.leg_joint_count(); ++j) drawn[j] = scenario.robot.leg_servos[j].drawn_rad;
   world.stand_on_ground(drawn, kStandDistanceM);
   window->attach(world);
   const double start = hw::RealTimeClock::now_s();

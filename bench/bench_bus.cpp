@@ -35,7 +35,7 @@ void BM_ControlStepBusTime(benchmark::State& state) {
   hw::DynamixelBus bus(port, hw::BusOptions{std::chrono::milliseconds(50), 1, {}}, clock);
   hw::DynamixelRobot plant(bus, robot, nullptr, false, clock);
   JointArray goals{};
-  for (std::size_t k = 0; k < kJointCount; ++k) goals[k] = 0.5 * (robot.legs[k].min_rad + robot.legs[k].max_rad);
+  for (std::size_t k = 0; k < robot.leg_joint_count(); ++k) goals[k] = 0.5 * (robot.leg_servos[k].min_rad + robot.leg_servos[k].max_rad);
   long bytes = 0;
   for (auto _ : state) {
     const long before = bus.stats().bytes_sent + bus.stats().bytes_received;

@@ -3,7 +3,7 @@
 
 Usage: plot_trial.py RUN_DIR [OUT_DIR]
 Writes gait.png (stance bars per leg, ground or ball contact), neural.png
-(CPG, PSN drives and motor targets of L1 and L2, like the paper's Fig. 5C),
+(CPG, PSN drives and motor targets of the first two legs, like the paper's Fig. 5C),
 orientation.png (roll, pitch and ROC signals) and distance.png (the
 task's distance over time: the ball's, or the body's walking) into OUT_DIR
 (default RUN_DIR).
@@ -18,7 +18,11 @@ import yaml
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-LEGS = ["L1", "L2", "L3", "R1", "R2", "R3"]
+
+
+def leg_names(rows):
+    """The robot's legs, in its order, from the time series' contact columns."""
+    return [name[len("contact."):] for name in rows[0] if name.startswith("contact.")]
 
 
 def load(path):
@@ -45,7 +49,8 @@ def gait_diagram(rows, out_dir, formats, window_s=6.0):
     start = min(4.0, max(0.0, t[-1] - window_s))
     fig, ax = plt.subplots(figsize=(8, 3.2))
     colors = {"ground": "#7a5c3a", "ball": "#d33b2c"}
-    for k, leg in enumerate(LEGS):
+    legs = leg_names(rows)
+    for k, leg in enumerate(legs):
         contact = col(rows, f"contact.{leg}", str)
         run_start, run_kind = None, None
         for i, (ti, c) in enumerate(zip(t, contact)):
@@ -56,8 +61,8 @@ def gait_diagram(rows, out_dir, formats, window_s=6.0):
                 run_start, run_kind = ti, kind
         if run_kind:
             ax.barh(k, t[-1] - run_start, left=run_start, height=0.7, color=colors[run_kind])
-    ax.set_yticks(range(len(LEGS)))
-    ax.set_yticklabels(LEGS)
+    ax.set_yticks(range(len(legs)))
+    ax.set_yticklabels(legs)
     ax.invert_yaxis()
     ax.set_xlim(start, min(t[-1], start + window_s))
     ax.set_xlabel("time (s)")
@@ -71,7 +76,8 @@ def neural_traces(rows, out_dir, formats, window_s=3.0):
     idx = [i for i, ti in enumerate(t) if start <= ti <= start + window_s]
     tw = [t[i] for i in idx]
     fig, axes = plt.subplots(4, 1, figsize=(8, 8), sharex=True)
-    for leg, style in (("L1", "-"), ("L2", "--")):
+    shown = leg_names(rows)[:2]  # ALPHA: L1 (front) and L2 (middle)
+    for leg, style in zip(shown, ("-", "--")):
         for sig, ax, label in (("cpg0", axes[0], "CPG o0"), ("P11", axes[1], "PSN P11 (BC drive)"),
                                ("P12", axes[1], "PSN P12 (lift drive)")):
             v = col(rows, f"{leg}.{sig}")
@@ -86,7 +92,7 @@ def neural_traces(rows, out_dir, formats, window_s=3.0):
     axes[3].set_xlabel("time (s)")
     for ax in axes:
         ax.legend(fontsize=7, loc="upper right")
-    fig.suptitle("CPG, pattern formation network and motor neurons (front L1, middle L2)")
+    fig.suptitle("CPG, pattern formation network and motor neurons (" + ", ".join(shown) + ")")
     save(fig, out_dir, "neural", formats)
 
 

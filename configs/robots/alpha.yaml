@@ -49,6 +49,18 @@ robot:
     kp_nm_per_rad: 21.1         # [menagerie]
     armature_kgm2: 0.045        # [menagerie]
     frictionloss_nm: 0.03       # [menagerie]
+  # The legs, in the controller's order (one LCPG module each, every
+  # per-leg output in this order): side; role, the controller's motor
+  # group (front legs on the ground, middle and hind on the ball while
+  # rolling); phase group: the tripods [paper], R1 L2 R3 start first and
+  # L1 R2 L3 tau steps later [code]; foot: the body of the foot sphere [usd].
+  legs:
+    L1: {side: left, role: front, phase_group: 1, foot: Tips0}
+    L2: {side: left, role: middle, phase_group: 0, foot: Tips1}
+    L3: {side: left, role: hind, phase_group: 1, foot: Tips2}
+    R1: {side: right, role: front, phase_group: 0, foot: Tips3}
+    R2: {side: right, role: middle, phase_group: 1, foot: Tips4}
+    R3: {side: right, role: hind, phase_group: 0, foot: Tips5}
   # IDs 10 k + j: k = 1 left hind, 2 right hind, 3 left middle, 4 right
   # middle, 5 left front, 6 right front; j = 1 BC, 2 CF, 3 FT; body 71-73
   # [code]. Limits: the real robot's software limits, rad [code]. Angles
@@ -93,7 +105,6 @@ robot:
       longitudinal: {id: 71, direction: 1, zero_offset_rad: 0, min_rad: -0.4588, max_rad: 0.4128, hold_rad: 0.15, model_joint: ""}
       transversal: {id: 72, direction: 1, zero_offset_rad: 0, min_rad: -0.5187, max_rad: 0.3714, hold_rad: 0.16, model_joint: TA}
       head: {id: 73, direction: 1, zero_offset_rad: 0, min_rad: -0.6722, max_rad: 0.3714, hold_rad: 0.1, model_joint: ""}
-  feet: {L1: Tips0, L2: Tips1, L3: Tips2, R1: Tips3, R2: Tips4, R3: Tips5}   # [usd] the foot spheres' bodies
   safety:
     max_step_rad: 0.9          # ours: the controller itself jumps up to 0.84 rad in one step; a slam across a range is 1.9 rad
     pose_duration_s: 3         # ours: the ramp to the rolling posture (at least 2 s)

@@ -169,19 +169,20 @@ def claims_figure(claims, out_dir):
 
 def loads_figure(conditions, trials, out_dir):
     """Fig. 3: vertical loads of the leg pairs (front on the ground, middle and hind on the ball)."""
-    series = [("front pair on the ground", per_condition(conditions, trials, lambda t: R.leg_sum(t, "ground_load_n", ("L1", "R1")))),
-              ("middle pair on the ball", per_condition(conditions, trials, lambda t: R.leg_sum(t, "ball_load_n", ("L2", "R2")))),
-              ("hind pair on the ball", per_condition(conditions, trials, lambda t: R.leg_sum(t, "ball_load_n", ("L3", "R3"))))]
+    series = [("front pair on the ground", per_condition(conditions, trials, lambda t: R.role_sum(t, "ground_load_n", "front"))),
+              ("middle pair on the ball", per_condition(conditions, trials, lambda t: R.role_sum(t, "ball_load_n", "middle"))),
+              ("hind pair on the ball", per_condition(conditions, trials, lambda t: R.role_sum(t, "ball_load_n", "hind")))]
     return grouped_bars(conditions, series, "mean vertical load, N",
                         "Vertical loads of the leg pairs (Fig. 3; the paper: hind > middle on the ball)", out_dir, "loads")
 
 
 def slip_figure(conditions, trials, out_dir):
-    def per_foot_cm(t, legs):
+    def per_foot_cm(t, role):
+        legs = R.leg_names(t, role)
         pair = R.leg_sum(t, "slip_speed_mps", legs)
         return None if pair is None else 100.0 * pair / len(legs)
-    series = [("front feet on the ground", per_condition(conditions, trials, lambda t: per_foot_cm(t, ("L1", "R1")))),
-              ("hind feet on the ball", per_condition(conditions, trials, lambda t: per_foot_cm(t, ("L3", "R3"))))]
+    series = [("front feet on the ground", per_condition(conditions, trials, lambda t: per_foot_cm(t, "front"))),
+              ("hind feet on the ball", per_condition(conditions, trials, lambda t: per_foot_cm(t, "hind")))]
     return grouped_bars(conditions, series, "mean slip speed per foot, cm/s",
                         "Slip of the feet (Fig. 3: hind-leg slip on the rigid ball)", out_dir, "slip")
 
@@ -190,8 +191,9 @@ def swing_load_figure(conditions, trials, out_dir):
     """Whether a front foot unloads when the controller swings it (no bar where no trial swung)."""
     def per_foot(field):
         def of(t):
-            pair = R.leg_sum(t, field, ("L1", "R1"))
-            return None if pair is None else pair / 2
+            front = R.leg_names(t, "front")
+            pair = R.leg_sum(t, field, front)
+            return None if pair is None else pair / len(front)
         return of
     series = [(label, per_condition(conditions, trials, per_foot(field), empty=float("nan")))
               for label, field in (("front foot, commanded swing", "support_load_in_swing_n"),

@@ -10,7 +10,7 @@ import os
 
 import yaml
 
-SCHEMA = 4
+SCHEMA = 5
 
 # Key paths of a trial record (result.json, a line of trials.jsonl).
 KEYS = {
@@ -26,10 +26,12 @@ KEYS = {
     "histogram_low_deg": ("orientation_histogram", "low_deg"), "histogram_bin_deg": ("orientation_histogram", "bin_deg"),
     "histogram_roll": ("orientation_histogram", "roll"), "histogram_pitch": ("orientation_histogram", "pitch"),
 }
-# Per-leg fields ({"L1": ..., "R3": ...}).
+# The robot's legs: a list of {"name", "side", "role", "phase_group"} in the
+# robot file's order; every per-leg field is keyed by their names.
+LEG_LIST = ("legs",)
+LEG_KEYS = ("name", "side", "role", "phase_group")
 LEG_FIELDS = ("duty_factor", "stance_speed_mps", "slip_speed_mps", "ball_load_n", "ground_load_n",
               "support_load_in_swing_n", "support_load_in_stance_n")
-LEGS = ("L1", "L2", "L3", "R1", "R2", "R3")
 # A wall trial's "wall" section.
 WALL_KEYS = {
     "final_yaw": ("final_yaw_to_wall_deg",), "parallel": ("parallel",), "parallel_by_hold": ("parallel_by_hold",),
@@ -58,9 +60,22 @@ def leg(record, field, name):
     return record[field][name]
 
 
+def leg_names(record, role=None, not_role=None):
+    """The record's leg names in the robot's order, of one role (front, middle,
+    hind) or of every role but one."""
+    return [entry["name"] for entry in _get(record, LEG_LIST)
+            if (role is None or entry["role"] == role) and (not_role is None or entry["role"] != not_role)]
+
+
 def leg_sum(record, field, legs):
+    """A per-leg value summed over the named legs (None if any is null, or none is named)."""
     values = [leg(record, field, name) for name in legs]
-    return None if any(v is None for v in values) else sum(values)
+    return None if not values or any(v is None for v in values) else sum(values)
+
+
+def role_sum(record, field, role):
+    """A per-leg value summed over the legs of one role (None if the robot has none)."""
+    return leg_sum(record, field, leg_names(record, role))
 
 
 def wall(record, name):
@@ -145,6 +160,7 @@ def paper_speed_range(claims_yaml):
 def key_paths():
     """Every key path this module reads, for the test against a record scarab writes."""
     paths = [list(p) for p in KEYS.values()]
-    paths += [[field, name] for field in LEG_FIELDS for name in LEGS]
+    paths += [list(LEG_LIST)]
+    paths += [[field] for field in LEG_FIELDS]
     paths += [["wall"] + list(p) for p in WALL_KEYS.values()]
     return paths

@@ -37,8 +37,10 @@ def failure_meanings(monitors):
     }
 
 
-def mean_over(trials, field, legs):
-    values = [R.leg(t, field, name) for t in trials for name in legs if R.leg(t, field, name) is not None]
+def mean_over(trials, field, role=None, not_role=None):
+    """A per-leg value's mean over the trials' legs of a role (or of every role but one)."""
+    values = [R.leg(t, field, name) for t in trials for name in R.leg_names(t, role, not_role)
+              if R.leg(t, field, name) is not None]
     return sum(values) / len(values) if values else None
 
 
@@ -58,10 +60,10 @@ def mechanism(condition, trials, meanings):
             f"({median([R.speed_cm_per_s(t) for t in these]):.1f} cm/s; the ball "
             f"{median([R.get(t, 'ball_ahead_m') for t in these]):.2f} m further ahead of the robot and "
             f"{median([R.get(t, 'ball_aside_m') for t in these]):.2f} m further aside than at the start)")
-    front_duty = mean_over(these, "duty_factor", ("L1", "R1"))
-    front_stroke = mean_over(these, "stance_speed_mps", ("L1", "R1"))
-    front_slip = mean_over(these, "slip_speed_mps", ("L1", "R1"))
-    ball_slip = mean_over(these, "slip_speed_mps", ("L2", "L3", "R2", "R3"))
+    front_duty = mean_over(these, "duty_factor", "front")
+    front_stroke = mean_over(these, "stance_speed_mps", "front")
+    front_slip = mean_over(these, "slip_speed_mps", "front")
+    ball_slip = mean_over(these, "slip_speed_mps", not_role="front")
     if None not in (front_duty, front_stroke, front_slip, ball_slip):
         text += (f"; front feet on the ground {100 * front_duty:.0f} % of the time, moving "
                  f"{100 * front_stroke:.1f} cm/s relative to the torso in stance and slipping {100 * front_slip:.1f} cm/s; "

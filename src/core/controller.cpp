@@ -10,8 +10,6 @@
 namespace scarab {
 namespace {
 
-constexpr std::size_t kLegSignals = kLegSignalNames.size();
-constexpr std::size_t kGlobalBase = kLegCount * kLegSignals;
 
 /// The motor neuron's piecewise-linear transfer: saturation at the joint's limits.
 double clamp_to(double value, const ServoJoint& limits) {
@@ -25,8 +23,8 @@ struct LegTargets {
 /// Motor neurons of one leg: bias + weight * premotor output; ROC scales the
 /// BC amplitude (Eq. 10-11), stretches the low side's front leg (Eq. 5-6)
 /// and holds the middle and hind legs while tilted.
-LegTargets motor_neurons(const ControllerParams& p, Leg leg, const PfnState& pfn, const RocOutput& roc) {
-  const LegGroup group = group_of(leg);
+LegTargets motor_neurons(const ControllerParams& p, LegGroup group, Side side, const PfnState& pfn,
+                         const RocOutput& roc) {
   const LegGroupParams& g = p.motor.groups[index(group)];
   const double bc_drive = g.bc_from_p12 ? pfn.cf_drive : pfn.bc_drive;
   const double cf_drive = g.bc_from_p12 ? pfn.bc_drive : pfn.cf_drive;
@@ -39,7 +37,7 @@ LegTargets motor_neurons(const ControllerParams& p, Leg leg, const PfnState& pfn
   if (group == LegGroup::Front) {
     // The low side's front leg stretches (Eq. 5-6; +CF, +FT in the lab's
     // convention).
-    const double m = is_left(leg) ? roc.m_left : roc.m_right;
+    const double m = side == Side::Left ? roc.m_left : roc.m_right;
     t.cf += p.roc.k_cf_rad_per_deg * m;
     t.ft += p.roc.k_ft_rad_per_deg * m;
   } else if (roc.roll_inhibition) {
@@ -72,17 +70,17 @@ void write_leg_signals(double* sig, const CpgState& cpg, const PfnState& pfn, co
 
 }  // namespace
 
-std::string posture_problem(const ControllerParams& params, const std::array<ServoJoint, kJointCount>& limits_of) {
-  for (Leg leg : kAllLegs) {
-    const LegGroupParams& g = params.motor.groups[index(group_of(leg))];
+std::string posture_problem(const ControllerParams& params, const LegLayout& legs) {
+  for (std::size_t leg = 0; leg < legs.count; ++leg) {
+    const LegGroupParams& g = params.motor.groups[index(legs.role[leg])];
     const std::array<double, kJointsPerLeg> bias = {g.bc_bias_rad, g.cf_bias_rad, g.ft_bias_rad};
     for (Joint joint : kAllJoints) {
-      const ServoJoint& limits = limits_of[joint_index(leg, joint)];
+      const ServoJoint& limits = legs.joints[joint_index(leg, joint)];
       const double bias_rad = bias[index(joint)];
       if (bias_rad < limits.min_rad || bias_rad > limits.max_rad) {
         std::ostringstream msg;
-        msg << "controller.motor." << name(group_of(leg)) << "." << (joint == Joint::BC ? "bc" : joint == Joint::CF ? "cf" : "ft")
-            << "_bias_rad: " << bias_rad << " rad lies outside " << name(leg)
+        msg << "controller.motor." << name(legs.role[leg]) << "." << (joint == Joint::BC ? "bc" : joint == Joint::CF ? "cf" : "ft")
+            << "_bias_rad: " << bias_rad << " rad lies outside " << legs.name[leg]
             << "." << name(joint) << "'s limits [" << limits.min_rad << ", " << limits.max_rad << "] rad";
         return msg.str();
       }
@@ -91,31 +89,55 @@ std::string posture_problem(const ControllerParams& params, const std::array<Ser
   return "";
 }
 
-BallRollingController::BallRollingController(const ControllerParams& params,
-                                             const std::array<ServoJoint, kJointCount>& limits)
-    : params_(params), limits_(limits) {
+namespace {
+
+/// Start-up as the authors' real-robot code runs it: before the first
+/// control step, the modules of phase group g run (groups - 1 - g) tau
+/// steps at the walking MI, so that group g lags group 0 by g tau (with
+/// ALPHA's two tripods: the first runs tau steps while the second stays at
+/// its initial outputs, and they start in anti-phase; nothing moves).
+void start_up(const ControllerParams& p, const LegLayout& legs, ControllerState& s) {
+  const int groups = legs.phase_group_count();
+  for (std::size_t leg = 0; leg < legs.count; ++leg) {
+    const int lead_steps = (groups - 1 - legs.phase_group[leg]) * p.tripod_delay_steps;
+    const bool backward = p.motor.groups[index(legs.role[leg])].walk_backward;
+    for (int k = 0; k < lead_steps; ++k) {
+      cpg_step(p.cpg, p.cpg.startup_modulatory_input, s.cpg[leg]);
+      pfn_step(p.pfn, s.cpg[leg].output[0], backward, s.pfn[leg]);
+    }
+  }
+}
+
+std::vector<std::string> signal_names_of(const LegLayout& legs) {
+  std::vector<std::string> n;
+  n.reserve(signal_count(legs.count));
+  for (std::string_view s : kGlobalSignalNames) n.emplace_back(s);
+  for (std::size_t leg = 0; leg < legs.count; ++leg) {
+    for (std::string_view s : kLegSignalNames) n.push_back(legs.name[leg] + "." + std::string(s));
+  }
+  return n;
+}
+
+}  // namespace
+
+BallRollingController::BallRollingController(const ControllerParams& params, const LegLayout& legs)
+    : params_(params), legs_(legs), signal_names_(signal_names_of(legs)) {
   if (const std::string problem = validate(params_); !problem.empty()) {
     throw std::invalid_argument(problem);
   }
-  if (const std::string problem = posture_problem(params_, limits_); !problem.empty()) {
+  if (legs_.count == 0 || legs_.count > kMaxLegs) {
+    throw std::invalid_argument("robot.legs: " + std::to_string(legs_.count) + " legs (allowed: 1 to " +
+                                std::to_string(kMaxLegs) + ")");
+  }
+  if (const std::string problem = posture_problem(params_, legs_); !problem.empty()) {
     throw std::invalid_argument(problem);
   }
   ControllerState s;
-  for (std::size_t leg = 0; leg < kLegCount; ++leg) {
+  for (std::size_t leg = 0; leg < legs_.count; ++leg) {
     s.cpg[leg] = cpg_initial_state(params_.cpg);
     s.pfn[leg] = pfn_initial_state(params_.pfn, params_.cpg);
   }
-  // Start-up as the authors' real-robot code runs it: before the first
-  // control step, the first tripod's modules run tau steps at the walking
-  // MI while the second's stay at their initial outputs, so that the
-  // robot starts with the tripods in anti-phase (no motion during them).
-  for (int k = 0; k < params_.tripod_delay_steps; ++k) {
-    for (Leg leg : kFirstTripod) {
-      const std::size_t l = index(leg);
-      cpg_step(params_.cpg, params_.cpg.startup_modulatory_input, s.cpg[l]);
-      pfn_step(params_.pfn, s.cpg[l].output[0], params_.motor.groups[index(group_of(leg))].walk_backward, s.pfn[l]);
-    }
-  }
+  start_up(params_, legs_, s);
   s.roc = roc_initial_state();
   s.targets = posture();
   s.signals.fill(0.0);
@@ -125,18 +147,20 @@ BallRollingController::BallRollingController(const ControllerParams& params,
 
 void BallRollingController::reset() { state_ = initial_state_; }
 
-JointArray rolling_posture(const ControllerParams& params, const std::array<ServoJoint, kJointCount>& limits) {
+JointArray rolling_posture(const ControllerParams& params, const LegLayout& legs) {
   JointArray q{};
-  for (Leg leg : kAllLegs) {
-    const LegGroupParams& g = params.motor.groups[index(group_of(leg))];
-    q[joint_index(leg, Joint::BC)] = clamp_to(g.bc_bias_rad, limits[joint_index(leg, Joint::BC)]);
-    q[joint_index(leg, Joint::CF)] = clamp_to(g.cf_bias_rad, limits[joint_index(leg, Joint::CF)]);
-    q[joint_index(leg, Joint::FT)] = clamp_to(g.ft_bias_rad, limits[joint_index(leg, Joint::FT)]);
+  for (std::size_t leg = 0; leg < legs.count; ++leg) {
+    const LegGroupParams& g = params.motor.groups[index(legs.role[leg])];
+    const std::array<double, kJointsPerLeg> bias = {g.bc_bias_rad, g.cf_bias_rad, g.ft_bias_rad};
+    for (Joint joint : kAllJoints) {
+      const std::size_t k = joint_index(leg, joint);
+      q[k] = clamp_to(bias[index(joint)], legs.joints[k]);
+    }
   }
   return q;
 }
 
-JointArray BallRollingController::posture() const { return rolling_posture(params_, limits_); }
+JointArray BallRollingController::posture() const { return rolling_posture(params_, legs_); }
 
 const JointArray& BallRollingController::step(const Observation& observation) {
   ControllerState& s = state_;
@@ -146,20 +170,19 @@ const JointArray& BallRollingController::step(const Observation& observation) {
                                  pitch_control_enabled(params_.variant), roll, pitch, s.roc);
 
   // Every CPG at the rolling MI (the start-up ran before the first step).
-  for (Leg leg : kAllLegs) {
-    const std::size_t l = index(leg);
-    const LegGroupParams& g = params_.motor.groups[index(group_of(leg))];
+  for (std::size_t l = 0; l < legs_.count; ++l) {
+    const LegGroupParams& g = params_.motor.groups[index(legs_.role[l])];
     cpg_step(params_.cpg, params_.cpg.modulatory_input, s.cpg[l]);
     PfnState& pfn = s.pfn[l];
     pfn_step(params_.pfn, s.cpg[l].output[0], g.walk_backward, pfn);
-    const LegTargets t = motor_neurons(params_, leg, pfn, roc);
-    s.targets[joint_index(leg, Joint::BC)] = clamp_to(t.bc, limits_[joint_index(leg, Joint::BC)]);
-    s.targets[joint_index(leg, Joint::CF)] = clamp_to(t.cf, limits_[joint_index(leg, Joint::CF)]);
-    s.targets[joint_index(leg, Joint::FT)] = clamp_to(t.ft, limits_[joint_index(leg, Joint::FT)]);
-    write_leg_signals(s.signals.data() + l * kLegSignals, s.cpg[l], pfn, t, commanded_swing(g, pfn));
+    const LegTargets t = motor_neurons(params_, legs_.role[l], legs_.side[l], pfn, roc);
+    s.targets[joint_index(l, Joint::BC)] = clamp_to(t.bc, legs_.joints[joint_index(l, Joint::BC)]);
+    s.targets[joint_index(l, Joint::CF)] = clamp_to(t.cf, legs_.joints[joint_index(l, Joint::CF)]);
+    s.targets[joint_index(l, Joint::FT)] = clamp_to(t.ft, legs_.joints[joint_index(l, Joint::FT)]);
+    write_leg_signals(s.signals.data() + leg_signal_index(l, 0), s.cpg[l], pfn, t, commanded_swing(g, pfn));
   }
 
-  double* glob = s.signals.data() + kGlobalBase;
+  double* glob = s.signals.data();
   glob[0] = s.roc.has_sample ? s.roc.roll_filtered_deg : params_.roc.roll_reference_deg;
   glob[1] = s.roc.has_sample ? s.roc.pitch_filtered_deg : params_.roc.pitch_reference_deg;
   glob[2] = roc.roll_error_deg;
@@ -175,19 +198,6 @@ const JointArray& BallRollingController::step(const Observation& observation) {
 
   ++s.step_count;
   return s.targets;
-}
-
-std::span<const std::string> BallRollingController::signal_names() {
-  static const std::vector<std::string> names = [] {
-    std::vector<std::string> n;
-    n.reserve(kSignalCount);
-    for (Leg leg : kAllLegs) {
-      for (std::string_view s : kLegSignalNames) n.push_back(std::string(name(leg)) + "." + std::string(s));
-    }
-    for (std::string_view s : kGlobalSignalNames) n.emplace_back(s);
-    return n;
-  }();
-  return names;
 }
 
 double BallRollingController::signal(std::string_view signal_name) const {

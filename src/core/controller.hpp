@@ -13,6 +13,7 @@
 #include <span>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "core/controller_params.hpp"
 #include "core/robot_description.hpp"
@@ -32,65 +33,64 @@ struct Observation {
   double pitch_deg = 0.0;
 };
 
-/// Per-leg signals, in this order, named "<leg>.<signal>": CPG outputs, PC
-/// step neurons, the PC1 ramp and the delayed PC2 ramp, the PSN P1..P12, the
-/// motor neurons (rad) and the commanded swing (1 while the PC neuron that
-/// drives the leg's CF is high).
-inline constexpr std::array<std::string_view, 22> kLegSignalNames = {
-    "cpg0", "cpg1", "pc1", "pc2", "ramp_pc1", "ramp_pc2", "P1",    "P2",    "P3",    "P4",    "P5",
-    "P6",   "P7",   "P8",  "P9",  "P10",      "P11",      "P12",   "mn_BC", "mn_CF", "mn_FT", "swing"};
-inline constexpr std::size_t kSwingLegSignal = 21;
-/// Whole-robot signals, after the per-leg ones. roll_active and pitch_active
+/// Whole-robot signals, first in signals(). roll_active and pitch_active
 /// are roll_control_active() and pitch_control_active() (core/roc.hpp), the
 /// one definition every report uses.
 inline constexpr std::array<std::string_view, 12> kGlobalSignalNames = {
     "roll_f_deg", "pitch_f_deg", "e_roll_deg",      "e_pitch_deg", "m_L",         "m_R",
     "sf_F",       "sf_B",        "roll_inhibition", "imu_fault",   "roll_active", "pitch_active"};
-inline constexpr std::size_t kSignalCount =
-    kLegCount * kLegSignalNames.size() + kGlobalSignalNames.size();
-
-/// Index in signals() of a whole-robot signal (for loggers that read many
-/// steps without looking names up).
-constexpr std::size_t global_signal_index(std::size_t k) {
-  return kLegCount * kLegSignalNames.size() + k;
+/// Per-leg signals, after the whole-robot ones, leg by leg in the robot
+/// file's order, named "<leg>.<signal>": CPG outputs, PC step neurons, the
+/// PC1 ramp and the delayed PC2 ramp, the PSN P1..P12, the motor neurons
+/// (rad) and the commanded swing (1 while the PC neuron that drives the
+/// leg's CF is high).
+inline constexpr std::array<std::string_view, 22> kLegSignalNames = {
+    "cpg0", "cpg1", "pc1", "pc2", "ramp_pc1", "ramp_pc2", "P1",    "P2",    "P3",    "P4",    "P5",
+    "P6",   "P7",   "P8",  "P9",  "P10",      "P11",      "P12",   "mn_BC", "mn_CF", "mn_FT", "swing"};
+inline constexpr std::size_t kSwingLegSignal = 21;
+/// Capacity of the signal array (the robot's legs use the first
+/// signal_count() of them).
+inline constexpr std::size_t kMaxSignalCount = kGlobalSignalNames.size() + kMaxLegs * kLegSignalNames.size();
+constexpr std::size_t signal_count(std::size_t leg_count) {
+  return kGlobalSignalNames.size() + leg_count * kLegSignalNames.size();
 }
-inline constexpr std::size_t kMLeftSignal = global_signal_index(4);
-inline constexpr std::size_t kMRightSignal = global_signal_index(5);
-inline constexpr std::size_t kSfFrontSignal = global_signal_index(6);
-inline constexpr std::size_t kSfBackSignal = global_signal_index(7);
-inline constexpr std::size_t kRollInhibitionSignal = global_signal_index(8);
-inline constexpr std::size_t kRollActiveSignal = global_signal_index(10);
-inline constexpr std::size_t kPitchActiveSignal = global_signal_index(11);
+
+inline constexpr std::size_t kMLeftSignal = 4;
+inline constexpr std::size_t kMRightSignal = 5;
+inline constexpr std::size_t kSfFrontSignal = 6;
+inline constexpr std::size_t kSfBackSignal = 7;
+inline constexpr std::size_t kRollInhibitionSignal = 8;
+inline constexpr std::size_t kRollActiveSignal = 10;
+inline constexpr std::size_t kPitchActiveSignal = 11;
 /// Index in signals() of a per-leg signal.
-constexpr std::size_t leg_signal_index(Leg leg, std::size_t k) {
-  return index(leg) * kLegSignalNames.size() + k;
+constexpr std::size_t leg_signal_index(std::size_t leg, std::size_t k) {
+  return kGlobalSignalNames.size() + leg * kLegSignalNames.size() + k;
 }
-
 
 struct ControllerState {
   long step_count = 0;
-  std::array<CpgState, kLegCount> cpg{};
-  std::array<PfnState, kLegCount> pfn{};
+  PerLeg<CpgState> cpg{};
+  PerLeg<PfnState> pfn{};
   RocState roc{};
   JointArray targets{};
-  std::array<double, kSignalCount> signals{};
+  std::array<double, kMaxSignalCount> signals{};
 };
 
 /// "" if the rolling posture (the motor-neuron biases) lies inside the joint
 /// limits, else which bias and which joint's limits.
-std::string posture_problem(const ControllerParams& params, const std::array<ServoJoint, kJointCount>& limits);
+std::string posture_problem(const ControllerParams& params, const LegLayout& legs);
 
 /// The rolling posture the motor-neuron biases define, within the joint
 /// limits, rad (what the motor neurons give with every drive at zero).
-JointArray rolling_posture(const ControllerParams& params, const std::array<ServoJoint, kJointCount>& limits);
+JointArray rolling_posture(const ControllerParams& params, const LegLayout& legs);
 
 class BallRollingController {
  public:
-  /// Throws std::invalid_argument when validate(params) finds a problem.
-  /// The motor neurons saturate at the joint limits (the robot's
-  /// description).
-  explicit BallRollingController(const ControllerParams& params,
-                                 const std::array<ServoJoint, kJointCount>& limits);
+  /// One LCPG module per leg of `legs`, each driven by its role's motor
+  /// group and started by its phase group. Throws std::invalid_argument
+  /// when validate(params) finds a problem. The motor neurons saturate at
+  /// the joint limits (the robot's description).
+  BallRollingController(const ControllerParams& params, const LegLayout& legs);
 
   /// Back to the state before the first step (CPGs at their initial outputs,
   /// filters empty, scale factors 1), targets at the rolling posture.
@@ -110,19 +110,21 @@ class BallRollingController {
   /// Targets of the posture the motor-neuron biases define (within the
   /// joint limits), radians.
   JointArray posture() const;
-  const std::array<ServoJoint, kJointCount>& limits() const { return limits_; }
+  const LegLayout& legs() const { return legs_; }
 
-  std::span<const double> signals() const { return state_.signals; }
+  /// The whole-robot signals, then each leg's (signal_count(legs().count)).
+  std::span<const double> signals() const { return {state_.signals.data(), signal_count(legs_.count)}; }
   double signal_by_index(std::size_t k) const { return state_.signals[k]; }
-  /// Names of signals(), in the same order (built once, on first use).
-  static std::span<const std::string> signal_names();
+  /// Names of signals(), in the same order (built with the controller).
+  std::span<const std::string> signal_names() const { return signal_names_; }
   /// Value of a signal by name; throws std::out_of_range for an unknown name.
   /// Linear search: for tools and tests, not for the control loop.
   double signal(std::string_view signal_name) const;
 
  private:
   ControllerParams params_;
-  std::array<ServoJoint, kJointCount> limits_;
+  LegLayout legs_;
+  std::vector<std::string> signal_names_;
   ControllerState initial_state_;
   ControllerState state_;
 };

@@ -82,13 +82,15 @@ struct ControllerParams {
   /// Control rate, Hz (paper: 60). Sets only the time axis of logs; the
   /// neurons are discrete. Range [1, 1000].
   double control_rate_hz = 60.0;
-  /// tau, control steps: the CPGs of L1, R2, L3 start this many steps after
-  /// those of R1, L2, R3 (paper: 70). As the authors' real-robot code does
-  /// it, the first tripod's modules run these steps at
+  /// tau, control steps: the CPGs of phase group g (the robot file's
+  /// legs) start g tau steps after group 0's; on ALPHA, L1, R2, L3 start tau
+  /// after R1, L2, R3 (paper: 70). As the authors' real-robot code does
+  /// it, the leading modules run these steps at
   /// cpg.startup_modulatory_input before the first control step (nothing
   /// moves), and every CPG runs at cpg.modulatory_input from the first step
-  /// on. validate() rejects a combination that does not leave the tripods
-  /// in anti-phase. Range [0, 10000].
+  /// on. validate() rejects a combination that does not leave two phase
+  /// groups (the tripods, a quadruped's diagonal pairs) in anti-phase.
+  /// Range [0, 10000].
   int tripod_delay_steps = 70;
   /// Axes and signs of the IMU (roll right side down, pitch head up after
   /// the mapping).

@@ -2,9 +2,8 @@
 
 namespace scarab {
 
-ControlStep::ControlStep(const ControllerParams& params, const std::array<ServoJoint, kJointCount>& joints,
-                         double max_step_rad)
-    : controller_(params, joints), guard_(joints, max_step_rad), posture_(controller_.posture()) {}
+ControlStep::ControlStep(const ControllerParams& params, const LegLayout& legs, double max_step_rad)
+    : controller_(params, legs), guard_(legs, max_step_rad), posture_(controller_.posture()) {}
 
 ImuStatus imu_status(double imu_age_s, const SafetyLimits& limits) {
   // Written so that an age that is not a number counts as lost; an infinite

@@ -31,7 +31,7 @@ class Plant {
   virtual ~Plant() = default;
   /// The observation of this control step.
   virtual PlantReading read() = 0;
-  /// The 18 leg goals of this control step (the plant holds its body joints).
+  /// The leg goals of this control step (the plant holds its body joints).
   /// The simulation then advances to the next control instant; the hardware
   /// sends them and the wall clock advances.
   virtual void write(const JointArray& leg_goals_rad) = 0;
@@ -66,8 +66,7 @@ ImuStatus imu_status(double imu_age_s, const SafetyLimits& limits);
 /// the TargetGuard (joint limits, rate limit).
 class ControlStep {
  public:
-  ControlStep(const ControllerParams& params, const std::array<ServoJoint, kJointCount>& joints,
-              double max_step_rad);
+  ControlStep(const ControllerParams& params, const LegLayout& legs, double max_step_rad);
   /// Starts the guard at the measured joint angles.
   void start(const JointArray& present_rad);
   /// Goals for this step. With gait false the controller is not stepped and

@@ -35,6 +35,28 @@ constexpr double kProfileAccelerationUnitRevPerMin2 = 214.577;
 
 double norm(const Vec3d& v) { return std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]); }
 
+/// The legs themselves: 1..kMaxLegs of them, distinct names (not "body",
+/// the body joints' key), phase groups 0, 1, .. without a gap.
+std::string check_legs(const RobotDescription& r) {
+  if (r.legs.empty()) return "legs: none (a robot file lists its legs)";
+  if (r.legs.size() > kMaxLegs) {
+    return "legs: " + std::to_string(r.legs.size()) + " legs (allowed: 1 to " + std::to_string(kMaxLegs) + ")";
+  }
+  std::set<std::string> names;
+  std::set<int> groups;
+  for (const LegSpec& leg : r.legs) {
+    if (leg.name == "body") return "legs.body: 'body' names the body joints (joints.body), not a leg";
+    if (!names.insert(leg.name).second) return "legs." + leg.name + ": listed twice";
+    groups.insert(leg.phase_group);
+  }
+  const int top = *groups.rbegin();
+  if (static_cast<int>(groups.size()) != top + 1) {
+    return "legs: phase groups " + std::to_string(groups.size()) + " distinct up to " + std::to_string(top) +
+           " (allowed: 0, 1, .. without a gap)";
+  }
+  return "";
+}
+
 std::string check_bodies(const RobotDescription& r) {
   if (r.bodies.empty()) return "bodies: none (a robot file lists its bodies)";
   std::set<std::string> seen, joints;
@@ -57,17 +79,18 @@ std::string check_bodies(const RobotDescription& r) {
       if (norm(b.joint_axis) < 1e-9) return label + ".joint_axis: zero";
     }
   }
-  for (Leg leg : kAllLegs) {
+  for (const LegSpec& leg : r.legs) {
     for (Joint joint : kAllJoints) {
       if (!joints.count(leg_joint_name(leg, joint))) {
         return "bodies: no body is attached by the leg joint " + leg_joint_name(leg, joint);
       }
     }
-    const Body* foot = find_body(r, r.feet[index(leg)]);
-    if (!foot) return "feet." + std::string(name(leg)) + ": '" + r.feet[index(leg)] + "' is no body";
+    const std::string label = "legs." + leg.name + ".foot";
+    const Body* foot = find_body(r, leg.foot);
+    if (!foot) return label + ": '" + leg.foot + "' is no body";
     const Body* tibia = foot->parent.empty() ? nullptr : find_body(r, foot->parent);
     if (!tibia || tibia->joint != leg_joint_name(leg, Joint::FT)) {
-      return "feet." + std::string(name(leg)) + ": '" + foot->name + "' must hang on the body the leg's FT joint moves";
+      return label + ": '" + foot->name + "' must hang on the body the leg's FT joint moves";
     }
   }
   std::set<std::string> held;
@@ -76,12 +99,13 @@ std::string check_bodies(const RobotDescription& r) {
   }
   for (const Body& b : r.bodies) {
     bool leg_joint = false;
-    for (Leg leg : kAllLegs) {
+    for (const LegSpec& leg : r.legs) {
       for (Joint joint : kAllJoints) leg_joint |= b.joint == leg_joint_name(leg, joint);
     }
     if (!b.joint.empty() && !leg_joint && !held.count(b.joint)) {
       return "bodies." + b.name + ".joint: '" + b.joint +
-             "' is neither a leg joint (L1_BC .. R3_FT) nor a body joint a servo holds (joints.body.*.model_joint)";
+             "' is neither a leg joint (<leg>_BC, _CF, _FT of robot.legs) nor a body joint a servo holds "
+             "(joints.body.*.model_joint)";
     }
   }
   for (std::size_t k = 0; k < kBodyJointCount; ++k) {
@@ -121,20 +145,43 @@ const Body* find_body(const RobotDescription& robot, const std::string& name) {
   return nullptr;
 }
 
-std::string leg_joint_name(Leg leg, Joint joint) {
-  return std::string(name(leg)) + "_" + std::string(name(joint));
+std::string leg_joint_name(const LegSpec& leg, Joint joint) { return leg.name + "_" + std::string(name(joint)); }
+
+std::string leg_joint_label(const RobotDescription& robot, std::size_t k) {
+  return robot.legs.at(k / kJointsPerLeg).name + "." + std::string(name(kAllJoints[k % kJointsPerLeg]));
 }
 
-std::string leg_joint_label(std::size_t k) {
-  const Leg leg = kAllLegs[k / kJointsPerLeg];
-  return std::string(name(leg)) + "." + std::string(name(kAllJoints[k % kJointsPerLeg]));
+int LegLayout::phase_group_count() const {
+  int groups = 0;
+  for (std::size_t leg = 0; leg < count; ++leg) groups = std::max(groups, phase_group[leg] + 1);
+  return groups;
+}
+
+std::size_t LegLayout::find(std::string_view leg_name) const {
+  for (std::size_t leg = 0; leg < count; ++leg) {
+    if (name[leg] == leg_name) return leg;
+  }
+  return count;
+}
+
+LegLayout leg_layout(const RobotDescription& robot) {
+  LegLayout layout;
+  layout.count = std::min(robot.legs.size(), kMaxLegs);
+  for (std::size_t leg = 0; leg < layout.count; ++leg) {
+    layout.name[leg] = robot.legs[leg].name;
+    layout.side[leg] = robot.legs[leg].side;
+    layout.role[leg] = robot.legs[leg].role;
+    layout.phase_group[leg] = robot.legs[leg].phase_group;
+  }
+  layout.joints = robot.leg_servos;
+  return layout;
 }
 
 const ServoJoint* find_servo_joint(const RobotDescription& robot, int id, std::string* label) {
-  for (std::size_t k = 0; k < kJointCount; ++k) {
-    if (robot.legs[k].id == id) {
-      if (label) *label = leg_joint_label(k);
-      return &robot.legs[k];
+  for (std::size_t k = 0; k < robot.leg_joint_count(); ++k) {
+    if (robot.leg_servos[k].id == id) {
+      if (label) *label = leg_joint_label(robot, k);
+      return &robot.leg_servos[k];
     }
   }
   for (std::size_t k = 0; k < kBodyJointCount; ++k) {
@@ -165,10 +212,11 @@ std::string validate(const RobotDescription& r) {
     auto [it, fresh] = owner.emplace(id, label);
     return fresh ? "" : label + ".id: " + std::to_string(id) + " is also " + it->second + "'s servo";
   };
-  for (std::size_t k = 0; k < kJointCount; ++k) {
-    const std::string label = "joints." + leg_joint_label(k);
-    if (auto p = check_joint(label, r.legs[k]); !p.empty()) return p;
-    if (auto p = claim(r.legs[k].id, label); !p.empty()) return p;
+  if (auto p = check_legs(r); !p.empty()) return p;
+  for (std::size_t k = 0; k < r.leg_joint_count(); ++k) {
+    const std::string label = "joints." + leg_joint_label(r, k);
+    if (auto p = check_joint(label, r.leg_servos[k]); !p.empty()) return p;
+    if (auto p = claim(r.leg_servos[k].id, label); !p.empty()) return p;
   }
   for (std::size_t k = 0; k < kBodyJointCount; ++k) {
     const std::string label = "joints.body." + std::string(kBodyJointNames[k]);
@@ -186,10 +234,10 @@ std::string validate(const RobotDescription& r) {
   if (!(r.safety.imu_silence_s < r.safety.imu_lost_s)) {
     return "safety.imu_silence_s: must be below imu_lost_s";
   }
-  for (std::size_t k = 0; k < kJointCount; ++k) {
-    const ServoJoint& j = r.legs[k];
+  for (std::size_t k = 0; k < r.leg_joint_count(); ++k) {
+    const ServoJoint& j = r.leg_servos[k];
     if (j.drawn_rad < j.min_rad || j.drawn_rad > j.max_rad) {
-      return "joints." + leg_joint_label(k) + ".drawn_rad: outside [" + std::to_string(j.min_rad) + ", " +
+      return "joints." + leg_joint_label(r, k) + ".drawn_rad: outside [" + std::to_string(j.min_rad) + ", " +
              std::to_string(j.max_rad) + "]";
     }
   }

@@ -139,15 +139,41 @@ struct RobotDescription {
   double reply_timeout_ms = 5.0;
   ServoSettings servo_settings;
   ActuatorParams actuator;
-  std::array<ServoJoint, kJointCount> legs{};
+  /// The legs, in the order of the controller's modules and of every
+  /// per-leg output; at most kMaxLegs.
+  std::vector<LegSpec> legs;
+  /// Each leg's three servos, joint_index(leg, joint) (the file's
+  /// joints.<leg>.BC ..).
+  std::array<ServoJoint, kMaxJoints> leg_servos{};
   std::array<HeldJoint, kBodyJointCount> body{};
-  /// The body at the end of each leg (its foot sphere is the foot).
-  std::array<std::string, kLegCount> feet{};
   SafetyLimits safety;
   std::vector<Body> bodies;  // root first, every parent before its children
+
+  std::size_t leg_count() const { return legs.size(); }
+  std::size_t leg_joint_count() const { return legs.size() * kJointsPerLeg; }
 };
 
-/// Cross-field problems ("" if none): duplicate IDs, min >= max, limits
+/// The legs as the control step sees them: fixed capacity, copied once at
+/// construction, so the step allocates nothing whatever the robot.
+struct LegLayout {
+  std::size_t count = 0;
+  PerLeg<std::string> name{};
+  PerLeg<Side> side{};
+  PerLeg<LegGroup> role{};
+  PerLeg<int> phase_group{};
+  std::array<ServoJoint, kMaxJoints> joints{};  // the legs' servos: limits, IDs
+  std::size_t joint_count() const { return count * kJointsPerLeg; }
+  /// 1 + the highest phase group (0 without legs).
+  int phase_group_count() const;
+  /// The leg named `leg_name`, or count if none.
+  std::size_t find(std::string_view leg_name) const;
+};
+
+/// The robot file's legs as a LegLayout (at most kMaxLegs: validate()).
+LegLayout leg_layout(const RobotDescription& robot);
+
+/// Cross-field problems ("" if none): no legs or more than kMaxLegs, a leg
+/// name twice or "body", phase groups with a gap, duplicate IDs, min >= max, limits
 /// that map outside the servo's 0..4095 range, a hold outside its limits;
 /// bodies that do not form a tree from one root, a leg joint missing or
 /// twice, a zero axis or quaternion, a foot or the missing mass on no body,
@@ -158,11 +184,11 @@ std::string validate(const RobotDescription& robot);
 double bodies_mass_kg(const RobotDescription& robot);
 /// The body named `name`, or nullptr.
 const Body* find_body(const RobotDescription& robot, const std::string& name);
-/// "L1_BC": the name a leg joint has in the robot file and the model.
-std::string leg_joint_name(Leg leg, Joint joint);
+/// "L1_BC": the name a leg joint has in the robot file's bodies and the model.
+std::string leg_joint_name(const LegSpec& leg, Joint joint);
 
 /// "L1.BC" for leg joint k (the flat index of joint_index()).
-std::string leg_joint_label(std::size_t k);
+std::string leg_joint_label(const RobotDescription& robot, std::size_t k);
 /// The joint a servo ID drives, with its label ("R2.FT", "body.head");
 /// nullptr (label untouched) if no joint has that servo.
 const ServoJoint* find_servo_joint(const RobotDescription& robot, int id, std::string* label);
@@ -180,6 +206,14 @@ void visit_fields(V& v, ServoJoint& j) {
   v.number("min_rad", j.min_rad, -3.1416, 3.1416);
   v.number("max_rad", j.max_rad, -3.1416, 3.1416);
   v.number("drawn_rad", j.drawn_rad, -3.1416, 3.1416);
+}
+
+template <class V>
+void visit_fields(V& v, LegSpec& leg) {
+  v.choice("side", leg.side, kSideNames);
+  v.choice("role", leg.role, kLegGroupNames);
+  v.integer("phase_group", leg.phase_group, 0, static_cast<int>(kMaxLegs) - 1);
+  v.text("foot", leg.foot);
 }
 
 template <class V>
@@ -253,11 +287,13 @@ void visit_fields(V& v, RobotDescription& r) {
   v.number("reply_timeout_ms", r.reply_timeout_ms, 0.1, 1000.0);
   v.section("servo_settings", [&] { visit_fields(v, r.servo_settings); });
   v.section("actuator", [&] { visit_fields(v, r.actuator); });
+  // The legs before their joints: joints.<leg> is keyed by their names.
+  v.entries("legs", r.legs);
   v.section("joints", [&] {
-    for (Leg leg : kAllLegs) {
-      v.section(name(leg), [&] {
+    for (std::size_t leg = 0; leg < r.legs.size() && leg < kMaxLegs; ++leg) {
+      v.section(r.legs[leg].name, [&] {
         for (Joint joint : kAllJoints) {
-          v.section(name(joint), [&] { visit_fields(v, r.legs[joint_index(leg, joint)]); });
+          v.section(name(joint), [&] { visit_fields(v, r.leg_servos[joint_index(leg, joint)]); });
         }
       });
     }
@@ -270,9 +306,6 @@ void visit_fields(V& v, RobotDescription& r) {
         });
       }
     });
-  });
-  v.section("feet", [&] {
-    for (Leg leg : kAllLegs) v.text(name(leg), r.feet[index(leg)]);
   });
   v.section("safety", [&] { visit_fields(v, r.safety); });
   v.entries("bodies", r.bodies);

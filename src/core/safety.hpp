@@ -12,7 +12,8 @@ namespace scarab {
 
 class TargetGuard {
  public:
-  TargetGuard(const std::array<ServoJoint, kJointCount>& joints, double max_step_rad);
+  /// Guards the leg joints of `legs` (the rest of a JointArray stays 0).
+  TargetGuard(const LegLayout& legs, double max_step_rad);
 
   /// Starts from the measured joint angles (clamped into the limits).
   void start_from(const JointArray& present_rad);
@@ -24,7 +25,8 @@ class TargetGuard {
   long limited_steps() const { return limited_steps_; }
 
  private:
-  std::array<ServoJoint, kJointCount> joints_;
+  std::array<ServoJoint, kMaxJoints> joints_;
+  std::size_t joint_count_;
   double max_step_rad_;
   JointArray last_{};
   bool started_ = false;

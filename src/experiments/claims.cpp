@@ -36,8 +36,20 @@ std::string failure_name(Failure f) { return std::string(kFailureNames[static_ca
 
 // ---- metrics ---------------------------------------------------------------
 
-double pair_sum(const std::array<double, kLegCount>& v, Leg a, Leg b) { return v[index(a)] + v[index(b)]; }
-double pair_mean(const std::array<double, kLegCount>& v, Leg a, Leg b) { return 0.5 * pair_sum(v, a, b); }
+/// Sum and mean of a per-leg value over the record's legs of one role (NaN
+/// for the mean of a role the robot lacks).
+double role_sum(const TrialRecord& r, const PerLeg<double>& v, LegGroup role) {
+  double sum = 0.0;
+  for (std::size_t l = 0; l < r.result.legs.size(); ++l) {
+    if (r.result.legs[l].role == role) sum += v[l];
+  }
+  return sum;
+}
+double role_mean(const TrialRecord& r, const PerLeg<double>& v, LegGroup role) {
+  long count = 0;
+  for (const LegSpec& leg : r.result.legs) count += leg.role == role;
+  return count > 0 ? role_sum(r, v, role) / static_cast<double>(count) : kNaN;
+}
 
 double wall_activity(const TrialRecord& r, bool roll) {
   if (!r.result.wall || !r.result.wall->activity) return kNaN;
@@ -56,14 +68,14 @@ const std::vector<Metric>& metrics() {
       {"tripod_percent", "% of steps", [](const TrialRecord& r) { return kPercent * r.result.support.tripod; }},
       {"atypical_tripod_percent", "% of steps",
        [](const TrialRecord& r) { return kPercent * r.result.support.atypical_tripod; }},
-      {"middle_ball_load_n", "N", [](const TrialRecord& r) { return pair_sum(r.result.loads.ball_load_n, Leg::L2, Leg::R2); }},
-      {"hind_ball_load_n", "N", [](const TrialRecord& r) { return pair_sum(r.result.loads.ball_load_n, Leg::L3, Leg::R3); }},
+      {"middle_ball_load_n", "N", [](const TrialRecord& r) { return role_sum(r, r.result.loads.ball_load_n, LegGroup::Middle); }},
+      {"hind_ball_load_n", "N", [](const TrialRecord& r) { return role_sum(r, r.result.loads.ball_load_n, LegGroup::Hind); }},
       {"front_ground_load_n", "N",
-       [](const TrialRecord& r) { return pair_sum(r.result.loads.ground_load_n, Leg::L1, Leg::R1); }},
+       [](const TrialRecord& r) { return role_sum(r, r.result.loads.ground_load_n, LegGroup::Front); }},
       {"middle_on_ball_share", "share of steps",
-       [](const TrialRecord& r) { return pair_mean(r.result.duty_factor, Leg::L2, Leg::R2); }},
+       [](const TrialRecord& r) { return role_mean(r, r.result.duty_factor, LegGroup::Middle); }},
       {"hind_on_ball_share", "share of steps",
-       [](const TrialRecord& r) { return pair_mean(r.result.duty_factor, Leg::L3, Leg::R3); }},
+       [](const TrialRecord& r) { return role_mean(r, r.result.duty_factor, LegGroup::Hind); }},
       {"roll_activity_percent", "% of steps", [](const TrialRecord& r) { return kPercent * r.result.roll_activation; }},
       {"pitch_activity_percent", "% of steps", [](const TrialRecord& r) { return kPercent * r.result.pitch_activation; }},
       {"roll_activity_after_wall_contact_percent", "% of steps",

@@ -19,7 +19,7 @@ HilBridge::HilBridge(const Scenario& scenario, int imu_port, long wire_baud)
   bus_ = std::make_unique<hw::PtyBusEmulator>(wire_baud);
   bus_->with([&](hw::BusEmulator& bus) {
     const RobotDescription& robot = scenario_.robot;
-    for (const ServoJoint& j : robot.legs) bus.add_servo(static_cast<std::uint8_t>(j.id));
+    for (std::size_t k = 0; k < robot.leg_joint_count(); ++k) bus.add_servo(static_cast<std::uint8_t>(robot.leg_servos[k].id));
     for (const HeldJoint& b : robot.body) {
       bus.add_servo(static_cast<std::uint8_t>(b.servo.id), servo_angle_rad(b.servo, b.hold_rad));
     }
@@ -43,8 +43,8 @@ const std::string& HilBridge::device() const { return bus_->device(); }
 
 void HilBridge::report_joints(hw::BusEmulator& bus) {
   const JointArray q = plant_->joint_angles();
-  for (std::size_t k = 0; k < kJointCount; ++k) {
-    const ServoJoint& j = scenario_.robot.legs[k];
+  for (std::size_t k = 0; k < scenario_.robot.leg_joint_count(); ++k) {
+    const ServoJoint& j = scenario_.robot.leg_servos[k];
     bus.servo(static_cast<std::uint8_t>(j.id))
         ->set(hw::xm430::kPresentPosition, static_cast<std::uint32_t>(hw::present_count(j, q[k])));
   }
@@ -57,8 +57,8 @@ void HilBridge::send_imu() {
 
 void HilBridge::advance(hw::BusEmulator& bus) {
   JointArray targets = plant_->joint_angles();
-  for (std::size_t k = 0; k < kJointCount; ++k) {
-    const ServoJoint& j = scenario_.robot.legs[k];
+  for (std::size_t k = 0; k < scenario_.robot.leg_joint_count(); ++k) {
+    const ServoJoint& j = scenario_.robot.leg_servos[k];
     const hw::EmulatedServo* servo = bus.servo(static_cast<std::uint8_t>(j.id));
     // A servo without torque holds nothing: its joint keeps its angle as target.
     if (servo->torque_on()) {

@@ -18,18 +18,17 @@ std::size_t orientation_bin(double angle_deg, std::size_t bins) {
 
 }  // namespace
 
-LoadShares mean_loads(const std::vector<TrialSample>& samples, TaskKind task) {
-  const FootContacts supports = supports_of(task);
+LoadShares mean_loads(const std::vector<TrialSample>& samples, const PerLeg<sim::FootContact>& supports,
+                      std::size_t leg_count) {
   LoadShares out;
   out.support_load_in_swing_n.fill(std::nan(""));
   out.support_load_in_stance_n.fill(std::nan(""));
   if (samples.empty()) return out;
   long body = 0;
-  std::array<double, kLegCount> swing_sum{}, stance_sum{};
-  std::array<long, kLegCount> swing_steps{}, stance_steps{};
+  PerLeg<double> swing_sum{}, stance_sum{};
+  PerLeg<long> swing_steps{}, stance_steps{};
   for (const TrialSample& s : samples) {
-    for (Leg leg : kAllLegs) {
-      const std::size_t l = index(leg);
+    for (std::size_t l = 0; l < leg_count; ++l) {
       out.ball_load_n[l] += s.ball_load_n[l];
       out.ground_load_n[l] += s.ground_load_n[l];
       const double support = supports[l] == sim::FootContact::Ground ? s.ground_load_n[l] : s.ball_load_n[l];
@@ -44,7 +43,7 @@ LoadShares mean_loads(const std::vector<TrialSample>& samples, TaskKind task) {
     body += s.body_on_ball;
   }
   const double n = static_cast<double>(samples.size());
-  for (std::size_t l = 0; l < kLegCount; ++l) {
+  for (std::size_t l = 0; l < leg_count; ++l) {
     out.ball_load_n[l] /= n;
     out.ground_load_n[l] /= n;
     if (swing_steps[l] > 0) out.support_load_in_swing_n[l] = swing_sum[l] / swing_steps[l];

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "core/legs.hpp"
+#include "sim/world.hpp"
 
 namespace scarab::experiments {
 
@@ -15,8 +16,8 @@ enum class TaskKind;
 /// Mean over the trial's control steps of each foot's vertical load on the
 /// ball and on the ground (zero while it does not touch), N (paper Fig. 3).
 struct LoadShares {
-  std::array<double, kLegCount> ball_load_n{};
-  std::array<double, kLegCount> ground_load_n{};
+  PerLeg<double> ball_load_n{};
+  PerLeg<double> ground_load_n{};
   /// Share of control steps in which the body (thorax, head, abdomen)
   /// touches the ball.
   double body_on_ball_share = 0.0;
@@ -25,10 +26,12 @@ struct LoadShares {
   /// the controller commands the leg to swing, and over the others (NaN
   /// where there are none). A foot that keeps its stance load while it is
   /// commanded to swing has not lifted: the body tipped onto it instead.
-  std::array<double, kLegCount> support_load_in_swing_n{};
-  std::array<double, kLegCount> support_load_in_stance_n{};
+  PerLeg<double> support_load_in_swing_n{};
+  PerLeg<double> support_load_in_stance_n{};
 };
-LoadShares mean_loads(const std::vector<TrialSample>& samples, TaskKind task);
+/// `supports`: what each leg stands on (supports_of).
+LoadShares mean_loads(const std::vector<TrialSample>& samples, const PerLeg<sim::FootContact>& supports,
+                      std::size_t leg_count);
 
 /// ROC activity (the share of control steps with roll / pitch control
 /// active, the flags of roll_control_active() and pitch_control_active())

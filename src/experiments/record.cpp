@@ -9,11 +9,13 @@ TrialRecord make_record(const TrialOutcome& o, double wall_time_s) {
   TrialRecord r;
   r.seed = s.seed;
   r.task = std::string(config::kTaskNames[static_cast<std::size_t>(s.task)]);
-  const bool ball = s.world.object == sim::ObjectKind::Ball;
-  r.condition = {ball ? std::string(sim::kBallKindNames[static_cast<std::size_t>(s.world.ball_kind)]) : "none",
+  r.robot = s.robot.name;
+  const bool object = s.world.object != sim::ObjectKind::None;
+  r.condition = {object ? std::string(sim::kBallKindNames[static_cast<std::size_t>(s.world.ball_kind)]) : "none",
                  std::string(sim::kTerrainKindNames[static_cast<std::size_t>(s.world.terrain_kind)]),
                  std::string(sim::kLegSetupNames[static_cast<std::size_t>(s.world.leg_setup)]),
-                 std::string(kControllerVariantNames[static_cast<std::size_t>(s.controller.variant)])};
+                 std::string(kControllerVariantNames[static_cast<std::size_t>(s.controller.variant)]),
+                 std::string(sim::kObjectKindNames[static_cast<std::size_t>(s.world.object)])};
   r.result = o.result;
   r.wall_time_s = wall_time_s;
   return r;
@@ -53,11 +55,23 @@ void JsonRecordWriter::optional_number(std::string_view key, const std::optional
   top()[std::string(key)] = v && std::isfinite(*v) ? nlohmann::json(*v) : nlohmann::json(nullptr);
 }
 
-void JsonRecordWriter::legs(std::string_view key, const std::array<double, kLegCount>& v) {
+void JsonRecordWriter::leg_list(std::string_view key, const std::vector<LegSpec>& legs) {
+  nlohmann::json list = nlohmann::json::array();
+  leg_names_.clear();
+  for (const LegSpec& leg : legs) {
+    list.push_back({{"name", leg.name},
+                    {"side", std::string(kSideNames[static_cast<std::size_t>(leg.side)])},
+                    {"role", std::string(name(leg.role))},
+                    {"phase_group", leg.phase_group}});
+    leg_names_.push_back(leg.name);
+  }
+  top()[std::string(key)] = list;
+}
+
+void JsonRecordWriter::legs(std::string_view key, const PerLeg<double>& v) {
   nlohmann::json legs = nlohmann::json::object();
-  for (Leg leg : kAllLegs) {
-    const double x = v[index(leg)];
-    legs[std::string(name(leg))] = std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr);
+  for (std::size_t l = 0; l < leg_names_.size() && l < kMaxLegs; ++l) {
+    legs[leg_names_[l]] = std::isfinite(v[l]) ? nlohmann::json(v[l]) : nlohmann::json(nullptr);
   }
   top()[std::string(key)] = legs;
 }
@@ -128,14 +142,49 @@ void JsonRecordReader::optional_number(std::string_view key, std::optional<doubl
   }
 }
 
-void JsonRecordReader::legs(std::string_view key, std::array<double, kLegCount>& v) {
+namespace {
+template <class Enum, std::size_t N>
+bool enum_of(const nlohmann::json& j, const std::array<std::string_view, N>& names, Enum& out) {
+  if (!j.is_string()) return false;
+  for (std::size_t k = 0; k < N; ++k) {
+    if (names[k] == j.get<std::string>()) {
+      out = static_cast<Enum>(k);
+      return true;
+    }
+  }
+  return false;
+}
+}  // namespace
+
+void JsonRecordReader::leg_list(std::string_view key, std::vector<LegSpec>& legs) {
   const nlohmann::json& j = at(key);
-  if (!j.is_object()) fail(key, "expected an object of the six legs");
-  for (Leg leg : kAllLegs) {
-    const auto it = j.find(std::string(name(leg)));
+  if (!j.is_array() || j.empty() || j.size() > kMaxLegs) {
+    fail(key, "expected a list of 1 to " + std::to_string(kMaxLegs) + " legs");
+  }
+  legs.clear();
+  leg_names_.clear();
+  for (const nlohmann::json& e : j) {
+    LegSpec leg;
+    const bool ok = e.is_object() && e.contains("name") && e["name"].is_string() && e.contains("side") &&
+                    enum_of(e["side"], kSideNames, leg.side) && e.contains("role") &&
+                    enum_of(e["role"], kLegGroupNames, leg.role) && e.contains("phase_group") &&
+                    e["phase_group"].is_number_integer();
+    if (!ok) fail(key, "expected {name, side (left|right), role (front|middle|hind), phase_group} per leg");
+    leg.name = e["name"].get<std::string>();
+    leg.phase_group = e["phase_group"].get<int>();
+    legs.push_back(leg);
+    leg_names_.push_back(leg.name);
+  }
+}
+
+void JsonRecordReader::legs(std::string_view key, PerLeg<double>& v) {
+  const nlohmann::json& j = at(key);
+  if (!j.is_object()) fail(key, "expected an object of the robot's legs");
+  for (std::size_t l = 0; l < leg_names_.size(); ++l) {
+    const auto it = j.find(leg_names_[l]);
     bool ok = false;
-    if (it != j.end()) v[index(leg)] = number_or_nan(*it, ok);
-    if (!ok) fail(key, "expected a number for leg " + std::string(name(leg)));
+    if (it != j.end()) v[l] = number_or_nan(*it, ok);
+    if (!ok) fail(key, "expected a number for leg " + leg_names_[l]);
   }
 }
 

@@ -22,15 +22,18 @@
 namespace scarab::experiments {
 
 /// The record's schema: raised whenever a key is added, renamed or removed.
-/// 4: the task and body_distance_m, the failures fell_over and stalled
+/// 5: the robot's name and legs (name, side, role, phase group: the keys
+/// of every per-leg value), the condition's object; 4: the task and body_distance_m, the failures fell_over and stalled
 /// (walking); 3: the wall's spread bound (parallel_spread_deg), imu_hold_steps and the
 /// failure imu_lost; 2: failure_signals, the wall's window rule, schema and
 /// identity in every record (2026-12-17); 1 (implicit): before.
-inline constexpr int kTrialRecordSchema = 4;
+inline constexpr int kTrialRecordSchema = 5;
 
 /// The condition a trial ran in, by the names of its levels.
 struct TrialCondition {
-  std::string ball, terrain, legs, controller;
+  /// ball: the object's kind (soft, rigid) or none; object: ball, cylinder
+  /// or none.
+  std::string ball, terrain, legs, controller, object = "ball";
 };
 
 struct TrialRecord {
@@ -41,6 +44,8 @@ struct TrialRecord {
   std::string condition_name;
   /// The task's name (config::kTaskNames).
   std::string task = "rolling";
+  /// The robot file's robot (RobotDescription::name).
+  std::string robot = "ALPHA";
   long seed = 0;
   TrialCondition condition;
   TrialResult result;
@@ -82,7 +87,10 @@ class JsonRecordWriter {
   void boolean(std::string_view key, const bool& v) { top()[std::string(key)] = v; }
   void text(std::string_view key, const std::string& v) { top()[std::string(key)] = v; }
   void optional_number(std::string_view key, const std::optional<double>& v);
-  void legs(std::string_view key, const std::array<double, kLegCount>& v);
+  /// The robot's legs, a list in its order; every legs() after it is keyed
+  /// by their names.
+  void leg_list(std::string_view key, const std::vector<LegSpec>& legs);
+  void legs(std::string_view key, const PerLeg<double>& v);
   void numbers(std::string_view key, const std::vector<double>& v);
   void counts(std::string_view key, const std::vector<long>& v) { top()[std::string(key)] = v; }
   /// An enum by its names; `none` is written as null.
@@ -107,6 +115,7 @@ class JsonRecordWriter {
  private:
   nlohmann::json& top() { return *stack_.back(); }
   std::vector<nlohmann::json*> stack_;
+  std::vector<std::string> leg_names_;
 };
 
 class JsonRecordReader {
@@ -119,7 +128,8 @@ class JsonRecordReader {
   void boolean(std::string_view key, bool& v);
   void text(std::string_view key, std::string& v);
   void optional_number(std::string_view key, std::optional<double>& v);
-  void legs(std::string_view key, std::array<double, kLegCount>& v);
+  void leg_list(std::string_view key, std::vector<LegSpec>& legs);
+  void legs(std::string_view key, PerLeg<double>& v);
   void numbers(std::string_view key, std::vector<double>& v);
   void counts(std::string_view key, std::vector<long>& v);
   template <class Enum, std::size_t N>
@@ -166,6 +176,7 @@ class JsonRecordReader {
   std::string source_;
   std::vector<const nlohmann::json*> stack_;
   std::vector<std::string> path_;
+  std::vector<std::string> leg_names_;
 };
 
 // ---- the field lists (the writer visits a copy) ---------------------------
@@ -239,6 +250,7 @@ void visit_fields(V& v, TrialResult& r) {
     v.number("roll", r.roll_activation);
     v.number("pitch", r.pitch_activation);
   });
+  v.leg_list("legs", r.legs);
   v.legs("duty_factor", r.duty_factor);
   v.legs("stance_speed_mps", r.stance_speed_mps);
   v.legs("slip_speed_mps", r.slip_speed_mps);
@@ -270,12 +282,14 @@ void visit_fields(V& v, TrialRecord& t) {
   v.text("id", t.id);
   v.text("condition_name", t.condition_name);
   v.text("task", t.task);
+  v.text("robot", t.robot);
   v.integer("seed", t.seed);
   v.section("condition", [&] {
     v.text("ball", t.condition.ball);
     v.text("terrain", t.condition.terrain);
     v.text("legs", t.condition.legs);
     v.text("controller", t.condition.controller);
+    v.text("object", t.condition.object);
   });
   visit_fields(v, t.result);
   v.number("wall_time_s", t.wall_time_s);

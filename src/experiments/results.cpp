@@ -44,44 +44,50 @@ void write_timeseries_csv(const std::string& path, const TrialOutcome& o) {
   std::FILE* f = file.get();
   std::fputs("time_s,ball_x,ball_y,ball_z,ball_qw,ball_qx,ball_qy,ball_qz,body_x,body_y,body_z,roll_deg,"
              "pitch_deg,yaw_deg,ball_distance_m", f);
+  // Per-leg columns follow the robot file's legs, in its order.
+  const std::vector<LegSpec>& legs = o.resolved.robot.legs;
+  const std::size_t n = std::min(legs.size(), kMaxLegs);
+  const auto per_leg = [&](const char* prefix) {
+    for (std::size_t l = 0; l < n; ++l) std::fprintf(f, ",%s.%s", prefix, legs[l].name.c_str());
+  };
   for (const char* kind : {"q", "target"}) {
-    for (Leg leg : kAllLegs) {
-      for (Joint j : kAllJoints) {
-        std::fprintf(f, ",%s.%s.%s", kind, std::string(name(leg)).c_str(), std::string(name(j)).c_str());
-      }
+    for (std::size_t l = 0; l < n; ++l) {
+      for (Joint j : kAllJoints) std::fprintf(f, ",%s.%s.%s", kind, legs[l].name.c_str(), std::string(name(j)).c_str());
     }
   }
-  for (Leg leg : kAllLegs) std::fprintf(f, ",contact.%s", std::string(name(leg)).c_str());
-  for (Leg leg : kAllLegs) std::fprintf(f, ",force_n.%s", std::string(name(leg)).c_str());
-  for (Leg leg : kAllLegs) std::fprintf(f, ",ball_load_n.%s", std::string(name(leg)).c_str());
-  for (Leg leg : kAllLegs) std::fprintf(f, ",ground_load_n.%s", std::string(name(leg)).c_str());
-  for (Leg leg : kAllLegs) {
-    for (const char* axis : {"x", "y", "z"}) std::fprintf(f, ",foot_%s.%s", axis, std::string(name(leg)).c_str());
+  per_leg("contact");
+  per_leg("force_n");
+  per_leg("ball_load_n");
+  per_leg("ground_load_n");
+  for (std::size_t l = 0; l < n; ++l) {
+    for (const char* axis : {"x", "y", "z"}) std::fprintf(f, ",foot_%s.%s", axis, legs[l].name.c_str());
   }
   std::fputs(",body_on_ball,m_L,m_R,sf_F,sf_B,roll_inhibition,roll_active,pitch_active", f);
-  for (Leg leg : kAllLegs) {
-    for (const char* sig : {"cpg0", "cpg1", "P11", "P12"}) std::fprintf(f, ",%s.%s", std::string(name(leg)).c_str(), sig);
+  for (std::size_t l = 0; l < n; ++l) {
+    for (const char* sig : {"cpg0", "cpg1", "P11", "P12"}) std::fprintf(f, ",%s.%s", legs[l].name.c_str(), sig);
   }
-  for (Leg leg : kAllLegs) std::fprintf(f, ",swing.%s", std::string(name(leg)).c_str());
+  per_leg("swing");
   std::fputs(",body_distance_m\n", f);
   for (const TrialSample& s : o.samples) {
     std::fprintf(f, "%.4f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.4f,%.4f,%.4f,%.6f", s.time_s,
                  s.ball.x, s.ball.y, s.ball.z, s.ball_quat[0], s.ball_quat[1], s.ball_quat[2], s.ball_quat[3],
                  s.body.x, s.body.y, s.body.z, s.roll_deg, s.pitch_deg, s.yaw_deg, s.ball_distance_m);
-    for (double q : s.joint_angles) std::fprintf(f, ",%.5f", q);
-    for (double q : s.targets) std::fprintf(f, ",%.5f", q);
-    for (auto c : s.contacts) std::fprintf(f, ",%s", std::string(sim::kFootContactNames[static_cast<int>(c)]).c_str());
-    for (double force : s.foot_normal_force_n) std::fprintf(f, ",%.3f", force);
-    for (double force : s.ball_load_n) std::fprintf(f, ",%.3f", force);
-    for (double force : s.ground_load_n) std::fprintf(f, ",%.3f", force);
-    for (const sim::Vec3& p : s.feet) std::fprintf(f, ",%.5f,%.5f,%.5f", p.x, p.y, p.z);
+    for (std::size_t k = 0; k < n * kJointsPerLeg; ++k) std::fprintf(f, ",%.5f", s.joint_angles[k]);
+    for (std::size_t k = 0; k < n * kJointsPerLeg; ++k) std::fprintf(f, ",%.5f", s.targets[k]);
+    for (std::size_t l = 0; l < n; ++l) {
+      std::fprintf(f, ",%s", std::string(sim::kFootContactNames[static_cast<int>(s.contacts[l])]).c_str());
+    }
+    for (std::size_t l = 0; l < n; ++l) std::fprintf(f, ",%.3f", s.foot_normal_force_n[l]);
+    for (std::size_t l = 0; l < n; ++l) std::fprintf(f, ",%.3f", s.ball_load_n[l]);
+    for (std::size_t l = 0; l < n; ++l) std::fprintf(f, ",%.3f", s.ground_load_n[l]);
+    for (std::size_t l = 0; l < n; ++l) std::fprintf(f, ",%.5f,%.5f,%.5f", s.feet[l].x, s.feet[l].y, s.feet[l].z);
     std::fprintf(f, ",%d,%.4f,%.4f,%.4f,%.4f,%d,%d,%d", s.body_on_ball ? 1 : 0, s.m_left, s.m_right,
                  s.sf_front, s.sf_back, s.roll_inhibition ? 1 : 0, s.roll_active ? 1 : 0,
                  s.pitch_active ? 1 : 0);
-    for (const auto& leg : s.neural) {
-      for (double v : leg) std::fprintf(f, ",%.5f", v);
+    for (std::size_t l = 0; l < n; ++l) {
+      for (double v : s.neural[l]) std::fprintf(f, ",%.5f", v);
     }
-    for (bool swing : s.commanded_swing) std::fprintf(f, ",%d", swing ? 1 : 0);
+    for (std::size_t l = 0; l < n; ++l) std::fprintf(f, ",%d", s.commanded_swing[l] ? 1 : 0);
     std::fprintf(f, ",%.6f\n", s.body_distance_m);
   }
   if (std::fflush(f) != 0 || std::ferror(f)) throw std::runtime_error(path + ": write failed");
@@ -114,7 +120,7 @@ std::string trial_summary(const TrialOutcome& o) {
     s << "task:      walking, terrain " << c.terrain << ", legs " << c.legs << ", controller " << c.controller
       << ", seed " << o.resolved.seed << "\n";
   } else {
-    s << "condition: ball " << c.ball << ", terrain " << c.terrain << ", legs " << c.legs << ", controller "
+    s << "condition: " << c.object << " " << c.ball << ", terrain " << c.terrain << ", legs " << c.legs << ", controller "
       << c.controller << ", seed " << o.resolved.seed << "\n";
   }
   s << "result:    " << (r.success ? "SUCCESS" : "FAILED (" + name_of(r.failure) + ")");
@@ -125,7 +131,8 @@ std::string trial_summary(const TrialOutcome& o) {
     << r.mean_speed_mps / r.leg_length_m << " leg lengths/s), Froude " << std::setprecision(4) << r.froude
     << std::setprecision(2) << "\n";
   s.precision(1);
-  s << "gait:      tripod " << 100.0 * r.support.tripod << " %, atypical tripod "
+  // One phase group standing: a tripod on ALPHA, a diagonal pair on a quadruped.
+  s << "gait:      one phase group standing (tripod) " << 100.0 * r.support.tripod << " %, atypical tripod "
     << 100.0 * r.support.atypical_tripod << " %, other " << 100.0 * r.support.other << " %\n";
   s.precision(2);
   s << "energy:    cost of transport " << r.cost_of_transport << "\n";
@@ -133,17 +140,16 @@ std::string trial_summary(const TrialOutcome& o) {
   s << "ROC:       roll control active " << 100.0 * r.roll_activation << " % of steps, pitch "
     << 100.0 * r.pitch_activation << " %; theta_r = " << r.pitch_reference_deg << " deg\n";
   if (r.imu_hold_steps > 0) s << "IMU:       the gait held for a silent IMU " << r.imu_hold_steps << " control steps\n";
-  if (!walking) {  // strokes against the ball's surface
+  if (o.resolved.world.object == sim::ObjectKind::Ball) {  // strokes against the ball's surface
     s << "feet:      stance stroke / slip, cm/s:";
-    for (Leg leg : kAllLegs) {
-      s << " " << name(leg) << " " << 100.0 * r.stance_speed_mps[index(leg)] << "/" << 100.0 * r.slip_speed_mps[index(leg)];
+    for (std::size_t l = 0; l < r.legs.size(); ++l) {
+      s << " " << r.legs[l].name << " " << 100.0 * r.stance_speed_mps[l] << "/" << 100.0 * r.slip_speed_mps[l];
     }
     s << "\n";
   }
   s << "loads:     on own support in commanded swing / stance, N:";
-  for (Leg leg : kAllLegs) {
-    s << " " << name(leg) << " " << r.loads.support_load_in_swing_n[index(leg)] << "/"
-      << r.loads.support_load_in_stance_n[index(leg)];
+  for (std::size_t l = 0; l < r.legs.size(); ++l) {
+    s << " " << r.legs[l].name << " " << r.loads.support_load_in_swing_n[l] << "/" << r.loads.support_load_in_stance_n[l];
   }
   s << "\n";
   if (r.wall) {

@@ -113,8 +113,8 @@ void check_start_position(const ServoJoint& j, const std::string& label, double 
 }
 
 void RobotSession::check_start_positions(const JointArray& present) const {
-  for (std::size_t k = 0; k < kJointCount; ++k) {
-    check_start_position(options_.robot.legs[k], leg_joint_label(k), present[k], safety_.max_step_rad);
+  for (std::size_t k = 0; k < options_.robot.leg_joint_count(); ++k) {
+    check_start_position(options_.robot.leg_servos[k], leg_joint_label(options_.robot, k), present[k], safety_.max_step_rad);
   }
   for (std::size_t k = 0; k < kBodyJointCount; ++k) {
     check_start_position(options_.robot.body[k].servo, "body." + std::string(kBodyJointNames[k]), body_present_[k],

@@ -169,29 +169,30 @@ void apply_override(Scenario& s, const std::string& assignment) {
   check_scenario(s, source);
 }
 
-std::optional<std::size_t> faulty_servo_index(const FaultParams& f) {
-  for (std::size_t k = 0; k < kJointCount; ++k) {
-    if (leg_joint_label(k) == f.servo) return k;
+std::optional<std::size_t> faulty_servo_index(const FaultParams& f, const RobotDescription& robot) {
+  for (std::size_t k = 0; k < robot.leg_joint_count(); ++k) {
+    if (leg_joint_label(robot, k) == f.servo) return k;
   }
   return std::nullopt;
 }
 
 void check_scenario(const Scenario& s, const std::string& source) {
   config::check_controller_params(s.controller, source);
-  const sim::ObjectKind object = s.task == TaskKind::Walking ? sim::ObjectKind::None : sim::ObjectKind::Ball;
-  if (s.world.object != object) {
+  // Walking has no object; rolling rolls the ball or the cylinder.
+  const bool walking = s.task == TaskKind::Walking;
+  if (walking != (s.world.object == sim::ObjectKind::None)) {
     throw ConfigError(source + ": world.object: " +
                       std::string(sim::kObjectKindNames[static_cast<std::size_t>(s.world.object)]) + " does not suit task " +
                       std::string(config::kTaskNames[static_cast<std::size_t>(s.task)]) + " (allowed: " +
-                      std::string(sim::kObjectKindNames[static_cast<std::size_t>(object)]) + ")");
+                      (walking ? "none" : "ball, cylinder") + ")");
   }
   if (const std::string problem = validate(s.robot); !problem.empty()) {
     throw ConfigError(source + ": robot." + problem);
   }
-  if (const std::string problem = posture_problem(s.controller, s.robot.legs); !problem.empty()) {
+  if (const std::string problem = posture_problem(s.controller, leg_layout(s.robot)); !problem.empty()) {
     throw ConfigError(source + ": " + problem);
   }
-  const double parts = bodies_mass_kg(s.robot) + sim::leg_setup_mass_kg(s.world);
+  const double parts = bodies_mass_kg(s.robot) + sim::leg_setup_mass_kg(s.world, s.robot);
   if (sim::missing_mass_kg(s.world, s.robot) <= 0.0) {
     throw ConfigError(source + ": robot.total_mass_kg: " + std::to_string(s.robot.total_mass_kg) +
                       " kg leaves no missing mass (the bodies and the leg setup's feet weigh " +
@@ -204,9 +205,9 @@ void check_scenario(const Scenario& s, const std::string& source) {
                       " must be below the period's " + std::to_string(period_steps) +
                       " control steps (trial.faults.imu_dropout_period_s x controller.control_rate_hz)");
   }
-  if (!s.trial.faults.servo.empty() && !faulty_servo_index(s.trial.faults)) {
+  if (!s.trial.faults.servo.empty() && !faulty_servo_index(s.trial.faults, s.robot)) {
     throw ConfigError(source + ": trial.faults.servo: unknown joint '" + s.trial.faults.servo +
-                      "' (allowed: empty, or L1.BC .. R3.FT)");
+                      "' (allowed: empty, or <leg>.BC, .CF, .FT of the robot's legs)");
   }
   if (s.world.ball.contact_timeconst_s < 2.0 * s.world.timestep_s) {
     throw ConfigError(source + ": world.ball_params.contact_timeconst_s: must be at least twice "

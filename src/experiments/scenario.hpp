@@ -223,6 +223,7 @@ template <class V>
 void visit_fields(V& v, sim::WorldParams& w) {
   v.text("model_file", w.model_file);
   v.choice("object", w.object, sim::kObjectKindNames);
+  v.number("cylinder_length_m", w.cylinder_length_m, 0.05, 3.0);
   v.choice("ball", w.ball_kind, sim::kBallKindNames);
   v.choice("terrain", w.terrain_kind, sim::kTerrainKindNames);
   v.choice("legs", w.leg_setup, sim::kLegSetupNames);
@@ -275,7 +276,7 @@ Scenario default_scenario();
 
 /// The joint index of trial.faults.servo ("L1.BC" .. "R3.FT"), none if it is
 /// empty or unknown.
-std::optional<std::size_t> faulty_servo_index(const FaultParams& f);
+std::optional<std::size_t> faulty_servo_index(const FaultParams& f, const RobotDescription& robot);
 
 /// Reads a scenario file: the named ball's preset first, then every value
 /// the file gives. Throws config::ConfigError naming file, key and range.

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 
 #include "core/controller.hpp"
 #include "core/cpg.hpp"
@@ -28,8 +29,8 @@ struct FootFrame {
   sim::Vec3 along, normal;
 };
 
-FootFrame foot_frame(Leg leg, const sim::Vec3& foot, const sim::Vec3& ball, const sim::Vec3& rolling) {
-  if (group_of(leg) == LegGroup::Front) return {{-rolling.x, -rolling.y, 0.0}, {0.0, 0.0, 1.0}};
+FootFrame foot_frame(bool on_ground, const sim::Vec3& foot, const sim::Vec3& ball, const sim::Vec3& rolling) {
+  if (on_ground) return {{-rolling.x, -rolling.y, 0.0}, {0.0, 0.0, 1.0}};
   const sim::Vec3 radial = unit(minus(foot, ball));
   const sim::Vec3 spin_axis = cross({0.0, 0.0, 1.0}, rolling);
   return {unit(cross(spin_axis, radial)), radial};
@@ -47,9 +48,8 @@ sim::Vec3 rotate(const std::array<double, 4>& q, const sim::Vec3& v, bool invers
 
 }  // namespace
 
-ControllerCycle controller_cycle(const ControllerParams& params, const std::array<ServoJoint, kJointCount>& limits,
-                                 double pitch_deg) {
-  BallRollingController controller(params, limits);
+ControllerCycle controller_cycle(const ControllerParams& params, const LegLayout& legs, double pitch_deg) {
+  BallRollingController controller(params, legs);
   const double period_steps = cpg_period_steps(params.cpg);
   const long cycle_steps = std::lround(period_steps);
   const long warm_up = params.tripod_delay_steps + 2 * cycle_steps;
@@ -60,27 +60,27 @@ ControllerCycle controller_cycle(const ControllerParams& params, const std::arra
   for (long k = 0; k < cycle_steps; ++k) {
     cycle.targets.push_back(controller.step(imu));
     StanceFlags stance{};
-    for (Leg leg : kAllLegs) {
-      stance[index(leg)] = controller.signal_by_index(leg_signal_index(leg, kSwingLegSignal)) == 0.0;
+    for (std::size_t leg = 0; leg < legs.count; ++leg) {
+      stance[leg] = controller.signal_by_index(leg_signal_index(leg, kSwingLegSignal)) == 0.0;
     }
     cycle.stance.push_back(stance);
   }
   return cycle;
 }
 
-std::array<StanceStroke, kLegCount> stance_strokes(const sim::World& world, const ControllerCycle& cycle) {
+PerLeg<StanceStroke> stance_strokes(const sim::World& world, const ControllerCycle& cycle,
+                                    const PerLeg<bool>& on_ground) {
   const auto feet = world.foot_positions_at(cycle.targets);
   const sim::Vec3 ball = world.ball_position();
   const sim::Vec3 torso = world.torso_position();
   const sim::Vec3 rolling = unit({ball.x - torso.x, ball.y - torso.y, 0.0});
-  std::array<StanceStroke, kLegCount> strokes{};
+  PerLeg<StanceStroke> strokes{};
   const std::size_t n = feet.size();
-  for (Leg leg : kAllLegs) {
-    const std::size_t l = index(leg);
+  for (std::size_t l = 0; l < world.leg_count(); ++l) {
     StanceStroke& s = strokes[l];
     // Height above the surface, up to a constant: z, or the distance from the ball's centre.
     auto height = [&](const sim::Vec3& foot) {
-      return group_of(leg) == LegGroup::Front ? foot.z : norm(minus(foot, ball));
+      return on_ground[l] ? foot.z : norm(minus(foot, ball));
     };
     double lowest_stance = std::numeric_limits<double>::infinity();
     double highest_swing = -std::numeric_limits<double>::infinity();
@@ -89,7 +89,7 @@ std::array<StanceStroke, kLegCount> stance_strokes(const sim::World& world, cons
       else highest_swing = std::max(highest_swing, height(feet[k][l]));
       const std::size_t next = (k + 1) % n;
       if (!cycle.stance[k][l] || !cycle.stance[next][l]) continue;
-      const FootFrame frame = foot_frame(leg, feet[k][l], ball, rolling);
+      const FootFrame frame = foot_frame(on_ground[l], feet[k][l], ball, rolling);
       const sim::Vec3 step = minus(feet[next][l], feet[k][l]);
       s.along_m += dot(step, frame.along);
       s.normal_m += std::abs(dot(step, frame.normal));
@@ -103,7 +103,7 @@ std::array<StanceStroke, kLegCount> stance_strokes(const sim::World& world, cons
 ControllerCycle with_only_joint(const ControllerCycle& cycle, Joint moving) {
   ControllerCycle held = cycle;
   const double n = static_cast<double>(cycle.targets.size());
-  for (std::size_t j = 0; j < kJointCount; ++j) {
+  for (std::size_t j = 0; j < kMaxJoints; ++j) {
     if (j % kJointsPerLeg == index(moving)) continue;
     double mean = 0.0;
     for (const JointArray& t : cycle.targets) mean += t[j] / n;
@@ -140,49 +140,66 @@ FrontFeetStatics front_feet_statics(const sim::Vec3& com, const sim::Vec3& ball_
   return s;
 }
 
-SettledPosture settled_posture(const sim::World& world) {
+namespace {
+
+/// The front leg on `side` (legs.count if none).
+std::size_t front_leg(const LegLayout& legs, Side side) {
+  for (std::size_t l = 0; l < legs.count; ++l) {
+    if (legs.role[l] == LegGroup::Front && legs.side[l] == side) return l;
+  }
+  return legs.count;
+}
+
+}  // namespace
+
+SettledPosture settled_posture(const sim::World& world, const LegLayout& legs) {
+  const std::size_t left = front_leg(legs, Side::Left), right = front_leg(legs, Side::Right);
+  if (left == legs.count || right == legs.count) {
+    throw std::invalid_argument("the stroke's statics need a front leg on each side (robot.legs)");
+  }
   SettledPosture p;
   p.feet = world.feet();
   p.body_on_ball = world.body_touches_ball();
   double roll = 0.0;
   world.imu_roll_pitch_deg(roll, p.pitch_deg);
   const double weight_n = world.robot_mass_kg() * -world.model()->opt.gravity[2];
-  p.front_load_share = (p.feet.ground_load_n[index(Leg::L1)] + p.feet.ground_load_n[index(Leg::R1)]) / weight_n;
+  p.front_load_share = (p.feet.ground_load_n[left] + p.feet.ground_load_n[right]) / weight_n;
   const sim::Vec3 ball = world.ball_position();
   p.ball_drift_m = std::hypot(ball.x, ball.y);
-  p.statics = front_feet_statics(world.robot_com(), {ball.x, ball.y, 0.0}, p.feet.ground_load_point[index(Leg::L1)],
-                                 p.feet.ground_load_point[index(Leg::R1)]);
+  p.statics = front_feet_statics(world.robot_com(), {ball.x, ball.y, 0.0}, p.feet.ground_load_point[left],
+                                 p.feet.ground_load_point[right]);
   return p;
 }
 
 StrokeReport measure_stance_strokes(const Scenario& scenario) {
   TrialRunner runner(scenario);
   const Scenario& resolved = runner.resolved();
-  const ControllerCycle cycle =
-      controller_cycle(resolved.controller, resolved.robot.legs, resolved.controller.roc.pitch_reference_deg);
+  const LegLayout legs = leg_layout(resolved.robot);
+  const ControllerCycle cycle = controller_cycle(resolved.controller, legs, resolved.controller.roc.pitch_reference_deg);
+  const PerLeg<bool> on_ground = ground_legs(supports_of(resolved.task, legs));
   StrokeReport report;
-  report.strokes[0] = stance_strokes(runner.world(), cycle);
+  report.legs = resolved.robot.legs;
+  report.strokes[0] = stance_strokes(runner.world(), cycle, on_ground);
   for (std::size_t k = 0; k < kAllJoints.size(); ++k) {
-    report.strokes[k + 1] = stance_strokes(runner.world(), with_only_joint(cycle, kAllJoints[k]));
+    report.strokes[k + 1] = stance_strokes(runner.world(), with_only_joint(cycle, kAllJoints[k]), on_ground);
   }
-  report.posture = settled_posture(runner.world());
+  report.posture = settled_posture(runner.world(), legs);
   return report;
 }
 
 void RealizedStrokeMeter::add(const sim::Vec3& ball, const std::array<double, 4>& ball_quat, const sim::Vec3& torso,
-                              const std::array<sim::Vec3, kLegCount>& feet, const StanceFlags& stance) {
+                              const PerLeg<sim::Vec3>& feet, const StanceFlags& stance) {
   const Step now{ball, ball_quat, torso, feet, stance};
   if (has_previous_) {
     const Step& was = previous_;
     const sim::Vec3 rolling = unit({was.ball.x - was.torso.x, was.ball.y - was.torso.y, 0.0});
-    for (Leg leg : kAllLegs) {
-      const std::size_t l = index(leg);
+    for (std::size_t l = 0; l < leg_count_; ++l) {
       if (!was.stance[l] || !now.stance[l]) continue;
-      const FootFrame frame = foot_frame(leg, was.feet[l], was.ball, rolling);
+      const FootFrame frame = foot_frame(on_ground_[l], was.feet[l], was.ball, rolling);
       const sim::Vec3 relative = minus(minus(now.feet[l], now.torso), minus(was.feet[l], was.torso));
       along_m_[l] += dot(relative, frame.along);
       sim::Vec3 under = was.feet[l];  // the ground does not move
-      if (group_of(leg) != LegGroup::Front) {
+      if (!on_ground_[l]) {
         // The ball's material point that was under the foot, where the ball has carried it.
         const sim::Vec3 body = rotate(was.ball_quat, minus(was.feet[l], was.ball), true);
         const sim::Vec3 r = rotate(now.ball_quat, body, false);
@@ -195,15 +212,15 @@ void RealizedStrokeMeter::add(const sim::Vec3& ball, const std::array<double, 4>
   has_previous_ = true;
 }
 
-std::array<double, kLegCount> RealizedStrokeMeter::stance_speed_mps(double duration_s) const {
-  std::array<double, kLegCount> v{};
-  for (std::size_t l = 0; l < kLegCount; ++l) v[l] = duration_s > 0.0 ? along_m_[l] / duration_s : 0.0;
+PerLeg<double> RealizedStrokeMeter::stance_speed_mps(double duration_s) const {
+  PerLeg<double> v{};
+  for (std::size_t l = 0; l < leg_count_; ++l) v[l] = duration_s > 0.0 ? along_m_[l] / duration_s : 0.0;
   return v;
 }
 
-std::array<double, kLegCount> RealizedStrokeMeter::slip_speed_mps(double duration_s) const {
-  std::array<double, kLegCount> v{};
-  for (std::size_t l = 0; l < kLegCount; ++l) v[l] = duration_s > 0.0 ? slip_m_[l] / duration_s : 0.0;
+PerLeg<double> RealizedStrokeMeter::slip_speed_mps(double duration_s) const {
+  PerLeg<double> v{};
+  for (std::size_t l = 0; l < leg_count_; ++l) v[l] = duration_s > 0.0 ? slip_m_[l] / duration_s : 0.0;
   return v;
 }
 

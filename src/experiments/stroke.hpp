@@ -38,7 +38,7 @@ struct ControllerCycle {
 /// level roll and the given pitch (its pitch reference keeps ROC neutral),
 /// then one period recorded. The angles go in as the IMU's reading, so with
 /// the simulated IMU's identity mapping (`imu.*`) they are the controller's.
-ControllerCycle controller_cycle(const ControllerParams& params, const std::array<ServoJoint, kJointCount>& limits,
+ControllerCycle controller_cycle(const ControllerParams& params, const LegLayout& legs,
                                  double pitch_deg);
 
 /// The cycle with one joint kind (BC, CF or FT) moving as commanded and the
@@ -63,13 +63,16 @@ struct StanceStroke {
 /// The strokes of the cycle's stance phases in the world as it is now
 /// (torso and ball where they are; the rolling direction is from the torso
 /// towards the ball, horizontally).
-std::array<StanceStroke, kLegCount> stance_strokes(const sim::World& world, const ControllerCycle& cycle);
+/// `on_ground`: the legs that stand on the ground (the front legs while
+/// rolling); the others stand on the ball.
+PerLeg<StanceStroke> stance_strokes(const sim::World& world, const ControllerCycle& cycle,
+                                    const PerLeg<bool>& on_ground);
 
 /// The scenario's robot placed and settled as a trial does it, then the
 /// strokes of its controller's cycle at the measured pitch reference.
 /// Row 0: every joint as commanded; rows 1-3: BC, CF, FT alone
 /// (with_only_joint).
-using StrokeTable = std::array<std::array<StanceStroke, kLegCount>, 1 + kJointsPerLeg>;
+using StrokeTable = std::array<PerLeg<StanceStroke>, 1 + kJointsPerLeg>;
 
 /// The statics of rolling, exact when the front feet are the robot's only
 /// ground contacts and everything else (middle and hind feet, the body)
@@ -107,10 +110,12 @@ struct SettledPosture {
   FrontFeetStatics statics;
 };
 
-/// The world's posture as it is now (after settling).
-SettledPosture settled_posture(const sim::World& world);
+/// The world's posture as it is now (after settling); the front feet are
+/// the robot's front legs, one on each side.
+SettledPosture settled_posture(const sim::World& world, const LegLayout& legs);
 
 struct StrokeReport {
+  std::vector<LegSpec> legs;  // the robot's, in its order: the strokes' columns
   StrokeTable strokes{};
   SettledPosture posture;
 };
@@ -125,24 +130,29 @@ StrokeReport measure_stance_strokes(const Scenario& scenario);
 /// that of the ball's material point under it).
 class RealizedStrokeMeter {
  public:
+  /// `on_ground`: the legs that stand on the ground (the others on the ball).
+  RealizedStrokeMeter(const PerLeg<bool>& on_ground, std::size_t leg_count)
+      : on_ground_(on_ground), leg_count_(leg_count) {}
   void add(const sim::Vec3& ball, const std::array<double, 4>& ball_quat, const sim::Vec3& torso,
-           const std::array<sim::Vec3, kLegCount>& feet, const StanceFlags& stance);
+           const PerLeg<sim::Vec3>& feet, const StanceFlags& stance);
   /// Stance travel along the rolling direction per second of trial, m/s.
-  std::array<double, kLegCount> stance_speed_mps(double duration_s) const;
+  PerLeg<double> stance_speed_mps(double duration_s) const;
   /// Slip distance per second of trial, m/s.
-  std::array<double, kLegCount> slip_speed_mps(double duration_s) const;
+  PerLeg<double> slip_speed_mps(double duration_s) const;
 
  private:
   struct Step {
     sim::Vec3 ball;
     std::array<double, 4> ball_quat;
     sim::Vec3 torso;
-    std::array<sim::Vec3, kLegCount> feet;
+    PerLeg<sim::Vec3> feet;
     StanceFlags stance;
   };
+  PerLeg<bool> on_ground_{};
+  std::size_t leg_count_ = 0;
   bool has_previous_ = false;
   Step previous_{};
-  std::array<double, kLegCount> along_m_{}, slip_m_{};
+  PerLeg<double> along_m_{}, slip_m_{};
 };
 
 }  // namespace scarab::experiments

@@ -273,7 +273,7 @@ static nlohmann::json monitors_json(const Experiment& e) {
 }
 
 static nlohmann::json condition_json(const TrialCondition& c) {
-  return {{"ball", c.ball}, {"terrain", c.terrain}, {"legs", c.legs}, {"controller", c.controller}};
+  return {{"ball", c.ball}, {"terrain", c.terrain}, {"legs", c.legs}, {"controller", c.controller}, {"object", c.object}};
 }
 
 nlohmann::json summarize(const Experiment& e, const std::vector<TrialRecord>& records) {

@@ -40,43 +40,56 @@ void record_controller(TrialSample& sample, const BallRollingController& control
   sample.roll_active = controller.signal_by_index(kRollActiveSignal) > 0.0;
   sample.pitch_active = controller.signal_by_index(kPitchActiveSignal) > 0.0;
   const ControllerState& st = controller.state();
-  for (Leg leg : kAllLegs) {
-    const std::size_t l = index(leg);
+  for (std::size_t l = 0; l < controller.legs().count; ++l) {
     sample.neural[l] = {st.cpg[l].output[0], st.cpg[l].output[1], st.pfn[l].psn[10], st.pfn[l].psn[11]};
-    sample.commanded_swing[l] = controller.signal_by_index(leg_signal_index(leg, kSwingLegSignal)) > 0.0;
+    sample.commanded_swing[l] = controller.signal_by_index(leg_signal_index(l, kSwingLegSignal)) > 0.0;
   }
 }
 
-FootContacts supports_of(TaskKind task) {
+FootContacts supports_of(TaskKind task, const LegLayout& legs) {
+  // Unused entries (beyond the robot's legs) stay None: no stance.
   FootContacts supports{};
-  for (Leg leg : kAllLegs) {
-    const bool on_ball = task == TaskKind::Rolling && group_of(leg) != LegGroup::Front;
-    supports[index(leg)] = on_ball ? sim::FootContact::Ball : sim::FootContact::Ground;
+  for (std::size_t l = 0; l < legs.count; ++l) {
+    const bool on_ball = task == TaskKind::Rolling && legs.role[l] != LegGroup::Front;
+    supports[l] = on_ball ? sim::FootContact::Ball : sim::FootContact::Ground;
   }
   return supports;
 }
 
+PerLeg<bool> ground_legs(const FootContacts& supports) {
+  PerLeg<bool> ground{};
+  for (std::size_t l = 0; l < kMaxLegs; ++l) ground[l] = supports[l] == sim::FootContact::Ground;
+  return ground;
+}
+
 StanceFlags stance_of(const FootContacts& contacts, const FootContacts& supports) {
   StanceFlags stance{};
-  for (Leg leg : kAllLegs) stance[index(leg)] = contacts[index(leg)] == supports[index(leg)];
+  for (std::size_t l = 0; l < kMaxLegs; ++l) {
+    stance[l] = supports[l] != sim::FootContact::None && contacts[l] == supports[l];
+  }
   return stance;
 }
 
-bool robot_on_ball(const FootContacts& contacts) {
-  const StanceFlags stance = stance_of(contacts, supports_of(TaskKind::Rolling));
-  return std::any_of(kAllLegs.begin(), kAllLegs.end(),
-                     [&](Leg l) { return group_of(l) != LegGroup::Front && stance[index(l)]; });
+bool robot_on_ball(const FootContacts& contacts, const LegLayout& legs) {
+  for (std::size_t l = 0; l < legs.count; ++l) {
+    if (legs.role[l] != LegGroup::Front && contacts[l] == sim::FootContact::Ball) return true;
+  }
+  return false;
 }
 
 void place_robot(sim::World& world, const Scenario& s, const JointArray& posture) {
-  sim::place_robot(world, posture, {s.trial.initial_pitch_deg, s.trial.placement_gap_m});
+  const PerLeg<bool> ground = ground_legs(supports_of(TaskKind::Rolling, leg_layout(s.robot)));
+  sim::place_robot(world, posture, {s.trial.initial_pitch_deg, s.trial.placement_gap_m}, ground);
 }
 
 JointArray trial_start_posture(const Scenario& s) {
-  JointArray noisy = rolling_posture(s.controller, s.robot.legs);
+  JointArray noisy = rolling_posture(s.controller, leg_layout(s.robot));
   std::mt19937_64 posture_rng(stream_seed(s.seed, 2));
   std::normal_distribution<double> posture_noise(0.0, 1.0);
-  for (double& q : noisy) q += s.trial.posture_noise_rad * posture_noise(posture_rng);
+  // Only the robot's joints: the draws, in joint order, are part of the replay.
+  for (std::size_t k = 0; k < s.robot.leg_joint_count(); ++k) {
+    noisy[k] += s.trial.posture_noise_rad * posture_noise(posture_rng);
+  }
   return noisy;
 }
 
@@ -97,10 +110,13 @@ std::unique_ptr<sim::World> make_world(const Scenario& s) {
 TrialRunner::TrialRunner(const Scenario& scenario)
     : scenario_(scenario),
       world_(make_world(scenario_)),
+      legs_(leg_layout(scenario_.robot)),
+      supports_(supports_of(scenario_.task, legs_)),
+      gait_(legs_),
+      strokes_(ground_legs(supports_), legs_.count),
       wall_(WallRule{scenario.trial.parallel_tolerance_deg, scenario.trial.parallel_window_s,
                      scenario.trial.parallel_hold_s, scenario.trial.parallel_spread_deg}) {
   Scenario& s = scenario_;
-  supports_ = supports_of(s.task);
   place_for_task(*world_, s);
   make_plant();
   loop_ = std::make_unique<runtime::ControlLoop>(s.controller, s.robot, trial_loop_plan(s));
@@ -113,7 +129,7 @@ TrialRunner::TrialRunner(const Scenario& scenario)
     loop_->tick(*imu_dropout_, clock_);
   }
   s.controller.roc.pitch_reference_deg = result_.pitch_reference_deg = loop_->pitch_reference_deg();
-  if (const auto servo = faulty_servo_index(s.trial.faults)) {
+  if (const auto servo = faulty_servo_index(s.trial.faults, s.robot)) {
     world_->scale_servo_torque(*servo, s.trial.faults.servo_torque_factor);
   }
   // The gait begins: its faults are timed from here.
@@ -195,7 +211,7 @@ const TrialSample& TrialRunner::step() {
   const StanceFlags stance = stance_of(sample.contacts, supports_);
   gait_.add(stance, sample.roll_active, sample.pitch_active);
   sample.feet = world.foot_positions();
-  if (world.has_ball()) strokes_.add(sample.ball, sample.ball_quat, sample.body, sample.feet, stance);
+  if (s.world.object == sim::ObjectKind::Ball) strokes_.add(sample.ball, sample.ball_quat, sample.body, sample.feet, stance);
   samples_.push_back(sample);
 
   // Monitors: the simulation's sanity and the loop's faults, then the task's.
@@ -223,7 +239,7 @@ const TrialSample& TrialRunner::step() {
 
 void TrialRunner::rolling_monitors(const TrialSample& sample) {
   const Scenario& s = scenario_;
-  if (robot_on_ball(sample.contacts)) last_ball_contact_ = sample.time_s;
+  if (robot_on_ball(sample.contacts, legs_)) last_ball_contact_ = sample.time_s;
   if (std::abs(sample.roll_deg) > s.trial.sideways_roll_deg) {
     end(TrialEnd::RollBeyondLimit);
   } else if (sample.time_s - last_ball_contact_ > s.trial.lost_ball_time_s) {
@@ -258,18 +274,18 @@ void TrialRunner::walking_monitors(const TrialSample& sample) {
   }
 }
 
-static std::vector<FailureSample> failure_samples(const std::vector<TrialSample>& samples) {
+static std::vector<FailureSample> failure_samples(const std::vector<TrialSample>& samples, const LegLayout& legs) {
   std::vector<FailureSample> out;
   out.reserve(samples.size());
   for (const TrialSample& s : samples) {
     out.push_back({s.time_s, s.ball.x, s.ball.y, s.body.x, s.body.y, s.roll_deg, s.pitch_deg,
-                   robot_on_ball(s.contacts), s.body_on_ground});
+                   robot_on_ball(s.contacts, legs), s.body_on_ground});
   }
   return out;
 }
 
 FailureSignals TrialRunner::task_signals() const {
-  FailureSignals f = failure_signals(failure_samples(samples_), result_.pitch_reference_deg);
+  FailureSignals f = failure_signals(failure_samples(samples_, legs_), result_.pitch_reference_deg);
   if (scenario_.task == TaskKind::Walking) {
     // No ball: what is measured against it is not defined.
     f.ball_ahead_m = f.ball_aside_m = f.time_off_ball_s = std::nan("");
@@ -359,16 +375,17 @@ TrialOutcome TrialRunner::outcome() const {
                  gait_.share(SupportPattern::Other)};
   res.roll_activation = gait_.roll_activity();
   res.pitch_activation = gait_.pitch_activity();
-  for (Leg leg : kAllLegs) res.duty_factor[index(leg)] = gait_.duty_factor(leg);
-  if (walking) {
-    // The stroke is measured against the ball's surface: none here.
+  res.legs = s.robot.legs;
+  for (std::size_t l = 0; l < legs_.count; ++l) res.duty_factor[l] = gait_.duty_factor(l);
+  if (walking || s.world.object == sim::ObjectKind::Cylinder) {
+    // The stroke is measured against a sphere's surface: none without the ball.
     res.stance_speed_mps.fill(std::nan(""));
     res.slip_speed_mps.fill(std::nan(""));
   } else {
     res.stance_speed_mps = strokes_.stance_speed_mps(res.duration_s);
     res.slip_speed_mps = strokes_.slip_speed_mps(res.duration_s);
   }
-  res.loads = mean_loads(samples_, s.task);
+  res.loads = mean_loads(samples_, supports_, legs_.count);
   res.orientation = orientation_histogram(samples_);
   if (!walking && s.world.terrain_kind == sim::TerrainKind::Wall && !samples_.empty()) res.wall = wall_result();
   return out;

@@ -96,12 +96,14 @@ struct TrialResult {
   double pitch_reference_deg = 0.0;
   /// Control steps the gait was held for a silent IMU (imu_status).
   long imu_hold_steps = 0;
-  std::array<double, kLegCount> duty_factor{};
+  /// The robot file's legs, in its order: the keys of every per-leg value.
+  std::vector<LegSpec> legs;
+  PerLeg<double> duty_factor{};
   /// Per leg, the realised stroke (RealizedStrokeMeter): the foot's travel
   /// relative to the torso along the rolling direction while in stance, and
   /// its slip over the ground or the ball, each per second of trial, m/s.
-  std::array<double, kLegCount> stance_speed_mps{};
-  std::array<double, kLegCount> slip_speed_mps{};
+  PerLeg<double> stance_speed_mps{};
+  PerLeg<double> slip_speed_mps{};
   /// Mean vertical loads per foot on the ball and the ground, and the share
   /// of steps the body leans on the ball (mean_loads).
   LoadShares loads;
@@ -111,17 +113,19 @@ struct TrialResult {
   std::optional<WallResult> wall;
 };
 
-using FootContacts = std::array<sim::FootContact, kLegCount>;
+using FootContacts = PerLeg<sim::FootContact>;
 
 /// What each leg stands on in stance: rolling, as the paper counts it
 /// (Fig. 1E), the ground for a front leg and the ball for a middle or hind
 /// leg; walking, the ground for every leg.
-FootContacts supports_of(TaskKind task);
+FootContacts supports_of(TaskKind task, const LegLayout& legs);
+/// The legs whose support is the ground.
+PerLeg<bool> ground_legs(const FootContacts& supports);
 /// Stance: each foot on its support.
 StanceFlags stance_of(const FootContacts& contacts, const FootContacts& supports);
 /// The one definition of "on the ball": a middle or hind foot on it (the
 /// body leaning on the ball is logged, not counted).
-bool robot_on_ball(const FootContacts& contacts);
+bool robot_on_ball(const FootContacts& contacts, const LegLayout& legs);
 
 /// One row per control step.
 struct TrialSample {
@@ -135,10 +139,10 @@ struct TrialSample {
   FootContacts contacts;
   double m_left, m_right, sf_front, sf_back;
   /// Per leg: CPG outputs o0, o1 and the PSN's BC and lift drives (P11, P12).
-  std::array<std::array<double, 4>, kLegCount> neural;
+  PerLeg<std::array<double, 4>> neural;
   /// Per leg: the controller commands swing (its "swing" signal, the PC
   /// neuron that lifts the leg is high).
-  std::array<bool, kLegCount> commanded_swing;
+  PerLeg<bool> commanded_swing;
   bool roll_inhibition;
   /// roll_control_active() / pitch_control_active() of this step.
   bool roll_active, pitch_active;
@@ -148,12 +152,12 @@ struct TrialSample {
   /// The body (any of its segments) touches the ground.
   bool body_on_ground;
   /// Normal force of each foot's contacts (ground and ball), N.
-  std::array<double, kLegCount> foot_normal_force_n;
+  PerLeg<double> foot_normal_force_n;
   /// Vertical load of each foot on the ball and on the ground, N.
-  std::array<double, kLegCount> ball_load_n;
-  std::array<double, kLegCount> ground_load_n;
+  PerLeg<double> ball_load_n;
+  PerLeg<double> ground_load_n;
   /// Each foot's centre, world frame, m (NaN on the robot).
-  std::array<sim::Vec3, kLegCount> feet;
+  PerLeg<sim::Vec3> feet;
   double ball_distance_m;
   /// The torso's travel along its heading at the gait's beginning, m.
   double body_distance_m;
@@ -229,6 +233,7 @@ class TrialRunner {
   sim::Vec3 ball_start_;
   sim::Vec3 body_start_{};
   double heading_start_rad_ = 0.0;  // the torso's yaw as the gait begins
+  LegLayout legs_;
   FootContacts supports_{};
   long steps_ = 0, max_steps_ = 0;
   int warnings_after_settle_ = 0;

@@ -251,7 +251,10 @@ Bytes BusEmulator::handle(const protocol2::Packet& p) {
 
 void add_robot_servos(BusEmulator& bus, const RobotDescription& robot) {
   auto middle = [](const ServoJoint& j) { return servo_angle_rad(j, 0.5 * (j.min_rad + j.max_rad)); };
-  for (const ServoJoint& j : robot.legs) bus.add_servo(static_cast<std::uint8_t>(j.id), middle(j));
+  for (std::size_t k = 0; k < robot.leg_joint_count(); ++k) {
+    const ServoJoint& j = robot.leg_servos[k];
+    bus.add_servo(static_cast<std::uint8_t>(j.id), middle(j));
+  }
   for (const HeldJoint& b : robot.body) bus.add_servo(static_cast<std::uint8_t>(b.servo.id), middle(b.servo));
 }
 

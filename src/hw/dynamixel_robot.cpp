@@ -79,7 +79,7 @@ double joint_rad_of_count(const ServoJoint& joint, std::int32_t count) {
 DynamixelRobot::DynamixelRobot(DynamixelBus& bus, const RobotDescription& robot, ImuSource* imu, bool dry_run,
                                Clock& clock)
     : bus_(bus), robot_(robot), imu_(imu), dry_run_(dry_run), clock_(clock) {
-  for (const ServoJoint& j : robot_.legs) leg_ids_.push_back(static_cast<std::uint8_t>(j.id));
+  for (std::size_t k = 0; k < robot_.leg_joint_count(); ++k) leg_ids_.push_back(static_cast<std::uint8_t>(robot_.leg_servos[k].id));
   all_ids_ = leg_ids_;
   for (std::size_t k = 0; k < kBodyJointCount; ++k) {
     all_ids_.push_back(static_cast<std::uint8_t>(robot_.body[k].servo.id));
@@ -111,12 +111,12 @@ std::vector<int> DynamixelRobot::missing_servos(std::vector<std::string>* wrong_
 JointArray DynamixelRobot::read_leg_angles() {
   const auto counts = bus_.sync_read(xm430::kPresentPosition, leg_ids_);
   JointArray angles{};
-  for (std::size_t k = 0; k < kJointCount; ++k) {
+  for (std::size_t k = 0; k < robot_.leg_joint_count(); ++k) {
     auto it = counts.find(leg_ids_[k]);
     if (it == counts.end()) {
-      throw HardwareFault(servo_label(leg_ids_[k], leg_joint_label(k)) + ": no reply to SYNC_READ Present Position");
+      throw HardwareFault(servo_label(leg_ids_[k], leg_joint_label(robot_, k)) + ": no reply to SYNC_READ Present Position");
     }
-    angles[k] = joint_rad_of_count(robot_.legs[k], static_cast<std::int32_t>(it->second));
+    angles[k] = joint_rad_of_count(robot_.leg_servos[k], static_cast<std::int32_t>(it->second));
   }
   legs_read_ = true;
   last_angles_ = angles;
@@ -240,8 +240,8 @@ void DynamixelRobot::torque_off_all() noexcept {
 void DynamixelRobot::send_goals(const JointArray& legs, const std::array<double, kBodyJointCount>& body) {
   std::vector<std::pair<std::uint8_t, std::uint32_t>> goals;
   goals.reserve(all_ids_.size());
-  for (std::size_t k = 0; k < kJointCount; ++k) {
-    goals.emplace_back(leg_ids_[k], static_cast<std::uint32_t>(goal_count(robot_.legs[k], legs[k])));
+  for (std::size_t k = 0; k < robot_.leg_joint_count(); ++k) {
+    goals.emplace_back(leg_ids_[k], static_cast<std::uint32_t>(goal_count(robot_.leg_servos[k], legs[k])));
   }
   for (std::size_t k = 0; k < kBodyJointCount; ++k) {
     goals.emplace_back(static_cast<std::uint8_t>(robot_.body[k].servo.id),

@@ -23,7 +23,7 @@ ControlLoop::ControlLoop(const ControllerParams& params, const RobotDescription&
     : safety_(robot.safety),
       plan_(plan),
       period_s_(1.0 / plan.control_rate_hz),
-      control_(params, robot.legs, robot.safety.max_step_rad) {
+      control_(params, leg_layout(robot), robot.safety.max_step_rad) {
   for (std::size_t j = 0; j < kBodyJointCount; ++j) body_hold_[j] = robot.body[j].hold_rad;
 }
 

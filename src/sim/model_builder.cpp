@@ -132,7 +132,7 @@ struct Collider {
   std::string geom;
   Material material;
   bool on_leg;
-  Leg leg;
+  std::size_t leg;  // the robot file's leg index (on_leg)
   int segment;  // kBodySegment .. kFoot
   bool soft_pad = false;
 };
@@ -140,7 +140,7 @@ struct Collider {
 /// Where a body sits in the robot: on which leg, which segment.
 struct Part {
   bool on_leg = false;
-  Leg leg = Leg::L1;
+  std::size_t leg = 0;
   int segment = kBodySegment;
 };
 
@@ -151,9 +151,9 @@ std::map<std::string, Part> parts_of(const RobotDescription& robot) {
   std::map<std::string, Part> parts;
   for (const Body& b : robot.bodies) {
     Part p = b.parent.empty() ? Part{} : parts.at(b.parent);
-    for (Leg leg : kAllLegs) {
+    for (std::size_t leg = 0; leg < robot.leg_count(); ++leg) {
       for (Joint joint : kAllJoints) {
-        if (b.joint == leg_joint_name(leg, joint)) p = {true, leg, kCoxa + static_cast<int>(index(joint))};
+        if (b.joint == leg_joint_name(robot.legs[leg], joint)) p = {true, leg, kCoxa + static_cast<int>(index(joint))};
       }
     }
     if (b.joint.empty() && p.on_leg && p.segment == kTibia) p.segment = kFoot;
@@ -179,7 +179,7 @@ class RobotWriter {
  public:
   RobotWriter(const WorldParams& world, const RobotDescription& robot, std::ostringstream& x)
       : world_(world), robot_(robot), parts_(parts_of(robot)), x_(x) {
-    for (Leg leg : kAllLegs) foot_leg_[robot.feet[index(leg)]] = leg;
+    for (std::size_t leg = 0; leg < robot.leg_count(); ++leg) foot_leg_[robot.legs[leg].foot] = leg;
   }
 
   void write(double ball_r) {
@@ -199,12 +199,12 @@ class RobotWriter {
   const WorldParams& world_;
   const RobotDescription& robot_;
   std::map<std::string, Part> parts_;
-  std::map<std::string, Leg> foot_leg_;
+  std::map<std::string, std::size_t> foot_leg_;
   std::ostringstream& x_;
   std::vector<Collider> colliders_;
 
-  bool fin_ray(Leg leg) const { return world_.leg_setup != LegSetup::NL && group_of(leg) == LegGroup::Front; }
-  bool silicone(Leg leg) const { return world_.leg_setup == LegSetup::FLSM && group_of(leg) == LegGroup::Hind; }
+  bool fin_ray(std::size_t leg) const { return has_tarsus(world_.leg_setup, robot_.legs[leg].role); }
+  bool silicone(std::size_t leg) const { return has_soft_pad(world_.leg_setup, robot_.legs[leg].role); }
 
   void body_contents(const Body& b, const std::string& mjcf_name) {
     x_ << "      <inertial pos=\"" << text(b.com_m) << "\" mass=\"" << number(b.mass_kg) << "\" diaginertia=\""
@@ -260,15 +260,15 @@ class RobotWriter {
   }
 
   void write_leg_joint(const Body& b) {
-    for (std::size_t k = 0; k < kJointCount; ++k) {
-      const Leg leg = kAllLegs[k / kJointsPerLeg];
+    for (std::size_t k = 0; k < robot_.leg_joint_count(); ++k) {
+      const LegSpec& leg = robot_.legs[k / kJointsPerLeg];
       const Joint joint = kAllJoints[k % kJointsPerLeg];
       if (b.joint != leg_joint_name(leg, joint)) continue;
-      const ServoJoint& servo = robot_.legs[k];
+      const ServoJoint& servo = robot_.leg_servos[k];
       const ActuatorParams& a = robot_.actuator;
       // The servo in the joint: its rotor (armature), its back-EMF
       // (damping tau_stall / w0) and its gear friction.
-      x_ << "      <joint name=\"" << joint_name(leg, joint) << "\" type=\"hinge\" pos=\"" << text(b.joint_pos_m)
+      x_ << "      <joint name=\"" << joint_name(leg.name, joint) << "\" type=\"hinge\" pos=\"" << text(b.joint_pos_m)
          << "\" axis=\"" << text(unit(b.joint_axis)) << "\" ref=\"" << number(servo.drawn_rad) << "\" range=\""
          << number(servo.min_rad - kStopMarginRad) << " " << number(servo.max_rad + kStopMarginRad)
          << "\" armature=\"" << number(a.armature_kgm2) << "\" damping=\""
@@ -280,8 +280,8 @@ class RobotWriter {
                                 "' is neither a leg joint nor a body joint a servo holds (model_joint)");
   }
 
-  void write_foot(Leg leg, const Shape& sphere, const Part& part) {
-    const std::string n(name(leg));
+  void write_foot(std::size_t leg, const Shape& sphere, const Part& part) {
+    const std::string& n = robot_.legs[leg].name;
     if (fin_ray(leg)) {
       // The fin-ray tarsus is mounted on the foot: the sphere carries it.
       write_shape(n + "_foot_mount", sphere, part, false, Material::Rubber);
@@ -295,17 +295,17 @@ class RobotWriter {
          << "      <inertial pos=\"0 0 0\" mass=\"" << number(world_.feet.soft_pad_mass_kg) << "\" diaginertia=\""
          << text(Vec{i, i, i}) << "\"/>\n";
       pad.pos_m = {0.0, 0.0, 0.0};
-      write_shape(foot_geom_name(leg), pad, part, true, Material::Silicone);
+      write_shape(foot_geom_name(n), pad, part, true, Material::Silicone);
       colliders_.back().soft_pad = true;
       x_ << "      </body>\n";
     } else {
-      write_shape(foot_geom_name(leg), sphere, part, true, Material::Rubber);
+      write_shape(foot_geom_name(n), sphere, part, true, Material::Rubber);
     }
   }
 
   /// The tibia's direction and the FT axis, in the foot body's frame.
-  void foot_directions(Leg leg, Vec& along, Vec& across) const {
-    const Body* foot = find_body(robot_, robot_.feet[index(leg)]);
+  void foot_directions(std::size_t leg, Vec& along, Vec& across) const {
+    const Body* foot = find_body(robot_, robot_.legs[leg].foot);
     const Body* tibia = find_body(robot_, foot->parent);
     const Quat to_foot{foot->quat[0], -foot->quat[1], -foot->quat[2], -foot->quat[3]};
     const Quat inverse = normalized(to_foot);
@@ -314,9 +314,9 @@ class RobotWriter {
     across = rotate(inverse, tibia->joint_axis);
   }
 
-  void write_tarsus(Leg leg, const Vec& centre) {
+  void write_tarsus(std::size_t leg, const Vec& centre) {
     const FeetParams& f = world_.feet;
-    const std::string n(name(leg));
+    const std::string& n = robot_.legs[leg].name;
     Vec along{}, across{};
     foot_directions(leg, along, across);
     const double range = f.tarsus_range_deg * kPi / 180.0;
@@ -333,13 +333,13 @@ class RobotWriter {
        << number(range) << "\"/>\n"
        << "      <geom name=\"" << n << "_tarsus\" type=\"capsule\" fromto=\"0 0 0 " << number(f.tarsus_length_m)
        << " 0 0\" size=\"" << number(kTarsusRadiusM) << "\" mass=\"0\" material=\"tarsus\"/>\n"
-       << "      <geom name=\"" << foot_geom_name(leg) << "\" type=\"capsule\" fromto=\""
+       << "      <geom name=\"" << foot_geom_name(n) << "\" type=\"capsule\" fromto=\""
        << text(Vec{f.tarsus_length_m, -0.5 * f.tarsus_pad_width_m, 0}) << " "
        << text(Vec{f.tarsus_length_m, 0.5 * f.tarsus_pad_width_m, 0}) << "\" size=\"" << number(kTarsusPadRadiusM)
        << "\" mass=\"0\" material=\"tarsus\"/>\n"
        << "      </body>\n";
     colliders_.push_back({n + "_tarsus", Material::FinRay, true, leg, kFoot});
-    colliders_.push_back({foot_geom_name(leg), Material::FinRay, true, leg, kFoot});
+    colliders_.push_back({foot_geom_name(n), Material::FinRay, true, leg, kFoot});
   }
 
   void write_missing_mass() {
@@ -368,24 +368,32 @@ void pair(std::ostringstream& x, const std::string& g1, const std::string& g2, d
   x << "/>\n";
 }
 
-/// Legs that can touch each other: neighbours on the same side.
-bool neighbours(Leg a, Leg b) {
-  if (is_left(a) != is_left(b)) return false;
-  const int ga = static_cast<int>(index(group_of(a))), gb = static_cast<int>(index(group_of(b)));
-  return std::abs(ga - gb) == 1;
+/// Legs that can touch each other: neighbours on the same side (no leg of
+/// that side has a role between theirs: front-middle and middle-hind on
+/// ALPHA, front-hind on a robot without middle legs).
+bool neighbours(const RobotDescription& robot, std::size_t a, std::size_t b) {
+  const LegSpec& la = robot.legs[a];
+  const LegSpec& lb = robot.legs[b];
+  if (la.side != lb.side || la.role == lb.role) return false;
+  const std::size_t lo = std::min(index(la.role), index(lb.role)), hi = std::max(index(la.role), index(lb.role));
+  for (const LegSpec& other : robot.legs) {
+    if (other.side == la.side && index(other.role) > lo && index(other.role) < hi) return false;
+  }
+  return true;
 }
 
 /// Robot geoms that can touch each other: the femur, tibia and foot of
 /// neighbouring legs on one side; the tibia and foot of any leg with the
 /// body. (The coxae and femora sit at the body, in contact with its
 /// housings at every pose.)
-void self_pairs(std::ostringstream& x, const FrictionTable& t, const std::vector<Collider>& colliders) {
+void self_pairs(std::ostringstream& x, const FrictionTable& t, const RobotDescription& robot,
+                const std::vector<Collider>& colliders) {
   for (const Collider& a : colliders) {
     if (!a.on_leg || a.segment < kFemur) continue;
     for (const Collider& b : colliders) {
       if (!b.on_leg) {
         if (a.segment >= kTibia) pair(x, a.geom, b.geom, t.shell_shell);
-      } else if (b.segment >= kFemur && index(a.leg) < index(b.leg) && neighbours(a.leg, b.leg)) {
+      } else if (b.segment >= kFemur && a.leg < b.leg && neighbours(robot, a.leg, b.leg)) {
         pair(x, a.geom, b.geom, t.shell_shell);
       }
     }
@@ -394,7 +402,7 @@ void self_pairs(std::ostringstream& x, const FrictionTable& t, const std::vector
 
 /// The <contact> section: every pair of geoms that can touch, with the
 /// friction of its two materials and, with the ball, the ball's compliance.
-std::string contact_pairs(const WorldParams& p, const std::vector<Collider>& colliders) {
+std::string contact_pairs(const WorldParams& p, const RobotDescription& robot, const std::vector<Collider>& colliders) {
   const FrictionTable& t = p.friction;
   const bool rigid = p.ball_kind == BallKind::Rigid;
   const Material ball = rigid ? Material::FibreglassBall : Material::PvcBall;
@@ -417,7 +425,7 @@ std::string contact_pairs(const WorldParams& p, const std::vector<Collider>& col
   const BallSurfaceFriction& ball_on = rigid ? t.fibreglass_ball : t.pvc_ball;
   const double c_rr = ball_on.rolling_laminate + (uneven ? t.soil_rolling_added : 0.0);
   const double ball_ground = uneven ? ball_on.soil : ball_on.laminate;
-  const bool with_ball = p.object == ObjectKind::Ball;
+  const bool with_ball = p.object != ObjectKind::None;  // the ball or the cylinder
   if (with_ball) pair(x, kBallGeom, kFloorGeom, ball_ground, 6, c_rr * r, ball_ref.str(), ball_imp.str());
   const bool wall = p.terrain_kind == TerrainKind::Wall;
   if (wall && with_ball) {
@@ -432,7 +440,7 @@ std::string contact_pairs(const WorldParams& p, const std::vector<Collider>& col
     }
     if (wall) pair(x, g.geom, kWallGeom, friction_between(t, g.material, Material::Wall));
   }
-  self_pairs(x, t, colliders);
+  self_pairs(x, t, robot, colliders);
   x << "  </contact>\n";
   return x.str();
 }
@@ -492,6 +500,25 @@ std::string header(const WorldParams& p, const RobotDescription& robot) {
   return x.str();
 }
 
+/// The cylinder, in the ball's place and under its names (the object of
+/// the rolling task): a free body whose z axis, the cylinder's, lies along
+/// world y, across the rolling direction (-x). A thin-walled open tube:
+/// I = m r^2 about its axis, m (r^2 / 2 + l^2 / 12) across it.
+std::string cylinder_body(const WorldParams& p) {
+  const double m = p.ball.mass_kg, r = 0.5 * p.ball.diameter_m, l = p.cylinder_length_m;
+  const double axial = m * r * r, across = m * (0.5 * r * r + l * l / 12.0);
+  std::ostringstream x;
+  x.precision(9);
+  x << "    <body name=\"" << kBallBody << "\" pos=\"" << text(Vec{0, 0, r}) << "\" quat=\""
+    << text(axis_angle({1, 0, 0}, 0.5 * kPi)) << "\">\n"
+    << "      <freejoint name=\"ball_free\"/>\n"
+    << "      <inertial pos=\"0 0 0\" mass=\"" << m << "\" diaginertia=\"" << text(Vec{across, across, axial}) << "\"/>\n"
+    << "      <geom name=\"" << kBallGeom << "\" type=\"cylinder\" size=\"" << r << " " << 0.5 * l
+    << "\" material=\"ball\" mass=\"0\"/>\n"
+    << "    </body>\n";
+  return x.str();
+}
+
 std::string terrain_and_ball(const WorldParams& p) {
   const BallParams& ball = p.ball;
   const double ball_r = 0.5 * ball.diameter_m;
@@ -519,7 +546,8 @@ std::string terrain_and_ball(const WorldParams& p) {
       << "\" pos=\"" << text(Vec{-d, 0.0, 0.4}) << "\" quat=\"" << text(axis_angle({0, 0, 1}, a))
       << "\" rgba=\"0.75 0.75 0.8 1\"/>\n";
   }
-  if (p.object != ObjectKind::Ball) return x.str();
+  if (p.object == ObjectKind::None) return x.str();
+  if (p.object == ObjectKind::Cylinder) return x.str() + cylinder_body(p);
   // The ball: a free body with a thin shell's inertia; its compliance is set
   // on its contact pairs.
   const double shell_inertia = 2.0 / 3.0 * ball.mass_kg * ball_r * ball_r;
@@ -537,10 +565,11 @@ std::string actuators(const RobotDescription& robot) {
   std::ostringstream x;
   x.precision(9);
   x << "  <actuator>\n";
-  for (Leg leg : kAllLegs) {
+  for (std::size_t leg = 0; leg < robot.leg_count(); ++leg) {
     for (Joint j : kAllJoints) {
-      const ServoJoint& range = robot.legs[joint_index(leg, j)];
-      x << "    <position name=\"" << joint_name(leg, j) << "\" joint=\"" << joint_name(leg, j)
+      const ServoJoint& range = robot.leg_servos[joint_index(leg, j)];
+      const std::string n = joint_name(robot.legs[leg].name, j);
+      x << "    <position name=\"" << n << "\" joint=\"" << n
         << "\" ctrlrange=\"" << range.min_rad << " " << range.max_rad << "\"/>\n";
     }
   }
@@ -583,15 +612,17 @@ double friction_between(const FrictionTable& t, Material robot, Material surface
   }
 }
 
-double leg_setup_mass_kg(const WorldParams& p) {
+double leg_setup_mass_kg(const WorldParams& p, const RobotDescription& robot) {
   double added = 0.0;
-  if (p.leg_setup != LegSetup::NL) added += 2.0 * p.feet.tarsus_mass_kg;
-  if (p.leg_setup == LegSetup::FLSM) added += 2.0 * p.feet.soft_pad_mass_kg;
+  for (const LegSpec& leg : robot.legs) {
+    if (has_tarsus(p.leg_setup, leg.role)) added += p.feet.tarsus_mass_kg;
+    if (has_soft_pad(p.leg_setup, leg.role)) added += p.feet.soft_pad_mass_kg;
+  }
   return added;
 }
 
 double missing_mass_kg(const WorldParams& p, const RobotDescription& robot) {
-  return robot.total_mass_kg - bodies_mass_kg(robot) - leg_setup_mass_kg(p);
+  return robot.total_mass_kg - bodies_mass_kg(robot) - leg_setup_mass_kg(p, robot);
 }
 
 std::vector<float> terrain_elevations(const TerrainParams& t, std::uint64_t seed) {
@@ -637,9 +668,9 @@ std::vector<float> terrain_elevations(const TerrainParams& t, std::uint64_t seed
   return out;
 }
 
-std::string joint_name(Leg leg, Joint joint) { return leg_joint_name(leg, joint); }
+std::string joint_name(const std::string& leg, Joint joint) { return leg + "_" + std::string(name(joint)); }
 
-std::string foot_geom_name(Leg leg) { return std::string(name(leg)) + "_foot"; }
+std::string foot_geom_name(const std::string& leg) { return leg + "_foot"; }
 
 std::string build_world_mjcf(const WorldParams& p, const RobotDescription& robot) {
   if (const std::string problem = validate(robot); !problem.empty()) {
@@ -650,7 +681,7 @@ std::string build_world_mjcf(const WorldParams& p, const RobotDescription& robot
   x << header(p, robot) << "  <worldbody>\n" << terrain_and_ball(p);
   RobotWriter writer(p, robot, x);
   writer.write(0.5 * p.ball.diameter_m);
-  x << "  </worldbody>\n" << contact_pairs(p, writer.colliders()) << actuators(robot) << "</mujoco>\n";
+  x << "  </worldbody>\n" << contact_pairs(p, robot, writer.colliders()) << actuators(robot) << "</mujoco>\n";
   return x.str();
 }
 

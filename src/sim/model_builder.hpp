@@ -9,9 +9,16 @@
 
 namespace scarab::sim {
 
+/// The leg setups (paper): fin-ray tarsi on the front legs (FL, FL+SM),
+/// silicone pads on the hind legs (FL+SM).
+constexpr bool has_tarsus(LegSetup setup, LegGroup role) { return setup != LegSetup::NL && role == LegGroup::Front; }
+constexpr bool has_soft_pad(LegSetup setup, LegGroup role) { return setup == LegSetup::FLSM && role == LegGroup::Hind; }
+
 /// Names used in the generated model (bodies, joints, actuators, geoms).
-std::string joint_name(Leg leg, Joint joint);
-std::string foot_geom_name(Leg leg);
+/// "L1_BC": a leg joint and its actuator (the robot file's leg name).
+std::string joint_name(const std::string& leg, Joint joint);
+/// "L1_foot": the geom whose contacts are the foot's.
+std::string foot_geom_name(const std::string& leg);
 inline constexpr const char* kTorsoBody = "torso";
 inline constexpr const char* kBallBody = "ball";
 inline constexpr const char* kBallGeom = "ball";
@@ -43,7 +50,7 @@ double terrain_elevation_range_m(const TerrainParams& terrain);
 
 /// What the leg setup adds to the robot file's robot (tarsi, silicone
 /// pads), kg; the missing mass is what the total leaves after it.
-double leg_setup_mass_kg(const WorldParams& params);
+double leg_setup_mass_kg(const WorldParams& params, const RobotDescription& robot);
 /// The missing mass block's mass in this world, kg: the robot's total less
 /// its bodies and the leg setup's additions (positive: check_scenario).
 double missing_mass_kg(const WorldParams& params, const RobotDescription& robot);

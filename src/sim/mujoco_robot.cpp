@@ -26,7 +26,7 @@ PlantReading MujocoRobot::read() {
 
 JointArray MujocoRobot::joint_angles() const {
   JointArray q{};
-  for (Leg leg : kAllLegs) {
+  for (std::size_t leg = 0; leg < world_.leg_count(); ++leg) {
     for (Joint j : kAllJoints) q[joint_index(leg, j)] = world_.joint_angle(leg, j);
   }
   return q;

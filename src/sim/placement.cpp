@@ -73,14 +73,12 @@ double first_touching_x(World& world, double gap_m, std::size_t stride) {
 
 }  // namespace
 
-void place_robot(World& world, const JointArray& posture, const Placement& placement) {
+void place_robot(World& world, const JointArray& posture, const Placement& placement, const PerLeg<bool>& ground_feet) {
   if (!world.has_ball()) throw SimError("the rolling placement needs a ball (world.object: ball)");
   mjModel* m = world.model();
   mjData* d = world.data();
   mj_resetData(m, d);
   world.set_joint_angles(posture);
-  std::array<int, kLegCount> feet{};
-  for (Leg leg : kAllLegs) feet[index(leg)] = mj_name2id(m, mjOBJ_GEOM, foot_geom_name(leg).c_str());
 
   // Ball resting on the ground at the origin (on uneven ground: raised in
   // 1 mm steps until it clears the terrain; it then drops less than 1 mm).
@@ -110,7 +108,10 @@ void place_robot(World& world, const JointArray& posture, const Placement& place
   // (mean ground level; on uneven ground the loop below raises it clear).
   mj_kinematics(m, d);
   double lowest = 1e9;
-  for (Leg leg : {Leg::L1, Leg::R1}) lowest = std::min(lowest, geom_bottom(m, d, feet[index(leg)]));
+  for (std::size_t leg = 0; leg < world.leg_count(); ++leg) {
+    if (ground_feet[leg]) lowest = std::min(lowest, geom_bottom(m, d, world.foot_geom(leg)));
+  }
+  if (!(lowest < 1e9)) throw SimError("the rolling placement needs a leg on the ground (a front leg)");
   torso[2] -= lowest - placement.gap_m;
   // Then approach the ball from the robot's side until any part of the robot
   // comes within the gap of it: the posture leans on the ball as it is.

@@ -17,7 +17,9 @@ struct Placement {
   int approach_stride = 10;
 };
 
-/// Resets the world's state and places the robot (no settling).
-void place_robot(World& world, const JointArray& posture, const Placement& placement);
+/// Resets the world's state and places the robot (no settling): lowered
+/// until the lowest of the `ground_feet` (the legs the task stands on the
+/// ground: the front legs while rolling) touches, then against the ball.
+void place_robot(World& world, const JointArray& posture, const Placement& placement, const PerLeg<bool>& ground_feet);
 
 }  // namespace scarab::sim

@@ -112,7 +112,9 @@ World::World(const WorldParams& params, const RobotDescription& robot, std::uint
     const int field = require_id(model_, mjOBJ_HFIELD, kTerrainField);
     std::memcpy(model_->hfield_data + model_->hfield_adr[field], h.data(), h.size() * sizeof(float));
   }
-  bind();
+  std::vector<std::string> legs;
+  for (const LegSpec& leg : robot.legs) legs.push_back(leg.name);
+  bind(legs);
 }
 
 World::World(const std::string& model_path) {
@@ -124,7 +126,20 @@ World::World(const std::string& model_path) {
   // Saving needs the document: keep the file's text.
   std::ifstream in(model_path);
   mjcf_.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-  bind();
+  // The legs, in the order of their actuators: "<leg>_BC" starts one.
+  std::vector<std::string> legs;
+  const std::string bc_suffix = "_" + std::string(name(Joint::BC));
+  for (int a = 0; a < model_->nu; ++a) {
+    const std::string n = mj_id2name(model_, mjOBJ_ACTUATOR, a) ? mj_id2name(model_, mjOBJ_ACTUATOR, a) : "";
+    if (n.size() > bc_suffix.size() && n.compare(n.size() - bc_suffix.size(), bc_suffix.size(), bc_suffix) == 0) {
+      legs.push_back(n.substr(0, n.size() - bc_suffix.size()));
+    }
+  }
+  if (legs.empty() || legs.size() > kMaxLegs) {
+    throw SimError(model_path + ": " + std::to_string(legs.size()) + " legs (actuators named <leg>_BC; allowed: 1 to " +
+                   std::to_string(kMaxLegs) + ")");
+  }
+  bind(legs);
 }
 
 World::~World() {
@@ -132,18 +147,19 @@ World::~World() {
   if (model_) mj_deleteModel(model_);
 }
 
-void World::bind() {
+void World::bind(const std::vector<std::string>& leg_names) {
   const mjModel* m = model_;
-  for (Leg leg : kAllLegs) {
+  leg_count_ = leg_names.size();
+  for (std::size_t leg = 0; leg < leg_count_; ++leg) {
     for (Joint j : kAllJoints) {
       const std::size_t k = joint_index(leg, j);
-      const std::string n = joint_name(leg, j);
+      const std::string n = joint_name(leg_names[leg], j);
       actuator_[k] = require_id(m, mjOBJ_ACTUATOR, n);
       const int joint = require_id(m, mjOBJ_JOINT, n);
       joint_qpos_[k] = m->jnt_qposadr[joint];
       joint_dof_[k] = m->jnt_dofadr[joint];
     }
-    foot_geom_[index(leg)] = require_id(m, mjOBJ_GEOM, foot_geom_name(leg));
+    foot_geom_[leg] = require_id(m, mjOBJ_GEOM, foot_geom_name(leg_names[leg]));
   }
   torso_body_ = require_id(m, mjOBJ_BODY, kTorsoBody);
   // A world without a ball (the walking task) has neither: -1.
@@ -177,13 +193,13 @@ void World::set_joint_targets(const JointArray& targets) {
   goal_ = targets;
   if (profile_velocity_radps_ > 0.0) return;  // the profile takes the set points there
   set_point_ = targets;
-  for (std::size_t k = 0; k < kJointCount; ++k) data_->ctrl[actuator_[k]] = targets[k];
+  for (std::size_t k = 0; k < leg_count_ * kJointsPerLeg; ++k) data_->ctrl[actuator_[k]] = targets[k];
 }
 
 void World::step() {
   if (profile_velocity_radps_ > 0.0) {
     const double dt = model_->opt.timestep;
-    for (std::size_t k = 0; k < kJointCount; ++k) {
+    for (std::size_t k = 0; k < leg_count_ * kJointsPerLeg; ++k) {
       profile_step(profile_[k], goal_[k], profile_velocity_radps_, profile_acceleration_radps2_, dt);
       set_point_[k] = profile_[k].position;
       data_->ctrl[actuator_[k]] = set_point_[k];
@@ -205,12 +221,12 @@ void World::set_torso_push(const Vec3& force_n) {
   f[2] = force_n.z;
 }
 
-double World::joint_angle(Leg leg, Joint joint) const {
+double World::joint_angle(std::size_t leg, Joint joint) const {
   return data_->qpos[joint_qpos_[joint_index(leg, joint)]];
 }
 
 void World::set_joint_angles(const JointArray& angles) {
-  for (std::size_t k = 0; k < kJointCount; ++k) {
+  for (std::size_t k = 0; k < leg_count_ * kJointsPerLeg; ++k) {
     data_->qpos[joint_qpos_[k]] = angles[k];
     data_->qvel[joint_dof_[k]] = 0.0;
     profile_[k] = {angles[k], 0.0};
@@ -270,13 +286,13 @@ void World::stand_on_ground(const JointArray& angles, double x_m) {
   mj_forward(model_, data_);
 }
 
-std::vector<std::array<Vec3, kLegCount>> World::foot_positions_at(const std::vector<JointArray>& angle_sets) const {
+std::vector<PerLeg<Vec3>> World::foot_positions_at(const std::vector<JointArray>& angle_sets) const {
   std::unique_ptr<mjData, void (*)(mjData*)> scratch(mj_makeData(model_), &mj_deleteData);
   if (!scratch) throw SimError("cannot allocate MuJoCo data for forward kinematics");
   mj_copyData(scratch.get(), model_, data_);
-  std::vector<std::array<Vec3, kLegCount>> feet(angle_sets.size());
+  std::vector<PerLeg<Vec3>> feet(angle_sets.size());
   for (std::size_t s = 0; s < angle_sets.size(); ++s) {
-    for (std::size_t k = 0; k < kJointCount; ++k) scratch->qpos[joint_qpos_[k]] = angle_sets[s][k];
+    for (std::size_t k = 0; k < leg_count_ * kJointsPerLeg; ++k) scratch->qpos[joint_qpos_[k]] = angle_sets[s][k];
     mj_kinematics(model_, scratch.get());
     feet[s] = feet_in(scratch.get());
   }
@@ -287,16 +303,16 @@ bool World::ball_touches_wall() const {
   return wall_geom_ >= 0 && any_contact([&](int g, int other) { return g == ball_geom_ && other == wall_geom_; });
 }
 
-std::array<Vec3, kLegCount> World::feet_in(const mjData* d) const {
-  std::array<Vec3, kLegCount> feet{};
-  for (Leg leg : kAllLegs) {
-    const mjtNum* p = d->geom_xpos + 3 * foot_geom_[index(leg)];
-    feet[index(leg)] = {p[0], p[1], p[2]};
+PerLeg<Vec3> World::feet_in(const mjData* d) const {
+  PerLeg<Vec3> feet{};
+  for (std::size_t leg = 0; leg < leg_count_; ++leg) {
+    const mjtNum* p = d->geom_xpos + 3 * foot_geom_[leg];
+    feet[leg] = {p[0], p[1], p[2]};
   }
   return feet;
 }
 
-std::array<Vec3, kLegCount> World::foot_positions() const { return feet_in(data_); }
+PerLeg<Vec3> World::foot_positions() const { return feet_in(data_); }
 
 void World::imu_roll_pitch_deg(double& roll, double& pitch) const {
   const mjtNum* R = data_->xmat + 9 * torso_body_;  // row-major, columns = body axes in world
@@ -359,11 +375,11 @@ bool World::state_is_finite() const {
 
 FeetReading World::feet() const {
   FeetReading out{};
-  std::array<Vec3, kLegCount> weighted{};
+  PerLeg<Vec3> weighted{};
   mjtNum force[6];
   for (int c = 0; c < data_->ncon; ++c) {
     const mjContact& con = data_->contact[c];
-    for (std::size_t leg = 0; leg < kLegCount; ++leg) {
+    for (std::size_t leg = 0; leg < leg_count_; ++leg) {
       const int foot = foot_geom_[leg];
       if (con.geom1 != foot && con.geom2 != foot) continue;
       const int other = con.geom1 == foot ? con.geom2 : con.geom1;
@@ -385,8 +401,8 @@ FeetReading World::feet() const {
       }
     }
   }
-  const std::array<Vec3, kLegCount> centres = feet_in(data_);
-  for (std::size_t leg = 0; leg < kLegCount; ++leg) {
+  const PerLeg<Vec3> centres = feet_in(data_);
+  for (std::size_t leg = 0; leg < leg_count_; ++leg) {
     const double load = out.ground_load_n[leg];
     out.ground_load_point[leg] = load > 0.0 ? Vec3{weighted[leg].x / load, weighted[leg].y / load, weighted[leg].z / load}
                                             : centres[leg];
@@ -406,7 +422,7 @@ bool World::body_touches_ball() const {
 
 double World::actuator_positive_power_w() const {
   double power = 0.0;
-  for (std::size_t k = 0; k < kJointCount; ++k) {
+  for (std::size_t k = 0; k < leg_count_ * kJointsPerLeg; ++k) {
     const double p = data_->actuator_force[actuator_[k]] * data_->qvel[joint_dof_[k]];
     if (p > 0.0) power += p;
   }

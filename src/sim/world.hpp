@@ -34,17 +34,17 @@ struct Vec3 {
 
 struct FeetReading {
   /// What each foot touches (the ball wins over the ground if both).
-  std::array<FootContact, kLegCount> contact{};
+  PerLeg<FootContact> contact{};
   /// Normal force of each foot's contacts (ground and ball), N.
-  std::array<double, kLegCount> normal_force_n{};
+  PerLeg<double> normal_force_n{};
   /// Vertical load of each foot on the ball and on the ground: the upward
   /// component (world z) of the contact force on the foot, N (Fig. 3).
-  std::array<double, kLegCount> ball_load_n{};
-  std::array<double, kLegCount> ground_load_n{};
+  PerLeg<double> ball_load_n{};
+  PerLeg<double> ground_load_n{};
   /// Where each foot's ground load acts: the contacts' points weighted by
   /// their vertical load, m (world); the foot geom's centre if none. A
   /// tarsus touches the ground away from its centre.
-  std::array<Vec3, kLegCount> ground_load_point{};
+  PerLeg<Vec3> ground_load_point{};
 };
 
 class World {
@@ -83,7 +83,7 @@ class World {
   /// changed (a push; zero by default). Nothing is ever applied to the ball.
   void set_torso_push(const Vec3& force_n);
   /// Joint angles, radians, in the controller's convention.
-  double joint_angle(Leg leg, Joint joint) const;
+  double joint_angle(std::size_t leg, Joint joint) const;
   /// Sets joint angles and zero velocities (initial posture); the servos'
   /// profiles start there, at rest.
   void set_joint_angles(const JointArray& angles);
@@ -136,9 +136,9 @@ class World {
   /// Where the feet would be (world frame, m) with the leg joints at each of
   /// these angle sets and everything else as it is now: forward kinematics on
   /// a scratch copy of the state, so the world itself is not changed.
-  std::vector<std::array<Vec3, kLegCount>> foot_positions_at(const std::vector<JointArray>& angle_sets) const;
+  std::vector<PerLeg<Vec3>> foot_positions_at(const std::vector<JointArray>& angle_sets) const;
   /// Where the feet are now (the foot geoms' centres, world frame, m).
-  std::array<Vec3, kLegCount> foot_positions() const;
+  PerLeg<Vec3> foot_positions() const;
 
   /// Each foot's contact and normal force, from one pass over MuJoCo's
   /// contact list.
@@ -158,6 +158,11 @@ class World {
   int warning_count() const;
   std::string first_warning() const;
 
+  /// The robot's legs (the robot file's; those of a loaded model, found by
+  /// their actuators' names).
+  std::size_t leg_count() const { return leg_count_; }
+  /// The geom of leg `leg`'s foot.
+  int foot_geom(std::size_t leg) const { return foot_geom_[leg]; }
   int torso_body() const { return torso_body_; }
   int ball_body() const { return ball_body_; }
   /// False in a world without a ball (WorldParams::object none): its
@@ -168,9 +173,11 @@ class World {
   int ball_qpos() const { return ball_qpos_; }
 
  private:
-  void bind();
+  /// Finds the legs' joints, actuators and feet by the names the model
+  /// builder gives them (the legs in this order).
+  void bind(const std::vector<std::string>& leg_names);
   /// The feet's positions in a state (data_ or a scratch copy).
-  std::array<Vec3, kLegCount> feet_in(const mjData* d) const;
+  PerLeg<Vec3> feet_in(const mjData* d) const;
   /// True if some contact now satisfies touching(geom, other geom), tried
   /// both ways round.
   template <class Touching>
@@ -185,18 +192,19 @@ class World {
   mjModel* model_ = nullptr;
   mjData* data_ = nullptr;
   std::string mjcf_;
-  std::array<int, kJointCount> actuator_{};
-  std::array<int, kJointCount> joint_qpos_{};
-  std::array<int, kJointCount> joint_dof_{};
-  std::array<int, kLegCount> foot_geom_{};
+  std::array<int, kMaxJoints> actuator_{};
+  std::array<int, kMaxJoints> joint_qpos_{};
+  std::array<int, kMaxJoints> joint_dof_{};
+  PerLeg<int> foot_geom_{};
   /// The servos' profile limits (rad/s, rad/s^2; velocity 0: no profile),
   /// from the model's custom numeric kServoProfileNumeric.
   double profile_velocity_radps_ = 0.0, profile_acceleration_radps2_ = 0.0;
   JointArray goal_{};
   JointArray set_point_{};
-  std::array<ProfileState, kJointCount> profile_{};
+  std::array<ProfileState, kMaxJoints> profile_{};
   int torso_body_ = -1, ball_body_ = -1, ball_geom_ = -1, floor_geom_ = -1, wall_geom_ = -1;
   int torso_qpos_ = -1, ball_qpos_ = -1;
+  std::size_t leg_count_ = 0;
 };
 
 /// Installs MuJoCo error and warning handlers that never wait for input:

@@ -101,9 +101,13 @@ struct BallParams {
 /// The preset of a ball kind (paper section 2.2).
 BallParams ball_preset(BallKind kind);
 
-/// The object of the task: the ball (rolling), or none (walking).
-enum class ObjectKind { Ball, None };
-inline constexpr std::array<std::string_view, 2> kObjectKindNames = {"ball", "none"};
+/// The object of the task: the ball or a cylinder (rolling), or none
+/// (walking). The cylinder is the ball's kind (material, compliance,
+/// friction), diameter and mass as a thin-walled tube lying across the
+/// rolling direction, cylinder_length_m long (our choice: the authors'
+/// quadruped rolls a cylinder in a scene that is not public).
+enum class ObjectKind { Ball, None, Cylinder };
+inline constexpr std::array<std::string_view, 3> kObjectKindNames = {"ball", "none", "cylinder"};
 
 enum class TerrainKind { Flat, Uneven, Wall };
 inline constexpr std::array<std::string_view, 3> kTerrainKindNames = {"flat", "uneven", "wall"};
@@ -202,6 +206,9 @@ struct WorldParams {
   /// With none, the world has no ball (and nothing of the ball's: its
   /// contact pairs, its mass); the ball's readings are NaN.
   ObjectKind object = ObjectKind::Ball;
+  /// The cylinder's length along its axis, m (world.object cylinder; ours:
+  /// as long as it is wide). Range [0.05, 3].
+  double cylinder_length_m = 0.6;
   BallKind ball_kind = BallKind::Soft;
   TerrainKind terrain_kind = TerrainKind::Flat;
   LegSetup leg_setup = LegSetup::FL;

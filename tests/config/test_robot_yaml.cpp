@@ -3,9 +3,11 @@
 #include "config/robot_yaml.hpp"
 #include "config/yaml_io.hpp"
 #include "support/temp_dir.hpp"
+#include "support/alpha_legs.hpp"
 
 namespace scarab::config {
 namespace {
+using namespace scarab::alpha;  // ALPHA's legs by name
 
 TEST(RobotYaml, TheBuiltInAlphaIsTheCommittedFile) {
   const RobotDescription file = load_robot_file(SCARAB_SOURCE_DIR "/configs/robots/alpha.yaml");
@@ -19,7 +21,7 @@ TEST(RobotYaml, RoundTrip) {
   const auto dir = testing::make_temp_dir();
   RobotDescription r = alpha_robot_description();
   r.port = "/dev/ttyUSB3";
-  r.legs[4].direction = -1;
+  r.leg_servos[4].direction = -1;
   r.bodies[3].mass_kg = 0.25;
   r.bodies[3].shapes[0].size_m[1] = 1.0 / 3.0;
   testing::write_file(dir / "robot.yaml", robot_description_to_yaml(r));
@@ -31,8 +33,8 @@ TEST(RobotYaml, AFileThatChangesSomeFieldsKeepsTheRest) {
   testing::write_file(dir / "wiring.yaml",
                       "robot:\n  joints:\n    L1:\n      BC: {id: 91}\n  bodies:\n    Thorax: {mass_kg: 0.5}\n");
   const RobotDescription r = load_robot_description((dir / "wiring.yaml").string(), alpha_robot_description());
-  EXPECT_EQ(r.legs[0].id, 91);
-  EXPECT_EQ(r.legs[1].id, alpha_robot_description().legs[1].id);
+  EXPECT_EQ(r.leg_servos[0].id, 91);
+  EXPECT_EQ(r.leg_servos[1].id, alpha_robot_description().leg_servos[1].id);
   EXPECT_EQ(find_body(r, "Thorax")->mass_kg, 0.5);
   EXPECT_EQ(find_body(r, "Thorax")->shapes.size(), find_body(alpha_robot_description(), "Thorax")->shapes.size());
   EXPECT_EQ(r.bodies.size(), alpha_robot_description().bodies.size());
@@ -62,9 +64,26 @@ TEST(RobotYaml, BadFilesNameFileAndField) {
   expect_error("robot:\n  bodies:\n    Thorax: {joint_axis: [0, 0, 0]}\n", "robot.bodies.Thorax.joint_axis: zero");
   expect_error("robot:\n  bodies:\n    Tips0: {mass_kg: -1}\n", "robot.bodies.Tips0.mass_kg");
   expect_error("robot:\n  bodies:\n    Tips0: {com_m: [0, 0]}\n", "robot.bodies.Tips0.com_m: expected a list of 3 numbers");
-  expect_error("robot:\n  feet: {L1: Tips9}\n", "robot.feet.L1: 'Tips9' is no body");
+  expect_error("robot:\n  legs:\n    L1: {foot: Tips9}\n", "robot.legs.L1.foot: 'Tips9' is no body");
+  expect_error("robot:\n  legs:\n    L1: {side: up}\n", "robot.legs.L1.side");
+  expect_error("robot:\n  legs:\n    L1: {role: tail}\n", "robot.legs.L1.role");
+  expect_error("robot:\n  legs:\n    L1: {phase_group: 3}\n", "robot.legs: phase groups");
+  expect_error("robot:\n  legs:\n    L4: {foot: Tips0}\n", "robot.legs: 7 legs (allowed: 1 to 6)");
+  expect_error("robot:\n  joints:\n    L4:\n      BC: {id: 3}\n", "robot.joints.L4: unknown key");
   expect_error("robot:\n  total_mass_kg: 3\n", "robot.total_mass_kg: 3.000000 kg is not more than the bodies' 3.1596");
   expect_error("robot:\n  joints:\n    L2:\n      CF: {drawn_rad: 0.5}\n", "robot.joints.L2.CF.drawn_rad: outside");
+}
+
+TEST(RobotYaml, AlphasLegsAreInTheOrderTheTestsNameThem) {
+  const RobotDescription r = alpha_robot_description();
+  ASSERT_EQ(r.leg_count(), kLegCount);
+  for (Leg leg : kAllLegs) {
+    const LegSpec& spec = r.legs[index(leg)];
+    EXPECT_EQ(spec.name, name(leg));
+    EXPECT_EQ(spec.role, group_of(leg)) << spec.name;
+    EXPECT_EQ(spec.side, is_left(leg) ? Side::Left : Side::Right) << spec.name;
+    EXPECT_EQ(spec.phase_group, contains(kFirstTripod, leg) ? 0 : 1) << spec.name;
+  }
 }
 
 TEST(RobotYaml, AWholeRobotFileMustListEveryLegJoint) {

@@ -12,8 +12,10 @@
 #include "core/controller.hpp"
 #include "runtime/control_loop.hpp"
 #include "runtime/plant_faults.hpp"
+#include "support/alpha_legs.hpp"
 
 namespace {
+using namespace scarab::alpha;  // ALPHA's legs by name
 std::atomic<long> g_allocations{0};
 }
 
@@ -43,8 +45,7 @@ TEST(Allocation, StepMakesNoHeapAllocation) {
                               ControllerVariant::LcpgRoll, ControllerVariant::LcpgPitch}) {
     ControllerParams p;
     p.variant = v;
-    BallRollingController c{p, alpha_robot_description().legs};
-    BallRollingController::signal_names();  // built once, outside the loop
+    BallRollingController c{p, alpha::layout()};
     const long before = g_allocations.load();
     double sum = 0.0;
     for (int t = 0; t < 20000; ++t) {

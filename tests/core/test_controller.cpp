@@ -11,9 +11,11 @@
 #include "config/robot_yaml.hpp"
 #include "core/controller.hpp"
 #include "core/gait.hpp"
+#include "support/alpha_legs.hpp"
 
 namespace scarab {
 namespace {
+using namespace scarab::alpha;  // ALPHA's legs by name
 
 constexpr int kStartup = 300;  // steps before the gait is in its steady state
 
@@ -33,7 +35,7 @@ std::vector<long> upward_crossings(const std::vector<std::array<double, kLegCoun
 }
 
 TEST(Controller, TripodsRunInAntiPhaseAndLegsWithinATripodInPhase) {
-  BallRollingController c{ControllerParams{}, alpha_robot_description().legs};
+  BallRollingController c{ControllerParams{}, alpha::layout()};
   std::vector<std::array<double, kLegCount>> o0;
   for (int t = 0; t < 1500; ++t) {
     c.step({});
@@ -67,7 +69,7 @@ TEST(Controller, TheFirstTripodRunsTauStepsAtTheWalkingMiBeforeTheFirstStep) {
   // at their initial outputs. From the first step on, all run at the
   // rolling MI.
   ControllerParams p;
-  BallRollingController c{p, alpha_robot_description().legs};
+  BallRollingController c{p, alpha::layout()};
   CpgState ahead = cpg_initial_state(p.cpg), waiting = cpg_initial_state(p.cpg);
   for (int t = 0; t < p.tripod_delay_steps; ++t) cpg_step(p.cpg, p.cpg.startup_modulatory_input, ahead);
   for (Leg leg : kAllLegs) {
@@ -132,7 +134,7 @@ TEST(Controller, ItsOutputsSpanWhatTheAuthorsRealRobotNetworkGives) {
   // drive) and down = tanh P12, over the steady state; the front BC then
   // swings 0.5 x that about its 0.1 rad bias: about +-13 degrees.
   const ControllerParams p;
-  BallRollingController c{p, alpha_robot_description().legs};
+  BallRollingController c{p, alpha::layout()};
   double lo = 1.0, hi = -1.0, bc_lo = 10.0, bc_hi = -10.0;
   std::vector<std::array<double, kLegCount>> o0;
   for (int t = 0; t < 3000; ++t) {
@@ -159,7 +161,7 @@ TEST(Controller, ItsOutputsSpanWhatTheAuthorsRealRobotNetworkGives) {
 
 TEST(Controller, StanceIsLongerThanSwingAndFrontLegsWalkBackward) {
   const ControllerParams p;
-  BallRollingController c{p, alpha_robot_description().legs};
+  BallRollingController c{p, alpha::layout()};
   const auto stats = gait_stats(c, kStartup + 20 * 34);
   for (Leg leg : kAllLegs) {
     const GaitStats& s = stats[index(leg)];
@@ -182,8 +184,8 @@ TEST(Controller, StanceIsLongerThanSwingAndFrontLegsWalkBackward) {
 TEST(Controller, RollWithinTheDeadBandChangesNothing) {
   ControllerParams p;
   p.roc.imu_filter_alpha = 1.0;
-  BallRollingController roc{p, alpha_robot_description().legs};
-  BallRollingController lcpg{with_variant(ControllerVariant::Lcpg), alpha_robot_description().legs};
+  BallRollingController roc{p, alpha::layout()};
+  BallRollingController lcpg{with_variant(ControllerVariant::Lcpg), alpha::layout()};
   for (int t = 0; t < 400; ++t) {
     const double roll = 10.0 * std::sin(0.05 * t);  // never beyond +-10
     EXPECT_EQ(roc.step({roll, 0.0}), lcpg.step({})) << t;
@@ -196,8 +198,8 @@ TEST(Controller, RollStretchesTheLowSidesFrontLegAndHoldsTheOthers) {
   p.roc.imu_filter_alpha = 1.0;
   p.roc.k_cf_rad_per_deg = 0.02;
   p.roc.k_ft_rad_per_deg = 0.04;
-  BallRollingController roc{p, alpha_robot_description().legs};
-  BallRollingController lcpg{with_variant(ControllerVariant::Lcpg), alpha_robot_description().legs};
+  BallRollingController roc{p, alpha::layout()};
+  BallRollingController lcpg{with_variant(ControllerVariant::Lcpg), alpha::layout()};
   const JointArray bias = lcpg.posture();
   for (int t = 0; t < 400; ++t) {
     // Left side down 15 degrees: e_phi = 0 - (-15) = 15, m_L = 5 (Eq. 3);
@@ -211,8 +213,8 @@ TEST(Controller, RollStretchesTheLowSidesFrontLegAndHoldsTheOthers) {
     EXPECT_EQ(roc.signal("roll_active"), 1.0);
     const auto cf = [](Leg l) { return joint_index(l, Joint::CF); };
     const auto ft = [](Leg l) { return joint_index(l, Joint::FT); };
-    EXPECT_NEAR(q[cf(Leg::L1)], std::min(free[cf(Leg::L1)] + 0.02 * 5.0, roc.limits()[cf(Leg::L1)].max_rad), 1e-12);
-    EXPECT_NEAR(q[ft(Leg::L1)], std::min(free[ft(Leg::L1)] + 0.04 * 5.0, roc.limits()[ft(Leg::L1)].max_rad), 1e-12);
+    EXPECT_NEAR(q[cf(Leg::L1)], std::min(free[cf(Leg::L1)] + 0.02 * 5.0, roc.legs().joints[cf(Leg::L1)].max_rad), 1e-12);
+    EXPECT_NEAR(q[ft(Leg::L1)], std::min(free[ft(Leg::L1)] + 0.04 * 5.0, roc.legs().joints[ft(Leg::L1)].max_rad), 1e-12);
     EXPECT_EQ(q[cf(Leg::R1)], free[cf(Leg::R1)]);
     EXPECT_EQ(q[ft(Leg::R1)], free[ft(Leg::R1)]);
     for (Leg leg : {Leg::L2, Leg::L3, Leg::R2, Leg::R3}) {
@@ -227,8 +229,8 @@ TEST(Controller, PitchScaleFactorsScaleTheBcAmplitudes) {
   ControllerParams p;
   p.roc.imu_filter_alpha = 1.0;
   p.roc.pitch_reference_deg = 30.0;
-  BallRollingController roc{p, alpha_robot_description().legs};
-  BallRollingController lcpg{with_variant(ControllerVariant::Lcpg), alpha_robot_description().legs};
+  BallRollingController roc{p, alpha::layout()};
+  BallRollingController lcpg{with_variant(ControllerVariant::Lcpg), alpha::layout()};
   const JointArray bias = lcpg.posture();
   for (int t = 0; t < 400; ++t) {
     const double pitch = 30.0 - 6.0 * std::sin(0.03 * t);  // e in [-6, 6]
@@ -240,7 +242,7 @@ TEST(Controller, PitchScaleFactorsScaleTheBcAmplitudes) {
       const std::size_t bc = joint_index(leg, Joint::BC);
       const double sf = group_of(leg) == LegGroup::Front ? sf_f : sf_b;
       // Unclamped legs: (BC - bias) scales exactly by the factor.
-      const ServoJoint& range = roc.limits()[bc];
+      const ServoJoint& range = roc.legs().joints[bc];
       if (free[bc] > range.min_rad && free[bc] < range.max_rad) {
         EXPECT_NEAR(q[bc] - bias[bc], sf * (free[bc] - bias[bc]), 1e-12) << name(leg) << " " << t;
       }
@@ -255,7 +257,7 @@ TEST(Controller, PitchErrorOfTenStopsTheFrontBcSwing) {
   p.roc.imu_filter_alpha = 1.0;
   p.roc.pitch_alpha = 1.0;
   p.roc.pitch_reference_deg = 10.0;
-  BallRollingController c{p, alpha_robot_description().legs};
+  BallRollingController c{p, alpha::layout()};
   const JointArray bias = c.posture();
   for (int t = 0; t < 200; ++t) {
     const JointArray q = c.step({0.0, 0.0});  // e = +10 -> sf_F = 0 at once
@@ -266,9 +268,9 @@ TEST(Controller, PitchErrorOfTenStopsTheFrontBcSwing) {
 }
 
 TEST(Controller, WithRocOffTheOutputsEqualLcpgAlone) {
-  BallRollingController off{with_variant(ControllerVariant::Lcpg), alpha_robot_description().legs};
-  BallRollingController reference{with_variant(ControllerVariant::Lcpg), alpha_robot_description().legs};
-  BallRollingController roc_at_reference{ControllerParams{}, alpha_robot_description().legs};
+  BallRollingController off{with_variant(ControllerVariant::Lcpg), alpha::layout()};
+  BallRollingController reference{with_variant(ControllerVariant::Lcpg), alpha::layout()};
+  BallRollingController roc_at_reference{ControllerParams{}, alpha::layout()};
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> angle(-60.0, 60.0);
   for (int t = 0; t < 2000; ++t) {
@@ -284,7 +286,7 @@ TEST(Controller, AblationsRunOnlyTheirPathway) {
   ControllerParams roll_only = with_variant(ControllerVariant::LcpgRoll);
   ControllerParams pitch_only = with_variant(ControllerVariant::LcpgPitch);
   roll_only.roc.imu_filter_alpha = pitch_only.roc.imu_filter_alpha = 1.0;
-  BallRollingController r{roll_only, alpha_robot_description().legs}, q{pitch_only, alpha_robot_description().legs};
+  BallRollingController r{roll_only, alpha::layout()}, q{pitch_only, alpha::layout()};
   for (int t = 0; t < 50; ++t) {
     r.step({-20.0, -20.0});
     q.step({-20.0, -20.0});
@@ -301,7 +303,7 @@ TEST(Controller, AblationsRunOnlyTheirPathway) {
 
 TEST(Controller, NonFiniteImuNeverGivesANonFiniteTarget) {
   const ControllerParams p;
-  BallRollingController c{p, alpha_robot_description().legs};
+  BallRollingController c{p, alpha::layout()};
   std::mt19937 rng(3);
   std::uniform_real_distribution<double> angle(-500.0, 500.0);
   std::bernoulli_distribution bad(0.2);
@@ -316,7 +318,7 @@ TEST(Controller, NonFiniteImuNeverGivesANonFiniteTarget) {
     for (Leg leg : kAllLegs) {
       for (Joint j : kAllJoints) {
         const double v = q[joint_index(leg, j)];
-        const ServoJoint& limits = c.limits()[joint_index(leg, j)];
+        const ServoJoint& limits = c.legs().joints[joint_index(leg, j)];
         ASSERT_TRUE(std::isfinite(v)) << t;
         ASSERT_GE(v, limits.min_rad);
         ASSERT_LE(v, limits.max_rad);
@@ -327,7 +329,7 @@ TEST(Controller, NonFiniteImuNeverGivesANonFiniteTarget) {
 }
 
 TEST(Controller, SameInputsGiveTheSameOutputsBitForBit) {
-  BallRollingController a{ControllerParams{}, alpha_robot_description().legs}, b{ControllerParams{}, alpha_robot_description().legs};
+  BallRollingController a{ControllerParams{}, alpha::layout()}, b{ControllerParams{}, alpha::layout()};
   std::mt19937 rng(11);
   std::normal_distribution<double> noise(0.0, 12.0);
   std::vector<Observation> inputs;
@@ -347,10 +349,14 @@ TEST(Controller, SameInputsGiveTheSameOutputsBitForBit) {
 }
 
 TEST(Controller, SignalsAreNamedAndReadable) {
-  BallRollingController c{ControllerParams{}, alpha_robot_description().legs};
-  const auto names = BallRollingController::signal_names();
-  ASSERT_EQ(names.size(), kSignalCount);
-  EXPECT_EQ(names.front(), "L1.cpg0");
+  BallRollingController c{ControllerParams{}, alpha::layout()};
+  const auto names = c.signal_names();
+  ASSERT_EQ(names.size(), signal_count(kLegCount));
+  ASSERT_EQ(c.signals().size(), names.size());
+  EXPECT_EQ(names.front(), "roll_f_deg");  // the whole-robot signals first
+  EXPECT_EQ(names[leg_signal_index(Leg::L1, 0)], "L1.cpg0");
+  EXPECT_EQ(names[kMLeftSignal], "m_L");
+  EXPECT_EQ(names[kPitchActiveSignal], "pitch_active");
   c.step({});
   for (const char* n : {"R3.cpg1", "L2.pc1", "L2.pc2", "R1.P1", "R1.P12", "L3.mn_FT", "m_L",
                         "m_R", "sf_F", "sf_B", "roll_inhibition", "imu_fault"}) {
@@ -363,10 +369,10 @@ TEST(Controller, SignalsAreNamedAndReadable) {
 TEST(Controller, RejectsInconsistentParameters) {
   ControllerParams p;
   p.pfn.pc2_threshold = 0.9;  // above PC1's
-  EXPECT_THROW((BallRollingController{p, alpha_robot_description().legs}), std::invalid_argument);
+  EXPECT_THROW((BallRollingController{p, alpha::layout()}), std::invalid_argument);
   p = ControllerParams{};
   p.motor.groups[0].cf_bias_rad = 0.0;  // outside the front CF range
-  EXPECT_THROW((BallRollingController{p, alpha_robot_description().legs}), std::invalid_argument);
+  EXPECT_THROW((BallRollingController{p, alpha::layout()}), std::invalid_argument);
 }
 
 TEST(Controller, RejectsAStartUpThatDoesNotGiveAntiPhase) {
@@ -392,7 +398,7 @@ TEST(Controller, RealAlphaImuMappingGivesTheSameTargetsAsTheSimulatedImu) {
   ControllerParams sim;
   ControllerParams real;
   real.imu = {ImuAxis::Pitch, 1.0, ImuAxis::Roll, -1.0};
-  BallRollingController a{sim, alpha_robot_description().legs}, b{real, alpha_robot_description().legs};
+  BallRollingController a{sim, alpha::layout()}, b{real, alpha::layout()};
   for (int t = 0; t < 300; ++t) {
     const double roll = 15.0 * std::sin(0.02 * t), pitch = 8.0 * std::cos(0.03 * t);
     // The real IMU reports (its roll, its pitch) = (-robot pitch, robot roll).

@@ -7,21 +7,23 @@
 #include "core/plant.hpp"
 #include "core/robot_description.hpp"
 #include "core/safety.hpp"
+#include "support/alpha_legs.hpp"
 
 namespace scarab {
 namespace {
+using namespace scarab::alpha;  // ALPHA's legs by name
 
 TEST(RobotDescription, AlphaDefaultsAreTheLabsWiringAndValid) {
   const RobotDescription r = alpha_robot_description();
   EXPECT_EQ(validate(r), "");
   EXPECT_EQ(r.baud, 4000000);
   // 10 k + j: left front k = 5, right hind k = 2, left middle k = 3.
-  EXPECT_EQ(r.legs[joint_index(Leg::L1, Joint::BC)].id, 51);
-  EXPECT_EQ(r.legs[joint_index(Leg::R3, Joint::FT)].id, 23);
-  EXPECT_EQ(r.legs[joint_index(Leg::L2, Joint::CF)].id, 32);
+  EXPECT_EQ(r.leg_servos[joint_index(Leg::L1, Joint::BC)].id, 51);
+  EXPECT_EQ(r.leg_servos[joint_index(Leg::R3, Joint::FT)].id, 23);
+  EXPECT_EQ(r.leg_servos[joint_index(Leg::L2, Joint::CF)].id, 32);
   EXPECT_EQ(r.body[0].servo.id, 71);
-  EXPECT_DOUBLE_EQ(r.legs[joint_index(Leg::R1, Joint::CF)].min_rad, -1.8078);  // the authors' dungBeetleController.h
-  EXPECT_DOUBLE_EQ(r.legs[joint_index(Leg::L3, Joint::BC)].min_rad, -1.2860);
+  EXPECT_DOUBLE_EQ(r.leg_servos[joint_index(Leg::R1, Joint::CF)].min_rad, -1.8078);  // the authors' dungBeetleController.h
+  EXPECT_DOUBLE_EQ(r.leg_servos[joint_index(Leg::L3, Joint::BC)].min_rad, -1.2860);
   EXPECT_EQ(r.body[1].model_joint, "TA");  // the transversal joint is the lab model's TA
   EXPECT_EQ(r.servo_settings.operating_mode, 5);
   EXPECT_EQ(r.servo_settings.profile_velocity, 200);
@@ -32,13 +34,13 @@ TEST(RobotDescription, AlphaDefaultsAreTheLabsWiringAndValid) {
 
 TEST(RobotDescription, ValidateNamesTheProblem) {
   RobotDescription r = alpha_robot_description();
-  r.legs[joint_index(Leg::R2, Joint::BC)].id = 51;
+  r.leg_servos[joint_index(Leg::R2, Joint::BC)].id = 51;
   EXPECT_NE(validate(r).find("joints.R2.BC.id: 51 is also joints.L1.BC"), std::string::npos) << validate(r);
   r = alpha_robot_description();
-  r.legs[0].min_rad = 2.0;
+  r.leg_servos[0].min_rad = 2.0;
   EXPECT_NE(validate(r).find("joints.L1.BC.min_rad"), std::string::npos);
   r = alpha_robot_description();
-  r.legs[0].zero_offset_rad = 2.0;  // 1.556 + 2 is beyond the servo's +pi
+  r.leg_servos[0].zero_offset_rad = 2.0;  // 1.556 + 2 is beyond the servo's +pi
   EXPECT_NE(validate(r).find("outside the servo's range"), std::string::npos);
   r = alpha_robot_description();
   r.body[2].hold_rad = 1.0;
@@ -55,12 +57,12 @@ TEST(RobotDescription, DirectionAndZeroOffset) {
 
 TEST(TargetGuard, NeverOutsideTheLimitsNeverTooFast) {
   const RobotDescription r = alpha_robot_description();
-  TargetGuard guard(r.legs, 0.1);
+  TargetGuard guard(leg_layout(r), 0.1);
   JointArray present{};
-  for (std::size_t k = 0; k < kJointCount; ++k) present[k] = 0.5 * (r.legs[k].min_rad + r.legs[k].max_rad);
+  for (std::size_t k = 0; k < kJointCount; ++k) present[k] = 0.5 * (r.leg_servos[k].min_rad + r.leg_servos[k].max_rad);
   present[0] = 5.0;  // a reading beyond the limit starts at the limit
   guard.start_from(present);
-  EXPECT_DOUBLE_EQ(guard.last()[0], r.legs[0].max_rad);
+  EXPECT_DOUBLE_EQ(guard.last()[0], r.leg_servos[0].max_rad);
   JointArray wild{};
   wild.fill(100.0);
   wild[1] = std::nan("");
@@ -68,28 +70,28 @@ TEST(TargetGuard, NeverOutsideTheLimitsNeverTooFast) {
   for (int step = 0; step < 100; ++step) {
     const JointArray& goal = guard.apply(wild);
     for (std::size_t k = 0; k < kJointCount; ++k) {
-      EXPECT_LE(goal[k], r.legs[k].max_rad);
-      EXPECT_GE(goal[k], r.legs[k].min_rad);
+      EXPECT_LE(goal[k], r.leg_servos[k].max_rad);
+      EXPECT_GE(goal[k], r.leg_servos[k].min_rad);
       EXPECT_LE(std::fabs(goal[k] - previous[k]), 0.1 + 1e-12);
     }
     previous = goal;
   }
   EXPECT_DOUBLE_EQ(guard.last()[1], present[1]);  // NaN held the goal
-  EXPECT_DOUBLE_EQ(guard.last()[2], r.legs[2].max_rad);
+  EXPECT_DOUBLE_EQ(guard.last()[2], r.leg_servos[2].max_rad);
   EXPECT_EQ(guard.limited_steps(), 100);
 }
 
 /// Eighteen joints with limits [-1, 1] rad, but joint 4 (L2.CF) with the
 /// real front CF's [-1.808, -0.549], which does not contain 0.
-std::array<ServoJoint, kJointCount> unit_limits() {
-  std::array<ServoJoint, kJointCount> joints{};
-  for (ServoJoint& j : joints) {
+LegLayout unit_limits() {
+  LegLayout legs = alpha::layout();
+  for (ServoJoint& j : legs.joints) {
     j.min_rad = -1.0;
     j.max_rad = 1.0;
   }
-  joints[4].min_rad = -1.808;
-  joints[4].max_rad = -0.549;
-  return joints;
+  legs.joints[4].min_rad = -1.808;
+  legs.joints[4].max_rad = -0.549;
+  return legs;
 }
 
 // Step sizes that are exact binary fractions, so that "exactly one step"
@@ -107,6 +109,18 @@ TEST(ImuStatus, FreshUpToTheSilenceThenSilentUpToLostThenLost) {
   EXPECT_EQ(imu_status(std::nextafter(1.0, 2.0), limits), ImuStatus::Lost);
   EXPECT_EQ(imu_status(std::numeric_limits<double>::infinity(), limits), ImuStatus::Lost);  // no sample yet
   EXPECT_EQ(imu_status(std::numeric_limits<double>::quiet_NaN(), limits), ImuStatus::Lost);
+}
+
+TEST(TargetGuard, GuardsOnlyTheRobotsJoints) {
+  LegLayout four = unit_limits();
+  four.count = 4;  // 12 joints; the rest of a JointArray is no joint
+  TargetGuard guard(four, kStep);
+  guard.start_from(JointArray{});
+  JointArray far{};
+  far.fill(100.0);
+  const JointArray& goal = guard.apply(far);
+  for (std::size_t k = 0; k < 12; ++k) EXPECT_NE(goal[k], 0.0) << k;  // moved (or clamped into its limits)
+  for (std::size_t k = 12; k < kMaxJoints; ++k) EXPECT_EQ(goal[k], 0.0) << k;
 }
 
 TEST(TargetGuard, AGoalMovingDownIsLimitedToOneStepPerControlStep) {
@@ -188,9 +202,9 @@ TEST(TargetGuard, ANonFiniteStartReadingStartsAtZeroClampedIntoTheLimits) {
 }
 
 TEST(TargetGuard, MustStartFromMeasuredPositions) {
-  TargetGuard guard(alpha_robot_description().legs, 0.1);
+  TargetGuard guard(alpha::layout(), 0.1);
   EXPECT_THROW(guard.apply(JointArray{}), std::logic_error);
-  EXPECT_THROW(TargetGuard(alpha_robot_description().legs, 0.0), std::invalid_argument);
+  EXPECT_THROW(TargetGuard(alpha::layout(), 0.0), std::invalid_argument);
 }
 
 TEST(TargetGuard, Interpolate) {

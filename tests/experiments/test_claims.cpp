@@ -15,9 +15,11 @@
 
 #include "config/yaml_io.hpp"
 #include "support/temp_dir.hpp"
+#include "support/alpha_legs.hpp"
 
 namespace scarab::experiments {
 namespace {
+using namespace scarab::alpha;  // ALPHA's legs by name
 
 using nlohmann::json;
 
@@ -175,6 +177,7 @@ TrialRecord record(const std::string& ball, const std::string& terrain, const st
   r.condition = {ball, terrain, setup.substr(0, slash), controller};
   r.seed = seed;
   TrialResult& t = r.result;
+  t.legs = alpha_robot_description().legs;
   t.success = success;
   t.failure = success ? Failure::None : failure;
   t.duration_s = 20.0;

@@ -32,7 +32,7 @@ TEST(Faults, ASilentImuHoldsThePostureAndALostOneEndsTheTrialWithTheFault) {
   ASSERT_EQ(s.robot.safety.imu_silence_s, 0.1);
   ASSERT_EQ(s.robot.safety.imu_lost_s, 1.0);
   TrialRunner runner(s);
-  const JointArray posture = ControlStep(s.controller, s.robot.legs, s.robot.safety.max_step_rad).posture();
+  const JointArray posture = ControlStep(s.controller, leg_layout(s.robot), s.robot.safety.max_step_rad).posture();
   constexpr long kFirst = 96, kSilentFrom = kFirst + 6, kLostAt = kFirst + 60;
   std::vector<TrialSample> samples;
   while (!runner.finished()) samples.push_back(runner.step());

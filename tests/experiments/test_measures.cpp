@@ -6,9 +6,11 @@
 #include <vector>
 
 #include "experiments/trial.hpp"
+#include "support/alpha_legs.hpp"
 
 namespace scarab::experiments {
 namespace {
+using namespace scarab::alpha;  // ALPHA's legs by name
 
 TrialSample sample(double t, double roll, double pitch, bool roll_active, bool pitch_active) {
   TrialSample s{};
@@ -26,11 +28,11 @@ TEST(Measures, LoadsAreMeansOverEveryStep) {
   v[1].ground_load_n[index(Leg::R1)] = 4.0;
   v[2].ground_load_n[index(Leg::R1)] = 4.0;
   v[3].body_on_ball = true;
-  const LoadShares m = mean_loads(v, TaskKind::Rolling);
+  const LoadShares m = mean_loads(v, supports_of(TaskKind::Rolling, alpha::layout()), kLegCount);
   EXPECT_DOUBLE_EQ(m.ball_load_n[index(Leg::L3)], 2.0);
   EXPECT_DOUBLE_EQ(m.ground_load_n[index(Leg::R1)], 2.0);
   EXPECT_DOUBLE_EQ(m.body_on_ball_share, 0.25);
-  EXPECT_DOUBLE_EQ(mean_loads({}, TaskKind::Rolling).body_on_ball_share, 0.0);
+  EXPECT_DOUBLE_EQ(mean_loads({}, supports_of(TaskKind::Rolling, alpha::layout()), kLegCount).body_on_ball_share, 0.0);
 }
 
 TEST(Measures, SupportLoadsSplitByTheCommandedPhase) {
@@ -43,7 +45,7 @@ TEST(Measures, SupportLoadsSplitByTheCommandedPhase) {
   v[0].commanded_swing[index(Leg::L3)] = true;
   v[0].ground_load_n[index(Leg::L3)] = 5.0;
   v[1].ball_load_n[index(Leg::L3)] = 6.0;
-  const LoadShares m = mean_loads(v, TaskKind::Rolling);
+  const LoadShares m = mean_loads(v, supports_of(TaskKind::Rolling, alpha::layout()), kLegCount);
   EXPECT_DOUBLE_EQ(m.support_load_in_swing_n[index(Leg::L1)], 30.0);
   EXPECT_DOUBLE_EQ(m.support_load_in_stance_n[index(Leg::L1)], 10.0);
   EXPECT_DOUBLE_EQ(m.support_load_in_swing_n[index(Leg::L3)], 0.0);
@@ -51,7 +53,7 @@ TEST(Measures, SupportLoadsSplitByTheCommandedPhase) {
   // A leg never commanded to swing has no swing mean.
   EXPECT_TRUE(std::isnan(m.support_load_in_swing_n[index(Leg::R1)]));
   EXPECT_DOUBLE_EQ(m.support_load_in_stance_n[index(Leg::R1)], 0.0);
-  EXPECT_TRUE(std::isnan(mean_loads({}, TaskKind::Rolling).support_load_in_stance_n[index(Leg::L1)]));
+  EXPECT_TRUE(std::isnan(mean_loads({}, supports_of(TaskKind::Rolling, alpha::layout()), kLegCount).support_load_in_stance_n[index(Leg::L1)]));
 }
 
 TEST(Measures, ActivitySplitsAtTheMoment) {

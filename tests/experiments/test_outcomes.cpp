@@ -19,9 +19,11 @@
 
 #include "experiments/results.hpp"
 #include "experiments/trial.hpp"
+#include "support/alpha_legs.hpp"
 
 namespace scarab::experiments {
 namespace {
+using namespace scarab::alpha;  // ALPHA's legs by name
 
 constexpr double kRadToDeg = 180.0 / 3.14159265358979323846;
 
@@ -42,7 +44,7 @@ ContactSummary summarise(const TrialOutcome& o, double ball_radius_m) {
   const double n = static_cast<double>(o.samples.size());
   for (const TrialSample& s : o.samples) {
     c.body_on_ball_share += s.body_on_ball / n;
-    c.feet_on_ball_share += robot_on_ball(s.contacts) / n;
+    c.feet_on_ball_share += robot_on_ball(s.contacts, alpha::layout()) / n;
     for (Leg leg : kAllLegs) {
       const std::size_t l = index(leg);
       const double load = s.ball_load_n[l] + s.ground_load_n[l];

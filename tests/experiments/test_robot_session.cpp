@@ -21,9 +21,11 @@
 #include "hw/dynamixel_bus.hpp"
 #include "hw/dynamixel_robot.hpp"
 #include "support/temp_dir.hpp"
+#include "support/alpha_legs.hpp"
 
 namespace scarab::experiments {
 namespace {
+using namespace scarab::alpha;  // ALPHA's legs by name
 
 using namespace std::chrono_literals;
 
@@ -80,7 +82,8 @@ struct Rig {
   explicit Rig(bool dry_run = false) : bus(link, hw::BusOptions{5ms, 1, {}}, clock) {
     emulator.record(true);
     // Each joint a little off the middle of its limits, as laid down.
-    for (const ServoJoint& j : robot.legs) {
+    for (std::size_t k = 0; k < robot.leg_joint_count(); ++k) {
+      const ServoJoint& j = robot.leg_servos[k];
       emulator.add_servo(static_cast<std::uint8_t>(j.id), servo_angle_rad(j, 0.4 * j.min_rad + 0.6 * j.max_rad));
     }
     for (const HeldJoint& b : robot.body) emulator.add_servo(static_cast<std::uint8_t>(b.servo.id), 0.0);
@@ -122,7 +125,7 @@ TEST(RobotSession, GoalsNeverLeaveTheLimitsAndNeverJump) {
   EXPECT_GT(report.rate_limited_steps, 0);
   const double max_step_counts = rig.options.robot.safety.max_step_rad * hw::xm430::kCountsPerRad + 1.0;
   for (std::size_t k = 0; k < kJointCount; ++k) {
-    const ServoJoint& j = rig.robot.legs[k];
+    const ServoJoint& j = rig.robot.leg_servos[k];
     const auto& g = rig.on_emulator([&](hw::BusEmulator&) { return goals[static_cast<std::uint8_t>(j.id)]; });
     ASSERT_GT(g.size(), 60u);
     for (std::size_t n = 0; n < g.size(); ++n) {
@@ -163,15 +166,16 @@ TEST(RobotSession, TorqueOnlyAfterPositionsAndTheFirstGoalsStartThere) {
   EXPECT_LT(first_position_read, first_torque_on);
   // The first goal of every leg servo is within one ramp step of its start.
   const double ramp_steps = rig.robot.safety.pose_duration_s * 60.0;
-  for (const ServoJoint& j : rig.robot.legs) {
+  for (std::size_t k = 0; k < rig.robot.leg_joint_count(); ++k) {
+    const ServoJoint& j = rig.robot.leg_servos[k];
     const auto id = static_cast<std::uint8_t>(j.id);
     EXPECT_LE(std::abs(first_goal.at(id) - start.at(id)), 2048.0 / ramp_steps + 2) << int(id);
   }
   // And the servos end in the rolling posture.
-  const JointArray posture = BallRollingController(rig.options.controller, rig.robot.legs).posture();
+  const JointArray posture = BallRollingController(rig.options.controller, leg_layout(rig.robot)).posture();
   rig.on_emulator([&](hw::BusEmulator& e) {
     for (std::size_t k = 0; k < kJointCount; ++k) {
-      const ServoJoint& j = rig.robot.legs[k];
+      const ServoJoint& j = rig.robot.leg_servos[k];
       const auto count = static_cast<std::int32_t>(e.servo(static_cast<std::uint8_t>(j.id))->get(hw::xm430::kPresentPosition));
       EXPECT_NEAR(hw::joint_rad_of_count(j, count), posture[k], 2e-3) << j.id;
     }
@@ -347,10 +351,10 @@ TEST(RobotSession, ThePhasesAreToldInTheLoopsOrder) {
 
 /// Whether every leg servo's last goal is the rolling posture's.
 bool goals_are_the_posture(Rig& rig) {
-  const JointArray posture = rolling_posture(rig.options.controller, rig.robot.legs);
+  const JointArray posture = rolling_posture(rig.options.controller, leg_layout(rig.robot));
   return rig.on_emulator([&](hw::BusEmulator& e) {
     for (std::size_t k = 0; k < kJointCount; ++k) {
-      const ServoJoint& j = rig.robot.legs[k];
+      const ServoJoint& j = rig.robot.leg_servos[k];
       if (e.servo(static_cast<std::uint8_t>(j.id))->get(hw::xm430::kGoalPosition) !=
           static_cast<std::uint32_t>(hw::goal_count(j, posture[k]))) {
         return false;

@@ -5,9 +5,14 @@
 #include "core/controller.hpp"
 #include "experiments/stroke.hpp"
 #include "experiments/trial.hpp"
+#include "support/alpha_legs.hpp"
 
 namespace scarab::experiments {
 namespace {
+using namespace scarab::alpha;  // ALPHA's legs by name
+
+/// Rolling: ALPHA's front legs on the ground.
+PerLeg<bool> alpha_ground() { return ground_legs(supports_of(TaskKind::Rolling, alpha::layout())); }
 
 /// A cycle of n steps, every leg in stance, each step's targets the
 /// posture with `front_bc` added to both front BC joints, linearly from 0
@@ -29,9 +34,9 @@ ControllerCycle front_bc_sweep(const JointArray& posture, double front_bc, int n
 
 TEST(Stroke, FrontBcTowardsTheHeadWalksAwayFromTheBallAndTheOtherWayBack) {
   TrialRunner runner(default_scenario());
-  const JointArray posture = rolling_posture(runner.resolved().controller, runner.resolved().robot.legs);
-  const auto forward = stance_strokes(runner.world(), front_bc_sweep(posture, 0.03, 10));
-  const auto backward = stance_strokes(runner.world(), front_bc_sweep(posture, -0.03, 10));
+  const JointArray posture = rolling_posture(runner.resolved().controller, leg_layout(runner.resolved().robot));
+  const auto forward = stance_strokes(runner.world(), front_bc_sweep(posture, 0.03, 10), alpha_ground());
+  const auto backward = stance_strokes(runner.world(), front_bc_sweep(posture, -0.03, 10), alpha_ground());
   for (Leg leg : {Leg::L1, Leg::R1}) {
     EXPECT_GT(forward[index(leg)].along_m, 0.0005) << name(leg);
     EXPECT_NEAR(forward[index(leg)].along_m, -backward[index(leg)].along_m, 0.2 * forward[index(leg)].along_m);
@@ -44,11 +49,11 @@ TEST(Stroke, FrontBcTowardsTheHeadWalksAwayFromTheBallAndTheOtherWayBack) {
 TEST(Stroke, MeasuringLeavesTheWorldAsItWas) {
   TrialRunner runner(default_scenario());
   const sim::Vec3 before = runner.world().torso_position();
-  const double bc = runner.world().joint_angle(Leg::L1, Joint::BC);
-  const JointArray posture = rolling_posture(runner.resolved().controller, runner.resolved().robot.legs);
-  stance_strokes(runner.world(), front_bc_sweep(posture, 0.3, 10));
+  const double bc = runner.world().joint_angle(index(Leg::L1), Joint::BC);
+  const JointArray posture = rolling_posture(runner.resolved().controller, leg_layout(runner.resolved().robot));
+  stance_strokes(runner.world(), front_bc_sweep(posture, 0.3, 10), alpha_ground());
   EXPECT_EQ(runner.world().torso_position().x, before.x);
-  EXPECT_EQ(runner.world().joint_angle(Leg::L1, Joint::BC), bc);
+  EXPECT_EQ(runner.world().joint_angle(index(Leg::L1), Joint::BC), bc);
 }
 
 TEST(Stroke, ZeroAmplitudeMovesNoFootAndHalfTheAmplitudeAboutHalfTheStroke) {
@@ -66,14 +71,14 @@ TEST(Stroke, ZeroAmplitudeMovesNoFootAndHalfTheAmplitudeAboutHalfTheStroke) {
   // limits: the middle and hind BCs' (max 0.3714 and 0.1565 rad) clip
   // their swings, so half the amplitude gives more than half their stroke.
   TrialRunner runner(full);
-  const auto& limits = runner.resolved().robot.legs;
+  const LegLayout limits = leg_layout(runner.resolved().robot);
   const ControllerCycle cycle =
       controller_cycle(runner.resolved().controller, limits, runner.resolved().controller.roc.pitch_reference_deg);
   int compared = 0;
   for (Leg leg : kAllLegs) {
     const std::size_t bc = joint_index(leg, Joint::BC);
     bool clipped = false;
-    for (const JointArray& t : cycle.targets) clipped |= t[bc] <= limits[bc].min_rad || t[bc] >= limits[bc].max_rad;
+    for (const JointArray& t : cycle.targets) clipped |= t[bc] <= limits.joints[bc].min_rad || t[bc] >= limits.joints[bc].max_rad;
     if (clipped || std::abs(f[index(leg)].along_m) < 0.003) continue;  // clipped or too small to compare
     EXPECT_NEAR(h[index(leg)].along_m / f[index(leg)].along_m, 0.5, 0.15) << name(leg);
     ++compared;
@@ -83,7 +88,7 @@ TEST(Stroke, ZeroAmplitudeMovesNoFootAndHalfTheAmplitudeAboutHalfTheStroke) {
 
 TEST(Stroke, ClearanceIsTheSwingLiftAndThePostureCarriesTheRobotsWeight) {
   TrialRunner runner(default_scenario());
-  const JointArray posture = rolling_posture(runner.resolved().controller, runner.resolved().robot.legs);
+  const JointArray posture = rolling_posture(runner.resolved().controller, leg_layout(runner.resolved().robot));
   // Two steps: stance in the posture, then swing with the front femurs raised.
   ControllerCycle c;
   c.period_s = 0.5;
@@ -96,10 +101,10 @@ TEST(Stroke, ClearanceIsTheSwingLiftAndThePostureCarriesTheRobotsWeight) {
   swing.fill(true);
   swing[index(Leg::L1)] = swing[index(Leg::R1)] = false;
   c.stance = {stance, swing};
-  const auto strokes = stance_strokes(runner.world(), c);
+  const auto strokes = stance_strokes(runner.world(), c, alpha_ground());
   EXPECT_GT(strokes[index(Leg::L1)].clearance_m, 0.01);
   EXPECT_NEAR(strokes[index(Leg::L1)].clearance_m, strokes[index(Leg::R1)].clearance_m, 0.005);
-  const SettledPosture p = settled_posture(runner.world());
+  const SettledPosture p = settled_posture(runner.world(), alpha::layout());
   double total = 0.0;
   for (double f : p.feet.normal_force_n) total += f;
   const double weight = runner.world().robot_mass_kg() * 9.81;
@@ -176,7 +181,7 @@ std::array<sim::Vec3, kLegCount> feet_at(const sim::Vec3& front, const sim::Vec3
 }
 
 TEST(RealizedStroke, ATorsoMovingOverAPlantedFrontFootIsStrokeWithoutSlip) {
-  RealizedStrokeMeter meter;
+  RealizedStrokeMeter meter(alpha_ground(), kLegCount);
   StanceFlags stance{};
   stance[index(Leg::L1)] = true;
   const std::array<double, 4> level{1.0, 0.0, 0.0, 0.0};
@@ -201,7 +206,7 @@ TEST(RealizedStroke, AFootCarriedByTheRollingBallDoesNotSlipAndOneLeftBehindDoes
   const sim::Vec3 carried{0.3 * std::sin(a), 0.0, 0.3 + 0.3 * std::cos(a)};
   StanceFlags stance{};
   stance[index(Leg::L3)] = true;
-  RealizedStrokeMeter with_ball, left_behind;
+  RealizedStrokeMeter with_ball(alpha_ground(), kLegCount), left_behind(alpha_ground(), kLegCount);
   with_ball.add(centre, level, {0.5, 0.0, 0.4}, feet_at({}, top), stance);
   with_ball.add(centre, turned, {0.5, 0.0, 0.4}, feet_at({}, carried), stance);
   EXPECT_NEAR(with_ball.slip_speed_mps(1.0)[index(Leg::L3)], 0.0, 1e-9);
@@ -220,7 +225,7 @@ TEST(RealizedStroke, EveryTrialReportsItPerLeg) {
   // was has moved against its support (real feet slip a little).
   std::array<int, kLegCount> stance_steps{};
   for (const TrialSample& sample : o.samples) {
-    const StanceFlags stance = stance_of(sample.contacts, supports_of(TaskKind::Rolling));
+    const StanceFlags stance = stance_of(sample.contacts, supports_of(TaskKind::Rolling, alpha::layout()));
     for (Leg leg : kAllLegs) stance_steps[index(leg)] += stance[index(leg)] ? 1 : 0;
   }
   int legs_in_stance = 0;

@@ -5,9 +5,11 @@
 
 #include "experiments/results.hpp"
 #include "experiments/trial.hpp"
+#include "support/alpha_legs.hpp"
 
 namespace scarab::experiments {
 namespace {
+using namespace scarab::alpha;  // ALPHA's legs by name
 
 Scenario short_scenario(sim::BallKind ball, sim::TerrainKind terrain, sim::LegSetup legs,
                         ControllerVariant variant, double seconds) {

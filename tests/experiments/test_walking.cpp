@@ -14,9 +14,11 @@
 #include "experiments/results.hpp"
 #include "experiments/trial.hpp"
 #include "support/temp_dir.hpp"
+#include "support/alpha_legs.hpp"
 
 namespace scarab::experiments {
 namespace {
+using namespace scarab::alpha;  // ALPHA's legs by name
 
 Scenario walking(double seconds, sim::TerrainKind terrain = sim::TerrainKind::Flat) {
   Scenario s = default_scenario();
@@ -61,7 +63,7 @@ TEST(Walking, TheMotorNeuronsGiveTheAuthorsWalkingFormulas) {
   // lift - 0.1; hind BC 0.6 down - 0.1, CF -1.05 lift - 0.5, FT -1.05 lift
   // (lift = tanh P11, down = tanh P12), clipped to the joint limits.
   const Scenario s = walking(1.0);
-  BallRollingController c(s.controller, s.robot.legs);
+  BallRollingController c(s.controller, leg_layout(s.robot));
   struct Formula {
     double bc_factor, bc_bias;
     bool bc_from_down;
@@ -81,7 +83,7 @@ TEST(Walking, TheMotorNeuronsGiveTheAuthorsWalkingFormulas) {
                                   g.cf_bias + g.cf_factor * (g.cf_from_down ? down : lift),
                                   g.ft_bias + g.ft_factor * (g.cf_from_down ? down : lift)};
       for (Joint j : kAllJoints) {
-        const ServoJoint& limits = s.robot.legs[joint_index(leg, j)];
+        const ServoJoint& limits = s.robot.leg_servos[joint_index(leg, j)];
         const double want = std::clamp(expected[index(j)], limits.min_rad, limits.max_rad);
         ASSERT_NEAR(q[joint_index(leg, j)], want, 1e-12) << step << " " << name(leg) << " " << name(j);
       }
@@ -104,7 +106,7 @@ TEST(Walking, TheTaskAndItsObjectMustAgree) {
   try {
     apply_override(s, "world.object=none");
   } catch (const config::ConfigError& e) {
-    EXPECT_NE(std::string(e.what()).find("world.object: none does not suit task rolling (allowed: ball)"),
+    EXPECT_NE(std::string(e.what()).find("world.object: none does not suit task rolling (allowed: ball, cylinder)"),
               std::string::npos)
         << e.what();
   }

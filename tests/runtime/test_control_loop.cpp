@@ -13,9 +13,11 @@
 #include "core/safety.hpp"
 #include "runtime/control_loop.hpp"
 #include "runtime/plant_faults.hpp"
+#include "support/alpha_legs.hpp"
 
 namespace scarab::runtime {
 namespace {
+using namespace scarab::alpha;  // ALPHA's legs by name
 
 constexpr double kRateHz = 60.0;
 constexpr double kTickS = 1.0 / kRateHz;
@@ -63,7 +65,7 @@ struct Rig {
     plan.pitch_reference_s = 60 * kTickS;
     plan.gait_steps = 30;
     // Each joint at the middle of its limits, the body joints off their holds.
-    for (std::size_t k = 0; k < kJointCount; ++k) present[k] = 0.5 * (robot.legs[k].min_rad + robot.legs[k].max_rad);
+    for (std::size_t k = 0; k < kJointCount; ++k) present[k] = 0.5 * (robot.leg_servos[k].min_rad + robot.leg_servos[k].max_rad);
     for (std::size_t j = 0; j < kBodyJointCount; ++j) body_present[j] = robot.body[j].hold_rad + 0.15;
     plant.angles = present;
   }

@@ -36,7 +36,13 @@ class ReportReadsTheKeysScarabWrites(unittest.TestCase):
         self.assertEqual(records.get(self.record, "terrain"), "wall")
         self.assertIsNotNone(records.wall(self.record, "trace"))
         self.assertIsNone(records.wall_activity(self.record, "after", "roll"))  # the ball never met the wall
-        self.assertIsNotNone(records.leg_sum(self.record, "ball_load_n", ("L3", "R3")))
+        self.assertIsNotNone(records.role_sum(self.record, "ball_load_n", "hind"))
+        self.assertEqual(records.leg_names(self.record, "front"), ["L1", "R1"])
+        self.assertEqual(records.leg_names(self.record, not_role="front"), ["L2", "L3", "R2", "R3"])
+        for entry in self.record["legs"]:
+            self.assertEqual(sorted(entry), sorted(records.LEG_KEYS))
+            for field in records.LEG_FIELDS:
+                self.assertIn(entry["name"], self.record[field])
 
 
 if __name__ == "__main__":

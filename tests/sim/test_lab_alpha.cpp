@@ -12,9 +12,13 @@
 #include "experiments/trial.hpp"
 #include "sim/model_builder.hpp"
 #include "sim/world.hpp"
+#include "support/alpha_legs.hpp"
 
 namespace scarab::sim {
 namespace {
+using namespace scarab::alpha;  // ALPHA's legs by name
+std::string joint_name(Leg leg, Joint joint) { return sim::joint_name(std::string(name(leg)), joint); }
+std::string foot_geom_name(Leg leg) { return sim::foot_geom_name(std::string(name(leg))); }
 
 using Vec = std::array<double, 3>;
 using Quat = std::array<double, 4>;
@@ -210,7 +214,7 @@ TEST(LabAlpha, TheAuthorsWalkingPoseStandsTheRobotOnSixFeet) {
   for (Leg leg : kAllLegs) {
     for (Joint j : kAllJoints) {
       walking[joint_index(leg, j)] = pose[index(group_of(leg))][index(j)];
-      EXPECT_EQ(robot.legs[joint_index(leg, j)].drawn_rad, walking[joint_index(leg, j)]) << joint_name(leg, j);
+      EXPECT_EQ(robot.leg_servos[joint_index(leg, j)].drawn_rad, walking[joint_index(leg, j)]) << joint_name(leg, j);
     }
   }
   w.stand_on_ground(walking, 2.0);
@@ -239,7 +243,7 @@ TEST(LabAlpha, TheJointsTurnTheSameWayOnEitherSide) {
   World w = alpha_world(false);
   const RobotDescription robot = alpha_robot_description();
   JointArray drawn{};
-  for (std::size_t j = 0; j < kJointCount; ++j) drawn[j] = robot.legs[j].drawn_rad;
+  for (std::size_t j = 0; j < kJointCount; ++j) drawn[j] = robot.leg_servos[j].drawn_rad;
   w.stand_on_ground(drawn, 2.0);
   constexpr double kTurnRad = 0.1;
   for (Leg leg : kAllLegs) {

@@ -451,10 +451,12 @@ TEST(Placement, StridesFindTheSameStartAsAStepByStepApproach) {
     SCOPED_TRACE(std::string(kBallKindNames[static_cast<int>(v.ball)]) + "/" +
                  std::string(kTerrainKindNames[static_cast<int>(v.terrain)]) + "/" +
                  std::string(kLegSetupNames[static_cast<int>(v.legs)]));
-    const JointArray posture = rolling_posture(s.controller, s.robot.legs);
+    const JointArray posture = rolling_posture(s.controller, leg_layout(s.robot));
+    PerLeg<bool> front{};
+    for (std::size_t l = 0; l < s.robot.leg_count(); ++l) front[l] = s.robot.legs[l].role == LegGroup::Front;
     const auto placed = [&](int stride, double pitch_deg) {
       World world(s.world, s.robot, 3);
-      place_robot(world, posture, {pitch_deg, s.trial.placement_gap_m, stride});
+      place_robot(world, posture, {pitch_deg, s.trial.placement_gap_m, stride}, front);
       const mjModel* m = world.model();
       return std::vector<double>(world.data()->qpos, world.data()->qpos + m->nq);
     };
