@@ -151,6 +151,13 @@ void apply_override(Scenario& s, const std::string& assignment) {
     if (dot == std::string::npos) break;
     start = dot + 1;
   }
+  if (key == "robot_file") {
+    // A path on the command line: relative to the working directory, as
+    // --robot's (not to a file).
+    set_robot_file(s, value);
+    check_scenario(s, source);
+    return;
+  }
   if (!value.empty() && value[0] == '*') value = scaled_value(s, parts, value.substr(1), source);
   YAML::Node leaf;
   try {

@@ -41,7 +41,13 @@ std::vector<std::string> overrides_of(const YAML::Node& map, const std::string& 
   if (!map.IsMap()) throw ConfigError(source + ": " + where + ": expected a mapping of KEY: VALUE");
   for (const auto& kv : map) {
     const std::string key = kv.first.as<std::string>();
-    out.push_back(key + "=" + scalar_text(kv.second, source, where + "." + key));
+    std::string value = scalar_text(kv.second, source, where + "." + key);
+    if (key == "robot_file" && !value.empty() && std::filesystem::path(value).is_relative()) {
+      // The experiment file's neighbour (as a scenario file's), made absolute
+      // so that the resolved experiment resumes from anywhere.
+      value = std::filesystem::absolute(std::filesystem::path(source).parent_path() / value).lexically_normal().string();
+    }
+    out.push_back(key + "=" + value);
   }
   return out;
 }

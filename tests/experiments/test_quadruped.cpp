@@ -5,16 +5,19 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <set>
 #include <sstream>
 #include <string>
 
 #include "config/robot_yaml.hpp"
+#include "config/yaml_io.hpp"
 #include "core/controller.hpp"
 #include "core/gait.hpp"
 #include "experiments/record.hpp"
 #include "experiments/results.hpp"
+#include "experiments/sweep.hpp"
 #include "experiments/trial.hpp"
 #include "support/temp_dir.hpp"
 
@@ -134,6 +137,30 @@ TEST(Quadruped, TheCylindersInertiaIsAThinTubesAndItMovesOnlyByContact) {
   std::sort(expected.begin(), expected.end());
   for (int k = 0; k < 3; ++k) EXPECT_NEAR(moments[k], expected[k], 1e-6 * expected[k]) << k;
   EXPECT_EQ(w->data()->xfrc_applied[6 * body + 0], 0.0);
+}
+
+}  // namespace
+}  // namespace scarab::experiments
+
+namespace scarab::experiments {
+namespace {
+
+TEST(Quadruped, ARobotFileSetOnTheCommandLineOrInAnExperimentIsTheRobot) {
+  Scenario s = default_scenario();
+  apply_override(s, "robot_file=" + kQuadrupedFile);
+  EXPECT_EQ(s.robot.leg_count(), 4u);
+  EXPECT_THROW(apply_override(s, "robot_file=/nonexistent/robot.yaml"), config::ConfigError);
+  // In an experiment file, a relative path is the file's neighbour.
+  const auto dir = testing::make_temp_dir();
+  std::filesystem::copy_file(kQuadrupedFile, dir / "four.yaml");
+  testing::write_file(dir / "experiment.yaml",
+                      "name: q\ntrials: 1\nfirst_seed: 1001\nset: {robot_file: four.yaml}\n"
+                      "factors:\n  object:\n    cylinder: {world.object: cylinder}\n");
+  const Experiment e = load_experiment((dir / "experiment.yaml").string());
+  const Scenario q = scenario_for(e, all_trials(e).front());
+  EXPECT_EQ(q.robot.leg_count(), 4u);
+  EXPECT_EQ(q.world.object, sim::ObjectKind::Cylinder);
+  EXPECT_TRUE(std::filesystem::path(q.robot_file).is_absolute()) << q.robot_file;
 }
 
 }  // namespace
