@@ -109,6 +109,8 @@ def main():
                             "# rolling); phase group: diagonal pairs (ours), R1 L3 start first and")
         line = line.replace("# L1 R2 L3 tau steps later [code]; foot: the body of the foot sphere [usd].",
                             "# L1 R3 tau steps later; foot: the body of the foot sphere [usd].")
+        line = line.replace("a 21-servo reply train", "a 15-servo reply train")
+        line = line.replace("# IDs 10 k + j: k = 1 left hind,", "# IDs 10 k + j (ALPHA's; k = 3, 4 are gone): k = 1 left hind,")
         m = re.match(r"^  total_mass_kg: ([0-9.]+)(.*)$", line)
         if m:
             total = float(m.group(1)) - removed_mass

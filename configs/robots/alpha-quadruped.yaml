@@ -49,7 +49,7 @@ robot:
     half_size_m: [0.06, 0.04, 0.02]
   port: /dev/ttyUSB0
   baud: 4000000          # [driver] launch files
-  reply_timeout_ms: 5    # ours: a 21-servo reply train is under 2 ms at 1 Mbaud
+  reply_timeout_ms: 5    # ours: a 15-servo reply train is under 2 ms at 1 Mbaud
   servo_settings:        # [driver], written and read back before torque on
     operating_mode: 5          # current-based position
     profile_velocity: 200      # x 0.229 rev/min = 4.80 rad/s
@@ -71,7 +71,7 @@ robot:
     L3: {side: left, role: hind, phase_group: 0, foot: Tips2}
     R1: {side: right, role: front, phase_group: 0, foot: Tips3}
     R3: {side: right, role: hind, phase_group: 1, foot: Tips5}
-  # IDs 10 k + j: k = 1 left hind, 2 right hind, 3 left middle, 4 right
+  # IDs 10 k + j (ALPHA's; k = 3, 4 are gone): k = 1 left hind, 2 right hind, 3 left middle, 4 right
   # middle, 5 left front, 6 right front; j = 1 BC, 2 CF, 3 FT; body 71-73
   # [code]. Limits: the real robot's software limits, rad [code]. Angles
   # are the servos' (2048 = 0, direction 1, offset 0 [driver]).

@@ -169,9 +169,9 @@ def claims_figure(claims, out_dir):
 
 def loads_figure(conditions, trials, out_dir):
     """Fig. 3: vertical loads of the leg pairs (front on the ground, middle and hind on the ball)."""
-    series = [("front pair on the ground", per_condition(conditions, trials, lambda t: R.role_sum(t, "ground_load_n", "front"))),
-              ("middle pair on the ball", per_condition(conditions, trials, lambda t: R.role_sum(t, "ball_load_n", "middle"))),
-              ("hind pair on the ball", per_condition(conditions, trials, lambda t: R.role_sum(t, "ball_load_n", "hind")))]
+    series = [("front pair on the ground", per_condition(conditions, trials, lambda t: R.role_sum(t, "ground_load_n", "front"), empty=float("nan"))),
+              ("middle pair on the ball", per_condition(conditions, trials, lambda t: R.role_sum(t, "ball_load_n", "middle"), empty=float("nan"))),
+              ("hind pair on the ball", per_condition(conditions, trials, lambda t: R.role_sum(t, "ball_load_n", "hind"), empty=float("nan")))]
     return grouped_bars(conditions, series, "mean vertical load, N",
                         "Vertical loads of the leg pairs (Fig. 3; the paper: hind > middle on the ball)", out_dir, "loads")
 
@@ -181,8 +181,8 @@ def slip_figure(conditions, trials, out_dir):
         legs = R.leg_names(t, role)
         pair = R.leg_sum(t, "slip_speed_mps", legs)
         return None if pair is None else 100.0 * pair / len(legs)
-    series = [("front feet on the ground", per_condition(conditions, trials, lambda t: per_foot_cm(t, "front"))),
-              ("hind feet on the ball", per_condition(conditions, trials, lambda t: per_foot_cm(t, "hind")))]
+    series = [("front feet on the ground", per_condition(conditions, trials, lambda t: per_foot_cm(t, "front"), empty=float("nan"))),
+              ("hind feet on the ball", per_condition(conditions, trials, lambda t: per_foot_cm(t, "hind"), empty=float("nan")))]
     return grouped_bars(conditions, series, "mean slip speed per foot, cm/s",
                         "Slip of the feet (Fig. 3: hind-leg slip on the rigid ball)", out_dir, "slip")
 

@@ -34,6 +34,9 @@ inline constexpr std::size_t kMaxLegs = 6;
 inline constexpr std::size_t kJointsPerLeg = 3;
 inline constexpr std::size_t kMaxJoints = kMaxLegs * kJointsPerLeg;
 inline constexpr std::size_t kLegGroupCount = 3;
+/// Phase groups a robot may have: the controller's validate() checks that
+/// tau leaves two groups in anti-phase, the only gait it knows to check.
+inline constexpr std::size_t kMaxPhaseGroups = 2;
 inline constexpr std::array<std::string_view, kLegGroupCount> kLegGroupNames = {"front", "middle", "hind"};
 inline constexpr std::array<std::string_view, 2> kSideNames = {"left", "right"};
 

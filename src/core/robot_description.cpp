@@ -1,6 +1,7 @@
 #include "core/robot_description.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <map>
 #include <set>
@@ -39,20 +40,28 @@ double norm(const Vec3d& v) { return std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] 
 /// the body joints' key), phase groups 0, 1, .. without a gap.
 std::string check_legs(const RobotDescription& r) {
   if (r.legs.empty()) return "legs: none (a robot file lists its legs)";
-  if (r.legs.size() > kMaxLegs) {
-    return "legs: " + std::to_string(r.legs.size()) + " legs (allowed: 1 to " + std::to_string(kMaxLegs) + ")";
-  }
   std::set<std::string> names;
   std::set<int> groups;
   for (const LegSpec& leg : r.legs) {
     if (leg.name == "body") return "legs.body: 'body' names the body joints (joints.body), not a leg";
+    const bool plain = !leg.name.empty() && std::all_of(leg.name.begin(), leg.name.end(), [](char c) {
+      return std::isalnum(static_cast<unsigned char>(c)) != 0;
+    });
+    if (!plain) return "legs." + leg.name + ": a leg's name is letters and digits (it names joints L1_BC, columns L1.BC)";
     if (!names.insert(leg.name).second) return "legs." + leg.name + ": listed twice";
     groups.insert(leg.phase_group);
+  }
+  if (r.legs.size() > kMaxLegs) {
+    return "legs: " + std::to_string(r.legs.size()) + " legs (allowed: 1 to " + std::to_string(kMaxLegs) + ")";
   }
   const int top = *groups.rbegin();
   if (static_cast<int>(groups.size()) != top + 1) {
     return "legs: phase groups " + std::to_string(groups.size()) + " distinct up to " + std::to_string(top) +
            " (allowed: 0, 1, .. without a gap)";
+  }
+  if (groups.size() > kMaxPhaseGroups) {
+    return "legs: " + std::to_string(groups.size()) + " phase groups (allowed: 1 or 2: the tripod delay tau is checked "
+           "to put two groups in anti-phase)";
   }
   return "";
 }

@@ -290,10 +290,16 @@ void visit_fields(V& v, RobotDescription& r) {
   // The legs before their joints: joints.<leg> is keyed by their names.
   v.entries("legs", r.legs);
   v.section("joints", [&] {
-    for (std::size_t leg = 0; leg < r.legs.size() && leg < kMaxLegs; ++leg) {
+    // Every leg's, so that a file with too many legs or a leg named "body"
+    // reaches validate()'s message (a leg beyond the capacity is read into
+    // a scratch servo; "body" is the body joints' key).
+    ServoJoint beyond_capacity;
+    for (std::size_t leg = 0; leg < r.legs.size(); ++leg) {
+      if (r.legs[leg].name == "body") continue;
       v.section(r.legs[leg].name, [&] {
         for (Joint joint : kAllJoints) {
-          v.section(name(joint), [&] { visit_fields(v, r.leg_servos[joint_index(leg, joint)]); });
+          ServoJoint& servo = leg < kMaxLegs ? r.leg_servos[joint_index(leg, joint)] : beyond_capacity;
+          v.section(name(joint), [&] { visit_fields(v, servo); });
         }
       });
     }

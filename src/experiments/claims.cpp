@@ -38,7 +38,13 @@ std::string failure_name(Failure f) { return std::string(kFailureNames[static_ca
 
 /// Sum and mean of a per-leg value over the record's legs of one role (NaN
 /// for the mean of a role the robot lacks).
+long role_count(const TrialRecord& r, LegGroup role) {
+  long count = 0;
+  for (const LegSpec& leg : r.result.legs) count += leg.role == role;
+  return count;
+}
 double role_sum(const TrialRecord& r, const PerLeg<double>& v, LegGroup role) {
+  if (role_count(r, role) == 0) return kNaN;  // no such legs: no value, not 0
   double sum = 0.0;
   for (std::size_t l = 0; l < r.result.legs.size(); ++l) {
     if (r.result.legs[l].role == role) sum += v[l];
@@ -46,8 +52,7 @@ double role_sum(const TrialRecord& r, const PerLeg<double>& v, LegGroup role) {
   return sum;
 }
 double role_mean(const TrialRecord& r, const PerLeg<double>& v, LegGroup role) {
-  long count = 0;
-  for (const LegSpec& leg : r.result.legs) count += leg.role == role;
+  const long count = role_count(r, role);
   return count > 0 ? role_sum(r, v, role) / static_cast<double>(count) : kNaN;
 }
 

@@ -196,6 +196,15 @@ void check_scenario(const Scenario& s, const std::string& source) {
   if (const std::string problem = validate(s.robot); !problem.empty()) {
     throw ConfigError(source + ": robot." + problem);
   }
+  if (!walking) {
+    // Rolling stands the front legs on the ground and the others on the object.
+    bool front = false, on_object = false;
+    for (const LegSpec& leg : s.robot.legs) (leg.role == LegGroup::Front ? front : on_object) = true;
+    if (!front || !on_object) {
+      throw ConfigError(source + ": robot.legs: rolling needs a front leg (on the ground) and a middle or hind leg "
+                        "(on the object); " + s.robot.name + " has " + (front ? "no middle or hind leg" : "no front leg"));
+    }
+  }
   if (const std::string problem = posture_problem(s.controller, leg_layout(s.robot)); !problem.empty()) {
     throw ConfigError(source + ": " + problem);
   }

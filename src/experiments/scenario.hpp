@@ -32,7 +32,8 @@ struct FaultParams {
   /// Control latency: the servos get each target this many control steps
   /// late (the rolling posture until the first arrives). Range [0, 30].
   int control_latency_steps = 0;
-  /// One servo weakened: "" for none, else its joint ("L1.BC" .. "R3.FT"),
+  /// One servo weakened: "" for none, else its joint ("<leg>.<joint>" of
+  /// the robot's legs: ALPHA's "L1.BC" .. "R3.FT"),
   /// whose torque limit is multiplied by servo_torque_factor (0: limp).
   std::string servo;
   double servo_torque_factor = 1.0;  ///< Range [0, 1].
@@ -274,7 +275,7 @@ void visit_fields(V& v, Scenario& s) {
 /// The default scenario: soft ball, flat floor, FL legs, LCPG+ROC, seed 1.
 Scenario default_scenario();
 
-/// The joint index of trial.faults.servo ("L1.BC" .. "R3.FT"), none if it is
+/// The joint index of trial.faults.servo ("<leg>.<joint>"), none if it is
 /// empty or unknown.
 std::optional<std::size_t> faulty_servo_index(const FaultParams& f, const RobotDescription& robot);
 

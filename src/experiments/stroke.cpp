@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "core/controller.hpp"
+#include "config/yaml_io.hpp"
 #include "core/cpg.hpp"
 #include "experiments/trial.hpp"
 
@@ -172,6 +173,11 @@ SettledPosture settled_posture(const sim::World& world, const LegLayout& legs) {
 }
 
 StrokeReport measure_stance_strokes(const Scenario& scenario) {
+  const LegLayout robot_legs = leg_layout(scenario.robot);
+  if (front_leg(robot_legs, Side::Left) == robot_legs.count || front_leg(robot_legs, Side::Right) == robot_legs.count) {
+    throw config::ConfigError("robot.legs: the stroke's statics need a front leg on each side; " + scenario.robot.name +
+                              " has not");
+  }
   TrialRunner runner(scenario);
   const Scenario& resolved = runner.resolved();
   const LegLayout legs = leg_layout(resolved.robot);

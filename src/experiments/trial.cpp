@@ -5,6 +5,7 @@
 #include <deque>
 #include <random>
 
+#include "config/yaml_io.hpp"
 #include "sim/placement.hpp"
 
 namespace scarab::experiments {
@@ -103,8 +104,18 @@ runtime::LoopPlan trial_loop_plan(const Scenario& s) {
 }
 
 std::unique_ptr<sim::World> make_world(const Scenario& s) {
-  if (!s.world.model_file.empty()) return std::make_unique<sim::World>(s.world.model_file);
-  return std::make_unique<sim::World>(s.world, s.robot, stream_seed(s.seed, 1));
+  if (s.world.model_file.empty()) return std::make_unique<sim::World>(s.world, s.robot, stream_seed(s.seed, 1));
+  auto world = std::make_unique<sim::World>(s.world.model_file);
+  // The controller drives the robot file's legs in its order: the model
+  // must have those legs, in that order.
+  std::string model_legs, file_legs;
+  for (std::size_t l = 0; l < world->leg_count(); ++l) model_legs += (l ? " " : "") + world->leg_name(l);
+  for (std::size_t l = 0; l < s.robot.leg_count(); ++l) file_legs += (l ? " " : "") + s.robot.legs[l].name;
+  if (model_legs != file_legs) {
+    throw config::ConfigError(s.world.model_file + ": world.model_file: its legs (" + model_legs +
+                              ") are not the robot file's (" + file_legs + ")");
+  }
+  return world;
 }
 
 TrialRunner::TrialRunner(const Scenario& scenario)

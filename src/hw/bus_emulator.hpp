@@ -92,7 +92,7 @@ class BusEmulator {
   void handle_sync_write(const protocol2::Packet& p);
 };
 
-/// Adds a servo for every joint of the robot (the 18 leg joints and the 3
+/// Adds a servo for every joint of the robot (its leg joints and the 3
 /// body joints), each resting in the middle of its limits, as a robot laid
 /// down by hand would roughly be.
 void add_robot_servos(BusEmulator& bus, const RobotDescription& robot);

@@ -1,5 +1,5 @@
 #pragma once
-// The real ALPHA as a Plant: 18 leg servos and 3 body servos on one
+// The real robot as a Plant: its leg servos (ALPHA's 18) and 3 body servos on one
 // Dynamixel bus, and an IMU source. One SYNC_WRITE of every goal and one
 // SYNC_READ of every position per control step; health (voltage,
 // temperature, hardware error) on request, every Nth step in the loop.
@@ -81,7 +81,7 @@ class DynamixelRobot final : public Plant {
   /// Torque off, best effort (used on the way out of a fault).
   void torque_off(int id) noexcept;
   void torque_off_all() noexcept;
-  /// One SYNC_WRITE of the 18 leg goals and the 3 body goals.
+  /// One SYNC_WRITE of the leg goals and the 3 body goals.
   void send_goals(const JointArray& legs, const std::array<double, kBodyJointCount>& body);
 
   PlantReading read() override;

@@ -74,7 +74,7 @@ double first_touching_x(World& world, double gap_m, std::size_t stride) {
 }  // namespace
 
 void place_robot(World& world, const JointArray& posture, const Placement& placement, const PerLeg<bool>& ground_feet) {
-  if (!world.has_ball()) throw SimError("the rolling placement needs a ball (world.object: ball)");
+  if (!world.has_ball()) throw SimError("the rolling placement needs an object (world.object: ball or cylinder)");
   mjModel* m = world.model();
   mjData* d = world.data();
   mj_resetData(m, d);

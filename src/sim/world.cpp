@@ -150,6 +150,7 @@ World::~World() {
 void World::bind(const std::vector<std::string>& leg_names) {
   const mjModel* m = model_;
   leg_count_ = leg_names.size();
+  leg_names_ = leg_names;
   for (std::size_t leg = 0; leg < leg_count_; ++leg) {
     for (Joint j : kAllJoints) {
       const std::size_t k = joint_index(leg, j);

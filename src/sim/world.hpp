@@ -161,6 +161,8 @@ class World {
   /// The robot's legs (the robot file's; those of a loaded model, found by
   /// their actuators' names).
   std::size_t leg_count() const { return leg_count_; }
+  /// The name of leg `leg` (the robot file's; the model's actuators').
+  const std::string& leg_name(std::size_t leg) const { return leg_names_.at(leg); }
   /// The geom of leg `leg`'s foot.
   int foot_geom(std::size_t leg) const { return foot_geom_[leg]; }
   int torso_body() const { return torso_body_; }
@@ -205,6 +207,7 @@ class World {
   int torso_body_ = -1, ball_body_ = -1, ball_geom_ = -1, floor_geom_ = -1, wall_geom_ = -1;
   int torso_qpos_ = -1, ball_qpos_ = -1;
   std::size_t leg_count_ = 0;
+  std::vector<std::string> leg_names_;
 };
 
 /// Installs MuJoCo error and warning handlers that never wait for input:

@@ -70,6 +70,13 @@ TEST(RobotYaml, BadFilesNameFileAndField) {
   expect_error("robot:\n  legs:\n    L1: {phase_group: 3}\n", "robot.legs: phase groups");
   expect_error("robot:\n  legs:\n    L4: {foot: Tips0}\n", "robot.legs: 7 legs (allowed: 1 to 6)");
   expect_error("robot:\n  joints:\n    L4:\n      BC: {id: 3}\n", "robot.joints.L4: unknown key");
+  // A seventh leg with its joints: the leg count, not an unknown key.
+  expect_error("robot:\n  legs:\n    L4: {foot: Tips0}\n  joints:\n    L4:\n      BC: {id: 91}\n      CF: {id: 92}\n"
+               "      FT: {id: 93}\n", "robot.legs: 7 legs (allowed: 1 to 6)");
+  expect_error("robot:\n  legs:\n    body: {foot: Tips0}\n", "robot.legs.body: 'body' names the body joints");
+  expect_error("robot:\n  legs:\n    L.4: {foot: Tips0}\n", "robot.legs.L.4: a leg's name is letters and digits");
+  expect_error("robot:\n  legs:\n    L1: {phase_group: 2}\n    L2: {phase_group: 1}\n",
+               "robot.legs: 3 phase groups (allowed: 1 or 2");
   expect_error("robot:\n  total_mass_kg: 3\n", "robot.total_mass_kg: 3.000000 kg is not more than the bodies' 3.1596");
   expect_error("robot:\n  joints:\n    L2:\n      CF: {drawn_rad: 0.5}\n", "robot.joints.L2.CF.drawn_rad: outside");
 }

@@ -94,6 +94,13 @@ TEST(Quadruped, RollsTheBallAndTheCylinderWithoutAMujocoWarningAndWritesItsOwnLe
     const TrialOutcome o = run_trial(s);
     EXPECT_NE(o.result.failure, Failure::SimUnstable) << o.result.failure_detail;
     ASSERT_FALSE(o.samples.empty());
+    // It stood as rolling stands it: both front feet on the ground, a hind
+    // foot on the object, and the object moved by it.
+    const TrialSample& first = o.samples.front();
+    EXPECT_EQ(first.contacts[0], sim::FootContact::Ground);  // L1
+    EXPECT_EQ(first.contacts[2], sim::FootContact::Ground);  // R1
+    EXPECT_TRUE(first.contacts[1] == sim::FootContact::Ball || first.contacts[3] == sim::FootContact::Ball);
+    EXPECT_GT(o.result.ball_distance_m, 0.01);
     ASSERT_EQ(o.result.legs.size(), 4u);
     const TrialRecord record = make_record(o, 0.0);
     EXPECT_EQ(record.robot, "ALPHA-Q");
@@ -136,7 +143,38 @@ TEST(Quadruped, TheCylindersInertiaIsAThinTubesAndItMovesOnlyByContact) {
   std::vector<double> expected = {m * (0.5 * r * r + l * l / 12.0), m * (0.5 * r * r + l * l / 12.0), m * r * r};
   std::sort(expected.begin(), expected.end());
   for (int k = 0; k < 3; ++k) EXPECT_NEAR(moments[k], expected[k], 1e-6 * expected[k]) << k;
-  EXPECT_EQ(w->data()->xfrc_applied[6 * body + 0], 0.0);
+  // It lies across the rolling direction (x): its axis (the geom's z)
+  // horizontal, along y.
+  const int geom = mj_name2id(w->model(), mjOBJ_GEOM, sim::kBallGeom);
+  const mjtNum* axes = w->data()->geom_xmat + 9 * geom;  // row-major: column 2 is the geom's z in world
+  EXPECT_NEAR(axes[2], 0.0, 1e-9);        // x component
+  EXPECT_NEAR(std::abs(axes[5]), 1.0, 1e-9);  // y component
+  EXPECT_NEAR(axes[8], 0.0, 1e-9);        // z component
+  // Resting on the ground at its radius.
+  EXPECT_NEAR(w->data()->xpos[3 * body + 2], r, 0.01);
+}
+
+TEST(Quadruped, RollingNeedsLegsOnTheGroundAndOnTheObjectAndAModelMustHaveTheFilesLegs) {
+  Scenario s = default_scenario();
+  set_robot_file(s, kQuadrupedFile);
+  for (LegSpec& leg : s.robot.legs) leg.role = LegGroup::Hind;
+  EXPECT_THROW(check_scenario(s, "test"), config::ConfigError);
+  // ALPHA's saved model with the quadruped's robot file: refused, not run
+  // with the legs mixed up.
+  const auto dir = testing::make_temp_dir();
+  Scenario alpha = default_scenario();
+  make_world(alpha)->save_model((dir / "alpha.xml").string());
+  Scenario mixed = quadruped(sim::ObjectKind::Ball, 1.0);
+  mixed.world.model_file = (dir / "alpha.xml").string();
+  try {
+    make_world(mixed);
+    FAIL() << "accepted";
+  } catch (const config::ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("its legs (L1 L2 L3 R1 R2 R3) are not the robot file's (L1 L3 R1 R3)"),
+              std::string::npos) << e.what();
+  }
+  alpha.world.model_file = (dir / "alpha.xml").string();
+  EXPECT_NO_THROW(make_world(alpha));
 }
 
 }  // namespace
