@@ -171,12 +171,14 @@ struct HilComparison {
   std::string out;
 };
 
-HilComparison hil_against_direct(experiments::TaskKind task, long seed, double gait_s) {
+HilComparison hil_against_direct(experiments::TaskKind task, long seed, double gait_s,
+                                 const std::string& robot_file = "") {
   const auto dir = make_temp_dir();
-  const RobotDescription robot = alpha_robot_description();
+  const RobotDescription robot = robot_file.empty() ? alpha_robot_description() : config::load_robot_file(robot_file);
   const double robot_start_s = robot.safety.pose_duration_s + experiments::kPitchReferenceHoldS;
   experiments::Scenario scenario = experiments::default_scenario();
   experiments::set_task(scenario, task);
+  if (!robot_file.empty()) experiments::set_robot_file(scenario, robot_file);
   scenario.seed = seed;
   scenario.trial.time_limit_s = gait_s;
   scenario.trial.settle_time_s = robot.safety.pose_duration_s;
@@ -198,6 +200,7 @@ HilComparison hil_against_direct(experiments::TaskKind task, long seed, double g
   const long gait_end_step = gait_start_step + std::lround(gait_s * scenario.controller.control_rate_hz);
   bridge.keep_positions_after({gait_start_step, gait_end_step});
   const auto r = run_scarab("robot run" + kPatientBus + " --task " + std::string(config::kTaskNames[static_cast<std::size_t>(task)]) +
+                                (robot_file.empty() ? "" : " --robot " + robot_file) +
                                 " --port " + bridge.device() + " --imu udp:" + std::to_string(imu_port) +
                                 " --duration " + std::to_string(gait_s) + " --log " + (dir / "log").string(),
                             dir);
@@ -237,6 +240,14 @@ TEST(RobotCommand, HardwareInTheLoopRollsTheBallAsFarAsTheDirectTrial) {
 // much of its heading (docs/results/walking.md).
 TEST(RobotCommand, HardwareInTheLoopWalksAsFarAsTheDirectTrial) {
   expect_within_a_tenth(hil_against_direct(experiments::TaskKind::Walking, 1003, 5.0), "walking", 0.05);
+}
+
+// The quadruped (its 12 leg servos from its robot file): seed 1003 rolling
+// the ball; it falls sideways after about 1 s of gait, so 0.7 s.
+TEST(RobotCommand, HardwareInTheLoopDrivesTheQuadrupedAsTheDirectTrial) {
+  expect_within_a_tenth(hil_against_direct(experiments::TaskKind::Rolling, 1003, 0.7,
+                                           std::string(SCARAB_SOURCE_DIR) + "/configs/robots/alpha-quadruped.yaml"),
+                        "quadruped rolling", 0.03);
 }
 
 }  // namespace
