@@ -162,6 +162,7 @@ scarab_test(test_config LIBS scarab_config SOURCES tests/config/test_controller_
 scarab_test(test_sim LIBS scarab_experiments SOURCES
   tests/sim/test_world.cpp tests/sim/test_heightfield_contact.cpp tests/sim/test_lab_alpha.cpp)
 scarab_test(test_hw LIBS scarab_hw SOURCES tests/hw/test_protocol2.cpp tests/hw/test_bus.cpp tests/hw/test_imu.cpp)
+scarab_test(test_hw_alloc LIBS scarab_hw scarab_config SOURCES tests/hw/test_bus_allocation.cpp)
 scarab_test(test_trial LIBS scarab_experiments SOURCES tests/experiments/test_trial.cpp tests/experiments/test_walking.cpp
   tests/experiments/test_quadruped.cpp)
 scarab_test(test_outcomes LIBS scarab_experiments SOURCES tests/experiments/test_outcomes.cpp tests/experiments/test_stroke.cpp

@@ -48,6 +48,16 @@ class RobotSession {
         loop_(options.controller, options.robot, robot_loop_plan(options)),
         report_{} {
     report_.timing = hw::LoopTiming(1.0 / options.controller.control_rate_hz);
+    // A run of known length records its ticks without allocating: the
+    // ramps, the pitch hold and the gait, with a second's margin.
+    const runtime::LoopPlan plan = robot_loop_plan(options);
+    if (plan.gait_steps >= 0) {
+      const double rate = plan.control_rate_hz;
+      const auto ticks = static_cast<std::size_t>(
+          std::ceil((2.0 * plan.ramp_s + plan.pitch_reference_s + 1.0) * rate) + static_cast<double>(plan.gait_steps));
+      report_.timing.reserve(ticks);
+      if (!options.log_dir.empty()) samples_.reserve(ticks);
+    }
   }
 
   RobotRunReport run();

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <memory>
+#include <stdexcept>
 
 namespace scarab::hw {
 namespace {
@@ -58,18 +60,24 @@ void DynamixelBus::send(const Bytes& packet) {
 }
 
 std::optional<protocol2::Packet> DynamixelBus::next_status(double deadline_s) {
+  protocol2::Packet packet;
+  if (!next_status(deadline_s, packet)) return std::nullopt;
+  return packet;
+}
+
+bool DynamixelBus::next_status(double deadline_s, protocol2::Packet& packet) {
   std::array<std::uint8_t, 256> buffer{};
   while (true) {
-    if (auto packet = parser_.next()) {
+    if (parser_.next(packet)) {
       sync_crc_count();
       ++stats_.replies;
-      alerts_[packet->id] = (packet->error & protocol2::kAlertBit) != 0;
-      if ((packet->error & static_cast<std::uint8_t>(~protocol2::kAlertBit)) != 0) ++stats_.status_errors;
-      return packet;
+      alerts_[packet.id] = (packet.error & protocol2::kAlertBit) != 0;
+      if ((packet.error & static_cast<std::uint8_t>(~protocol2::kAlertBit)) != 0) ++stats_.status_errors;
+      return true;
     }
     sync_crc_count();
     const double left_s = deadline_s - clock_.now_s();
-    if (left_s <= 0.0) return std::nullopt;
+    if (left_s <= 0.0) return false;
     // At least 1 us, so that every wait moves the clock on.
     const std::chrono::microseconds left(static_cast<long>(std::ceil(left_s * kMicrosPerSecond)));
     const std::size_t n = link_.read(buffer, left);
@@ -160,10 +168,63 @@ void DynamixelBus::reboot(std::uint8_t id) {
 
 void DynamixelBus::sync_write(const xm430::Entry& entry,
                               std::span<const std::pair<std::uint8_t, std::uint32_t>> values) {
-  std::vector<protocol2::ServoData> entries;
-  entries.reserve(values.size());
-  for (const auto& [id, value] : values) entries.push_back({id, little_endian(value, entry.size)});
-  send(protocol2::sync_write(entry.address, entry.size, entries));
+  std::vector<std::uint8_t> ids;
+  std::vector<std::uint32_t> counts;
+  for (const auto& [id, value] : values) {
+    ids.push_back(id);
+    counts.push_back(value);
+  }
+  sync_write(entry, ids, counts);
+}
+
+void DynamixelBus::sync_write(const xm430::Entry& entry, std::span<const std::uint8_t> ids,
+                              std::span<const std::uint32_t> values) {
+  send(builder_.sync_write(entry.address, entry.size, ids, values));
+}
+
+void DynamixelBus::sync_read_into(const xm430::Entry& entry, std::span<const std::uint8_t> ids,
+                                  std::span<std::uint32_t> values, std::span<bool> answered) {
+  if (values.size() < ids.size() || answered.size() < ids.size()) {
+    throw std::invalid_argument("sync_read_into: room for " + std::to_string(values.size()) + " values, " +
+                                std::to_string(ids.size()) + " IDs");
+  }
+  slot_.fill(-1);
+  for (std::size_t k = 0; k < ids.size(); ++k) {
+    slot_[ids[k]] = static_cast<int>(k);
+    answered[k] = false;
+  }
+  pending_.assign(ids.begin(), ids.end());
+  for (int attempt = 0; attempt <= options_.retries && !pending_.empty(); ++attempt) {
+    if (attempt > 0) ++stats_.retries;
+    send(builder_.sync_read(entry.address, entry.size, pending_));
+    for (std::uint8_t id : pending_) replied_[id] = false;
+    // Replies come in the order of the request; each may take up to the
+    // reply timeout after the previous one, and a missing one does not
+    // hide those after it.
+    std::size_t waiting = pending_.size();
+    double deadline_s = reply_deadline_s();
+    while (waiting > 0 && next_status(deadline_s, reply_)) {
+      const int k = slot_[reply_.id];
+      if (k < 0 || answered[static_cast<std::size_t>(k)] || replied_[reply_.id]) continue;  // not asked now
+      replied_[reply_.id] = true;
+      --waiting;
+      deadline_s = reply_deadline_s();
+      if ((reply_.error & ~protocol2::kAlertBit) == 0 && reply_.params.size() == entry.size) {
+        values[static_cast<std::size_t>(k)] = protocol2::read_le(reply_.params, entry.size);
+        answered[static_cast<std::size_t>(k)] = true;
+      }
+    }
+    still_missing_.clear();
+    for (std::uint8_t id : pending_) {
+      if (answered[static_cast<std::size_t>(slot_[id])]) continue;
+      if (!replied_[id]) ++stats_.timeouts;
+      still_missing_.push_back(id);
+      note("bus: " + servo_text(id) + ": no valid reply to SYNC_READ " + std::string(entry.name) +
+           (attempt < options_.retries ? ", retrying" : ""));
+    }
+    pending_.swap(still_missing_);
+  }
+  stats_.failures += static_cast<long>(pending_.size());
 }
 
 std::map<std::uint8_t, Bytes> DynamixelBus::read_each(std::vector<protocol2::BulkReadEntry> pending,
@@ -196,16 +257,12 @@ std::map<std::uint8_t, Bytes> DynamixelBus::read_each(std::vector<protocol2::Bul
 
 std::map<std::uint8_t, std::uint32_t> DynamixelBus::sync_read(const xm430::Entry& entry,
                                                               std::span<const std::uint8_t> ids) {
-  std::vector<protocol2::BulkReadEntry> entries;
-  for (std::uint8_t id : ids) entries.push_back({id, entry.address, entry.size});
-  const auto request = [&entry](std::span<const protocol2::BulkReadEntry> pending) {
-    std::vector<std::uint8_t> pending_ids;
-    for (const auto& e : pending) pending_ids.push_back(e.id);
-    return protocol2::sync_read(entry.address, entry.size, pending_ids);
-  };
+  std::vector<std::uint32_t> counts(ids.size());
+  std::unique_ptr<bool[]> answered(new bool[ids.size()]);
+  sync_read_into(entry, ids, counts, std::span<bool>(answered.get(), ids.size()));
   std::map<std::uint8_t, std::uint32_t> values;
-  for (const auto& [id, bytes] : read_each(entries, request, "SYNC_READ " + std::string(entry.name))) {
-    values[id] = protocol2::read_le(bytes, entry.size);
+  for (std::size_t k = 0; k < ids.size(); ++k) {
+    if (answered[k]) values[ids[k]] = counts[k];
   }
   return values;
 }
@@ -215,9 +272,6 @@ std::map<std::uint8_t, Bytes> DynamixelBus::bulk_read(std::span<const protocol2:
   return read_each({entries.begin(), entries.end()}, request, "BULK_READ");
 }
 
-bool DynamixelBus::alert(std::uint8_t id) const {
-  auto it = alerts_.find(id);
-  return it != alerts_.end() && it->second;
-}
+bool DynamixelBus::alert(std::uint8_t id) const { return alerts_[id]; }
 
 }  // namespace scarab::hw

@@ -4,6 +4,7 @@
 // corrupted status packet is counted, logged and the instruction retried
 // once; after that the caller gets a HardwareFault (single-servo calls) or
 // the servo is missing from the result (SYNC_READ / BULK_READ).
+#include <array>
 #include <chrono>
 #include <cstdint>
 #include <functional>
@@ -66,9 +67,17 @@ class DynamixelBus {
   void reboot(std::uint8_t id);
   /// One SYNC_WRITE of the same register on many servos (no replies).
   void sync_write(const xm430::Entry& entry, std::span<const std::pair<std::uint8_t, std::uint32_t>> values);
+  /// The same, values[k] to ids[k]: the control loop's, which allocates
+  /// nothing once the bus has sent a packet as long.
+  void sync_write(const xm430::Entry& entry, std::span<const std::uint8_t> ids, std::span<const std::uint32_t> values);
   /// One SYNC_READ; servos that did not answer after the retry are absent.
   std::map<std::uint8_t, std::uint32_t> sync_read(const xm430::Entry& entry,
                                                   std::span<const std::uint8_t> ids);
+  /// The same into values[k] for ids[k] (answered[k] false: no valid reply
+  /// after the retry): the control loop's, which allocates nothing once the
+  /// bus has read as many servos (only a missing reply's log line does).
+  void sync_read_into(const xm430::Entry& entry, std::span<const std::uint8_t> ids, std::span<std::uint32_t> values,
+                      std::span<bool> answered);
   /// One BULK_READ; as sync_read, the raw bytes of each entry.
   std::map<std::uint8_t, protocol2::Bytes> bulk_read(std::span<const protocol2::BulkReadEntry> entries);
 
@@ -82,11 +91,19 @@ class DynamixelBus {
   Clock& clock_;
   protocol2::PacketParser parser_{true};
   BusStats stats_;
-  std::map<std::uint8_t, bool> alerts_;
+  std::array<bool, 256> alerts_{};  // by ID: the last status packet's alert bit
+  // The control loop's buffers (sync_read_into, sync_write): reused.
+  protocol2::PacketBuilder builder_;
+  protocol2::Packet reply_;
+  std::vector<std::uint8_t> pending_, still_missing_;
+  std::array<int, 256> slot_{};      // by ID: its index in the read's ids, -1 if none
+  std::array<bool, 256> replied_{};  // by ID: a reply (valid or not) came in this attempt
 
   void send(const protocol2::Bytes& packet);
   /// The next valid status packet (any servo), or nullopt at the deadline.
   std::optional<protocol2::Packet> next_status(double deadline_s);
+  /// The same into `packet` (its capacity kept); false at the deadline.
+  bool next_status(double deadline_s, protocol2::Packet& packet);
   /// The next status packet from `id`, or nullopt at the deadline.
   std::optional<protocol2::Packet> await(std::uint8_t id, double deadline_s);
   double reply_deadline_s();

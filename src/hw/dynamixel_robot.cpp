@@ -85,6 +85,9 @@ DynamixelRobot::DynamixelRobot(DynamixelBus& bus, const RobotDescription& robot,
     all_ids_.push_back(static_cast<std::uint8_t>(robot_.body[k].servo.id));
     body_goals_[k] = robot_.body[k].hold_rad;
   }
+  leg_counts_.resize(leg_ids_.size());
+  leg_answered_ = std::make_unique<bool[]>(leg_ids_.size());
+  goal_counts_.resize(all_ids_.size());
 }
 
 const ServoJoint& DynamixelRobot::joint_of_id(int id, std::string* label) const {
@@ -109,14 +112,14 @@ std::vector<int> DynamixelRobot::missing_servos(std::vector<std::string>* wrong_
 }
 
 JointArray DynamixelRobot::read_leg_angles() {
-  const auto counts = bus_.sync_read(xm430::kPresentPosition, leg_ids_);
+  const std::span<bool> answered(leg_answered_.get(), leg_ids_.size());
+  bus_.sync_read_into(xm430::kPresentPosition, leg_ids_, leg_counts_, answered);
   JointArray angles{};
   for (std::size_t k = 0; k < robot_.leg_joint_count(); ++k) {
-    auto it = counts.find(leg_ids_[k]);
-    if (it == counts.end()) {
+    if (!answered[k]) {
       throw HardwareFault(servo_label(leg_ids_[k], leg_joint_label(robot_, k)) + ": no reply to SYNC_READ Present Position");
     }
-    angles[k] = joint_rad_of_count(robot_.leg_servos[k], static_cast<std::int32_t>(it->second));
+    angles[k] = joint_rad_of_count(robot_.leg_servos[k], static_cast<std::int32_t>(leg_counts_[k]));
   }
   legs_read_ = true;
   last_angles_ = angles;
@@ -238,20 +241,19 @@ void DynamixelRobot::torque_off_all() noexcept {
 }
 
 void DynamixelRobot::send_goals(const JointArray& legs, const std::array<double, kBodyJointCount>& body) {
-  std::vector<std::pair<std::uint8_t, std::uint32_t>> goals;
-  goals.reserve(all_ids_.size());
-  for (std::size_t k = 0; k < robot_.leg_joint_count(); ++k) {
-    goals.emplace_back(leg_ids_[k], static_cast<std::uint32_t>(goal_count(robot_.leg_servos[k], legs[k])));
+  // all_ids_: the legs' servos, then the body's.
+  const std::size_t leg_joints = robot_.leg_joint_count();
+  for (std::size_t k = 0; k < leg_joints; ++k) {
+    goal_counts_[k] = static_cast<std::uint32_t>(goal_count(robot_.leg_servos[k], legs[k]));
   }
   for (std::size_t k = 0; k < kBodyJointCount; ++k) {
-    goals.emplace_back(static_cast<std::uint8_t>(robot_.body[k].servo.id),
-                       static_cast<std::uint32_t>(goal_count(robot_.body[k].servo, body[k])));
+    goal_counts_[leg_joints + k] = static_cast<std::uint32_t>(goal_count(robot_.body[k].servo, body[k]));
   }
   if (dry_run_) {
     ++writes_suppressed_;
     return;
   }
-  bus_.sync_write(xm430::kGoalPosition, goals);
+  bus_.sync_write(xm430::kGoalPosition, all_ids_, goal_counts_);
 }
 
 double DynamixelRobot::imu_age_s() const {

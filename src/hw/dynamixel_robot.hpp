@@ -6,6 +6,7 @@
 // With dry_run nothing is written to a servo (torque and goals are counted,
 // not sent); everything else happens.
 #include <array>
+#include <memory>
 #include <functional>
 #include <optional>
 #include <string>
@@ -81,7 +82,7 @@ class DynamixelRobot final : public Plant {
   /// Torque off, best effort (used on the way out of a fault).
   void torque_off(int id) noexcept;
   void torque_off_all() noexcept;
-  /// One SYNC_WRITE of the leg goals and the 3 body goals.
+  /// One SYNC_WRITE of the leg goals and the 3 body goals (no allocation).
   void send_goals(const JointArray& legs, const std::array<double, kBodyJointCount>& body);
 
   PlantReading read() override;
@@ -100,6 +101,10 @@ class DynamixelRobot final : public Plant {
   bool dry_run_;
   Clock& clock_;
   std::vector<std::uint8_t> leg_ids_, all_ids_;
+  // The control loop's buffers, sized once: a read and a write allocate
+  // nothing (tests/hw/test_bus_allocation.cpp).
+  std::vector<std::uint32_t> leg_counts_, goal_counts_;
+  std::unique_ptr<bool[]> leg_answered_;
   std::array<double, kBodyJointCount> body_goals_{};
   Observation last_imu_{};
   std::optional<double> last_imu_time_s_;  // none before the first sample

@@ -32,13 +32,25 @@ bool pattern_ends_at(std::span<const std::uint8_t> bytes, std::size_t last) {
 }
 
 /// Header + ID + LEN + stuffed body + CRC.
-Bytes frame(std::uint8_t id, std::span<const std::uint8_t> unstuffed_body) {
-  const Bytes body = stuff(unstuffed_body);
-  Bytes packet(kHeader.begin(), kHeader.end());
+/// Appends `body` with the stuffing rule applied (an FD after every FF FF FD).
+void stuff_into(Bytes& out, std::span<const std::uint8_t> body);
+
+/// The whole packet into `packet` (its capacity kept): header, ID, LEN, the
+/// stuffed body, CRC.
+void frame_into(Bytes& packet, std::uint8_t id, std::span<const std::uint8_t> unstuffed_body) {
+  packet.assign(kHeader.begin(), kHeader.end());
   packet.push_back(id);
-  append_u16(packet, static_cast<std::uint16_t>(body.size() + kCrcSize));
-  packet.insert(packet.end(), body.begin(), body.end());
+  append_u16(packet, 0);  // LEN, known once the body is stuffed
+  stuff_into(packet, unstuffed_body);
+  const auto length = static_cast<std::uint16_t>(packet.size() - kPrefixSize + kCrcSize);
+  packet[5] = static_cast<std::uint8_t>(length & 0xFF);
+  packet[6] = static_cast<std::uint8_t>(length >> 8);
   append_u16(packet, crc16(packet));
+}
+
+Bytes frame(std::uint8_t id, std::span<const std::uint8_t> unstuffed_body) {
+  Bytes packet;
+  frame_into(packet, id, unstuffed_body);
   return packet;
 }
 
@@ -57,20 +69,32 @@ bool is_short_status(std::span<const std::uint8_t> frame) {
 /// The packet of a whole frame whose header, length and CRC are already
 /// checked and which is not a short status; nullopt if it is of the other
 /// kind (status / instruction).
-std::optional<Packet> decode_frame(std::span<const std::uint8_t> frame, bool status_packet) {
+/// Unstuffs `body` into `out` (its capacity kept).
+void unstuff_into(Bytes& out, std::span<const std::uint8_t> body);
+
+/// Decodes a whole frame into `packet` (its parameters' capacity kept);
+/// false for a packet of the other kind.
+bool decode_frame_into(std::span<const std::uint8_t> frame, bool status_packet, Packet& packet) {
   const std::size_t crc_at = frame.size() - kCrcSize;
-  const Bytes body = unstuff(frame.subspan(kPrefixSize, crc_at - kPrefixSize));
-  Packet packet;
+  Bytes& body = packet.params;  // the body first; its instruction and error bytes then dropped
+  unstuff_into(body, frame.subspan(kPrefixSize, crc_at - kPrefixSize));
   packet.id = frame[4];
   packet.instruction = body[0];
+  packet.error = 0;
   const bool is_status = packet.instruction == static_cast<std::uint8_t>(Instruction::Status);
-  if (status_packet != is_status) return std::nullopt;
+  if (status_packet != is_status) return false;
   std::size_t params_at = 1;
   if (is_status) {
     packet.error = body[1];
     params_at = 2;
   }
-  packet.params.assign(body.begin() + static_cast<std::ptrdiff_t>(params_at), body.end());
+  body.erase(body.begin(), body.begin() + static_cast<std::ptrdiff_t>(params_at));
+  return true;
+}
+
+std::optional<Packet> decode_frame(std::span<const std::uint8_t> frame, bool status_packet) {
+  Packet packet;
+  if (!decode_frame_into(frame, status_packet, packet)) return std::nullopt;
   return packet;
 }
 
@@ -95,23 +119,36 @@ std::uint16_t crc16(std::span<const std::uint8_t> bytes, std::uint16_t crc) {
   return crc;
 }
 
-Bytes stuff(std::span<const std::uint8_t> body) {
-  Bytes out;
-  out.reserve(body.size() + body.size() / 3);
+namespace {
+
+void stuff_into(Bytes& out, std::span<const std::uint8_t> body) {
   for (std::size_t k = 0; k < body.size(); ++k) {
     out.push_back(body[k]);
     if (pattern_ends_at(body, k)) out.push_back(kStuffByte);
   }
+}
+
+void unstuff_into(Bytes& out, std::span<const std::uint8_t> body) {
+  out.clear();
+  for (std::size_t k = 0; k < body.size(); ++k) {
+    out.push_back(body[k]);
+    if (pattern_ends_at(body, k) && k + 1 < body.size() && body[k + 1] == kStuffByte) ++k;
+  }
+}
+
+}  // namespace
+
+Bytes stuff(std::span<const std::uint8_t> body) {
+  Bytes out;
+  out.reserve(body.size() + body.size() / 3);
+  stuff_into(out, body);
   return out;
 }
 
 Bytes unstuff(std::span<const std::uint8_t> body) {
   Bytes out;
   out.reserve(body.size());
-  for (std::size_t k = 0; k < body.size(); ++k) {
-    out.push_back(body[k]);
-    if (pattern_ends_at(body, k) && k + 1 < body.size() && body[k + 1] == kStuffByte) ++k;
-  }
+  unstuff_into(out, body);
   return out;
 }
 
@@ -168,11 +205,34 @@ Bytes write(std::uint8_t id, std::uint16_t address, std::span<const std::uint8_t
 Bytes reboot(std::uint8_t id) { return instruction_packet(id, Instruction::Reboot); }
 
 Bytes sync_read(std::uint16_t address, std::uint16_t length, std::span<const std::uint8_t> ids) {
-  Bytes params;
-  append_u16(params, address);
-  append_u16(params, length);
-  params.insert(params.end(), ids.begin(), ids.end());
-  return instruction_packet(kBroadcastId, Instruction::SyncRead, params);
+  PacketBuilder builder;
+  return builder.sync_read(address, length, ids);
+}
+
+const Bytes& PacketBuilder::sync_read(std::uint16_t address, std::uint16_t length, std::span<const std::uint8_t> ids) {
+  body_.assign(1, static_cast<std::uint8_t>(Instruction::SyncRead));
+  append_u16(body_, address);
+  append_u16(body_, length);
+  body_.insert(body_.end(), ids.begin(), ids.end());
+  frame_into(packet_, kBroadcastId, body_);
+  return packet_;
+}
+
+const Bytes& PacketBuilder::sync_write(std::uint16_t address, std::uint16_t length, std::span<const std::uint8_t> ids,
+                                       std::span<const std::uint32_t> values) {
+  if (ids.size() != values.size() || length == 0 || length > 4) {
+    throw std::invalid_argument("sync_write: " + std::to_string(ids.size()) + " IDs, " + std::to_string(values.size()) +
+                                " values of " + std::to_string(length) + " bytes (one value of 1 to 4 bytes per ID)");
+  }
+  body_.assign(1, static_cast<std::uint8_t>(Instruction::SyncWrite));
+  append_u16(body_, address);
+  append_u16(body_, length);
+  for (std::size_t k = 0; k < ids.size(); ++k) {
+    body_.push_back(ids[k]);
+    for (std::uint16_t b = 0; b < length; ++b) body_.push_back(static_cast<std::uint8_t>(values[k] >> (8 * b)));
+  }
+  frame_into(packet_, kBroadcastId, body_);
+  return packet_;
 }
 
 Bytes sync_write(std::uint16_t address, std::uint16_t length, std::span<const ServoData> entries) {
@@ -210,6 +270,12 @@ void PacketParser::drop_front(std::size_t count) {
 }
 
 std::optional<Packet> PacketParser::next() {
+  Packet packet;
+  if (!next(packet)) return std::nullopt;
+  return packet;
+}
+
+bool PacketParser::next(Packet& packet) {
   while (true) {
     const auto header = std::search(buffer_.begin(), buffer_.end(), kHeader.begin(), kHeader.end());
     const auto skipped = static_cast<std::size_t>(header - buffer_.begin());
@@ -218,11 +284,11 @@ std::optional<Packet> PacketParser::next() {
       const std::size_t keep = std::min<std::size_t>(buffer_.size(), kHeaderSize - 1);
       discarded_bytes_ += static_cast<long>(buffer_.size() - keep);
       drop_front(buffer_.size() - keep);
-      return std::nullopt;
+      return false;
     }
     discarded_bytes_ += static_cast<long>(skipped);
     drop_front(skipped);
-    if (buffer_.size() < kPrefixSize) return std::nullopt;
+    if (buffer_.size() < kPrefixSize) return false;
     // The shortest packet of either kind (an instruction with no
     // parameters): a shorter LEN is impossible on the bus. Packets of the
     // other kind are valid too and are skipped whole below.
@@ -234,7 +300,7 @@ std::optional<Packet> PacketParser::next() {
       continue;
     }
     const std::size_t total = kPrefixSize + length;
-    if (buffer_.size() < total) return std::nullopt;
+    if (buffer_.size() < total) return false;
     const auto whole = std::span<const std::uint8_t>(buffer_).first(total);
     if (!crc_matches(whole)) {
       ++crc_errors_;
@@ -248,15 +314,15 @@ std::optional<Packet> PacketParser::next() {
       drop_front(total);
       continue;
     }
-    std::optional<Packet> packet = decode_frame(whole, status_packets_);
+    const bool decoded = decode_frame_into(whole, status_packets_, packet);
     drop_front(total);
     // A valid packet of the other kind (an echo of our own instruction on a
     // half-duplex adapter, or a reply seen by the emulator) is skipped.
-    if (!packet) {
+    if (!decoded) {
       discarded_bytes_ += static_cast<long>(total);
       continue;
     }
-    return packet;
+    return true;
   }
 }
 

@@ -95,6 +95,21 @@ struct BulkReadEntry {
 };
 Bytes bulk_read(std::span<const BulkReadEntry> entries);
 
+/// The control loop's instruction packets, built into buffers it keeps:
+/// once they have grown to a packet's size, no call allocates. The packet
+/// is valid until the next call.
+class PacketBuilder {
+ public:
+  const Bytes& sync_read(std::uint16_t address, std::uint16_t length, std::span<const std::uint8_t> ids);
+  /// values[k] to ids[k], `length` (1 to 4) little-endian bytes each
+  /// (std::invalid_argument otherwise).
+  const Bytes& sync_write(std::uint16_t address, std::uint16_t length, std::span<const std::uint8_t> ids,
+                          std::span<const std::uint32_t> values);
+
+ private:
+  Bytes body_, packet_;
+};
+
 /// A packet as parsed: the instruction (0x55 for a status packet), the
 /// error byte (status packets only) and the unstuffed parameters.
 struct Packet {
@@ -113,6 +128,9 @@ class PacketParser {
   explicit PacketParser(bool status_packets) : status_packets_(status_packets) {}
   void feed(std::span<const std::uint8_t> bytes);
   std::optional<Packet> next();
+  /// The same into `packet`, whose parameters keep their capacity (no
+  /// allocation once it has held a packet as long); false if none is complete.
+  bool next(Packet& packet);
   void clear() { buffer_.clear(); }
   std::size_t buffered() const { return buffer_.size(); }
   long crc_errors() const { return crc_errors_; }

@@ -29,8 +29,10 @@ class WallClock final : public Clock {
 class LoopTiming {
  public:
   explicit LoopTiming(double period_s) : period_s_(period_s) {}
-  /// Records one step that started at `start_s` and finished at `end_s`.
+  /// Records one step that started at `start_s` and finished at `end_s`
+  /// (no allocation within the steps reserved).
   void record(double start_s, double end_s);
+  void reserve(std::size_t steps) { periods_.reserve(steps); }
   long steps() const { return static_cast<long>(starts_); }
   double mean_period_s() const;
   double p99_period_s() const;
