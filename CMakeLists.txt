@@ -155,14 +155,14 @@ scarab_test(test_core LIBS scarab_config SOURCES
   tests/core/test_gait.cpp
   tests/core/test_safety.cpp
   tests/core/test_servo_profile.cpp)
-scarab_test(test_alloc LIBS scarab_runtime scarab_config SOURCES tests/core/test_allocation.cpp)
+scarab_test(test_alloc LIBS scarab_runtime scarab_config SOURCES tests/core/test_allocation.cpp tests/support/allocation_counter.cpp)
 scarab_test(test_runtime LIBS scarab_runtime scarab_config SOURCES tests/runtime/test_control_loop.cpp)
 scarab_test(test_config LIBS scarab_config SOURCES tests/config/test_controller_yaml.cpp tests/config/test_robot_yaml.cpp)
 # The model's tests build scenarios (experiments) to place the robot.
 scarab_test(test_sim LIBS scarab_experiments SOURCES
   tests/sim/test_world.cpp tests/sim/test_heightfield_contact.cpp tests/sim/test_lab_alpha.cpp)
 scarab_test(test_hw LIBS scarab_hw SOURCES tests/hw/test_protocol2.cpp tests/hw/test_bus.cpp tests/hw/test_imu.cpp)
-scarab_test(test_hw_alloc LIBS scarab_hw scarab_config SOURCES tests/hw/test_bus_allocation.cpp)
+scarab_test(test_hw_alloc LIBS scarab_hw scarab_config SOURCES tests/hw/test_bus_allocation.cpp tests/support/allocation_counter.cpp)
 scarab_test(test_trial LIBS scarab_experiments SOURCES tests/experiments/test_trial.cpp tests/experiments/test_walking.cpp
   tests/experiments/test_quadruped.cpp)
 scarab_test(test_outcomes LIBS scarab_experiments SOURCES tests/experiments/test_outcomes.cpp tests/experiments/test_stroke.cpp

@@ -1,43 +1,26 @@
-// step() must not touch the heap: this binary replaces the global operator
-// new and counts every allocation made while the controller steps.
+// step() must not touch the heap: this binary counts every allocation
+// (tests/support/allocation_counter.cpp) made while the controller steps.
 #include <gtest/gtest.h>
 
-#include <atomic>
 #include <cmath>
-#include <cstdlib>
 #include <limits>
-#include <new>
 
 #include "config/robot_yaml.hpp"
 #include "core/controller.hpp"
 #include "runtime/control_loop.hpp"
 #include "runtime/plant_faults.hpp"
 #include "support/alpha_legs.hpp"
-
-namespace {
-using namespace scarab::alpha;  // ALPHA's legs by name
-std::atomic<long> g_allocations{0};
-}
-
-void* operator new(std::size_t size) {
-  ++g_allocations;
-  if (void* p = std::malloc(size ? size : 1)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t size) { return operator new(size); }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+#include "support/allocation_counter.hpp"
 
 namespace scarab {
 namespace {
+using namespace scarab::alpha;  // ALPHA's legs by name
 
 TEST(Allocation, CounterSeesAllocations) {
-  const long before = g_allocations.load();
+  const long before = scarab::testing::allocation_count();
   void* p = ::operator new(16);  // a direct call cannot be elided, a new-expression can
   ::operator delete(p);
-  EXPECT_EQ(g_allocations.load() - before, 1);
+  EXPECT_EQ(scarab::testing::allocation_count() - before, 1);
 }
 
 TEST(Allocation, StepMakesNoHeapAllocation) {
@@ -46,7 +29,7 @@ TEST(Allocation, StepMakesNoHeapAllocation) {
     ControllerParams p;
     p.variant = v;
     BallRollingController c{p, alpha::layout()};
-    const long before = g_allocations.load();
+    const long before = scarab::testing::allocation_count();
     double sum = 0.0;
     for (int t = 0; t < 20000; ++t) {
       Observation obs{25.0 * std::sin(0.01 * t), 15.0 * std::cos(0.013 * t)};
@@ -54,7 +37,7 @@ TEST(Allocation, StepMakesNoHeapAllocation) {
       sum += c.step(obs)[0];
     }
     c.reset();
-    EXPECT_EQ(g_allocations.load() - before, 0) << "variant " << static_cast<int>(v);
+    EXPECT_EQ(scarab::testing::allocation_count() - before, 0) << "variant " << static_cast<int>(v);
     EXPECT_TRUE(std::isfinite(sum));
   }
 }
@@ -91,13 +74,13 @@ TEST(Allocation, TheControlLoopAndItsFaultsTickWithoutTheHeap) {
   loop.start(JointArray{}, BodyGoals{}, 0.0);
   // Every phase: the ramp, the pitch reference (theta_r set in the
   // controller), the gait with its faults armed, the way back.
-  const long before = g_allocations.load();
+  const long before = scarab::testing::allocation_count();
   while (loop.phase() != runtime::Phase::Gait) loop.tick(dropout, clock);
   latency.arm();
   dropout.arm();
   while (loop.phase() == runtime::Phase::Gait) loop.tick(dropout, clock);
   while (!loop.done()) loop.tick(dropout, clock);
-  EXPECT_EQ(g_allocations.load() - before, 0);
+  EXPECT_EQ(scarab::testing::allocation_count() - before, 0);
   EXPECT_EQ(loop.gait_steps(), 20000);
   EXPECT_GT(loop.imu_hold_steps(), 0);
 }

@@ -1,15 +1,12 @@
 // The robot's control step must not touch the heap either: this binary
-// replaces the global operator new and counts every allocation made while
+// counts every allocation (tests/support/allocation_counter.cpp) made while
 // the real robot's plant (hw::DynamixelRobot over hw::DynamixelBus) reads
 // its joints and sends its goals, against a link that answers from replies
 // built before the count starts (the emulator would allocate itself).
 #include <gtest/gtest.h>
 
-#include <atomic>
 #include <cmath>
-#include <cstdlib>
 #include <cstring>
-#include <new>
 
 #include "config/robot_yaml.hpp"
 #include "core/clock.hpp"
@@ -17,21 +14,8 @@
 #include "hw/dynamixel_bus.hpp"
 #include "hw/dynamixel_robot.hpp"
 #include "hw/protocol2.hpp"
+#include "support/allocation_counter.hpp"
 
-namespace {
-std::atomic<long> g_allocations{0};
-}
-
-void* operator new(std::size_t size) {
-  ++g_allocations;
-  if (void* p = std::malloc(size ? size : 1)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t size) { return operator new(size); }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
 
 namespace scarab::hw {
 namespace {
@@ -96,7 +80,7 @@ TEST(BusAllocation, TheRobotsReadAndWriteMakeNoHeapAllocation) {
       plant.read();
       plant.write(goals);
     }
-    const long before = g_allocations.load();
+    const long before = scarab::testing::allocation_count();
     double sum = 0.0;
     for (int t = 0; t < 2000; ++t) {
       const PlantReading reading = plant.read();
@@ -104,7 +88,7 @@ TEST(BusAllocation, TheRobotsReadAndWriteMakeNoHeapAllocation) {
       goals[0] += 1e-4;
       plant.write(goals);
     }
-    const long allocations = g_allocations.load() - before;
+    const long allocations = scarab::testing::allocation_count() - before;
     EXPECT_EQ(allocations, 0);
     EXPECT_TRUE(std::isfinite(sum));
     // It did talk to the servos: every read answered, every write sent.
@@ -117,10 +101,10 @@ TEST(BusAllocation, TheRobotsReadAndWriteMakeNoHeapAllocation) {
 }
 
 TEST(BusAllocation, TheCounterSeesAllocations) {
-  const long before = g_allocations.load();
+  const long before = scarab::testing::allocation_count();
   void* p = ::operator new(16);
   ::operator delete(p);
-  EXPECT_EQ(g_allocations.load() - before, 1);
+  EXPECT_EQ(scarab::testing::allocation_count() - before, 1);
 }
 
 }  // namespace
