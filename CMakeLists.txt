@@ -95,15 +95,23 @@ add_library(scarab_hw src/hw/protocol2.cpp src/hw/serial_port.cpp src/hw/bus_emu
   src/hw/realtime_clock.cpp)
 target_link_libraries(scarab_hw PUBLIC scarab_core Threads::Threads)
 
-# Experiments: scenarios, trials, monitors, metrics, results.
-add_library(scarab_experiments src/experiments/scenario.cpp src/experiments/trial.cpp
-  src/experiments/robot_session.cpp src/experiments/hil_bridge.cpp
-  src/experiments/results.cpp src/experiments/sweep.cpp src/experiments/stroke.cpp
-  src/experiments/wall.cpp src/experiments/statistics.cpp src/experiments/claims.cpp
-  src/experiments/failure.cpp src/experiments/record.cpp
-  src/experiments/measures.cpp src/experiments/sensitivity.cpp)
-target_link_libraries(scarab_experiments PUBLIC scarab_runtime scarab_sim scarab_hw scarab_config nlohmann_json::nlohmann_json
-  PRIVATE TBB::tbb)
+# The trial: scenarios (with the tasks), the trial runner, its monitors and
+# metrics, the stance strokes, records and result files.
+add_library(scarab_trial src/trial/scenario.cpp src/trial/trial.cpp src/trial/results.cpp src/trial/stroke.cpp
+  src/trial/wall.cpp src/trial/failure.cpp src/trial/record.cpp src/trial/measures.cpp)
+target_link_libraries(scarab_trial PUBLIC scarab_runtime scarab_sim scarab_config nlohmann_json::nlohmann_json)
+# Analysis: interval statistics and the paper's claims judged on records.
+add_library(scarab_analysis src/analysis/statistics.cpp src/analysis/claims.cpp)
+target_link_libraries(scarab_analysis PUBLIC scarab_trial)
+# Batches: sweeps of trials (threads, shards; MPI in apps/parallel_sweep) and the sensitivity.
+add_library(scarab_batch src/batch/sweep.cpp src/batch/sensitivity.cpp)
+target_link_libraries(scarab_batch PUBLIC scarab_analysis scarab_trial scarab_hw PRIVATE TBB::tbb)
+# The robot path: a session on the real robot and hardware in the loop.
+add_library(scarab_robot src/robot/robot_session.cpp src/robot/hil_bridge.cpp)
+target_link_libraries(scarab_robot PUBLIC scarab_trial scarab_hw scarab_runtime)
+# Everything above, for the command and the tests that need it all.
+add_library(scarab_experiments INTERFACE)
+target_link_libraries(scarab_experiments INTERFACE scarab_trial scarab_analysis scarab_batch scarab_robot)
 
 # The `scarab` command.
 add_executable(scarab apps/scarab_main.cpp apps/scenario_options.cpp apps/signals_command.cpp
@@ -158,19 +166,19 @@ scarab_test(test_core LIBS scarab_config SOURCES
 scarab_test(test_alloc LIBS scarab_runtime scarab_config SOURCES tests/core/test_allocation.cpp tests/support/allocation_counter.cpp)
 scarab_test(test_runtime LIBS scarab_runtime scarab_config SOURCES tests/runtime/test_control_loop.cpp)
 scarab_test(test_config LIBS scarab_config SOURCES tests/config/test_controller_yaml.cpp tests/config/test_robot_yaml.cpp)
-# The model's tests build scenarios (experiments) to place the robot.
-scarab_test(test_sim LIBS scarab_experiments SOURCES
+# The model's tests build scenarios (the trial's) to place the robot.
+scarab_test(test_sim LIBS scarab_trial SOURCES
   tests/sim/test_world.cpp tests/sim/test_heightfield_contact.cpp tests/sim/test_lab_alpha.cpp)
 scarab_test(test_hw LIBS scarab_hw SOURCES tests/hw/test_protocol2.cpp tests/hw/test_bus.cpp tests/hw/test_imu.cpp)
 scarab_test(test_hw_alloc LIBS scarab_hw scarab_config SOURCES tests/hw/test_bus_allocation.cpp tests/support/allocation_counter.cpp)
-scarab_test(test_trial LIBS scarab_experiments SOURCES tests/experiments/test_trial.cpp tests/experiments/test_walking.cpp
-  tests/experiments/test_quadruped.cpp)
-scarab_test(test_outcomes LIBS scarab_experiments SOURCES tests/experiments/test_outcomes.cpp tests/experiments/test_stroke.cpp
-  tests/experiments/test_wall.cpp tests/experiments/test_faults.cpp
-  tests/experiments/test_statistics.cpp tests/experiments/test_claims.cpp tests/experiments/test_measures.cpp
-  tests/experiments/test_scenario.cpp tests/experiments/test_sensitivity.cpp
-  tests/experiments/test_failure.cpp tests/experiments/test_record.cpp)
-scarab_test(test_robot_session LIBS scarab_experiments SOURCES tests/experiments/test_robot_session.cpp)
+scarab_test(test_trial LIBS scarab_trial SOURCES tests/trial/test_trial.cpp tests/trial/test_walking.cpp
+  tests/trial/test_quadruped.cpp)
+scarab_test(test_outcomes LIBS scarab_trial SOURCES tests/trial/test_outcomes.cpp tests/trial/test_stroke.cpp
+  tests/trial/test_wall.cpp tests/trial/test_faults.cpp tests/trial/test_measures.cpp
+  tests/trial/test_scenario.cpp tests/trial/test_failure.cpp tests/trial/test_record.cpp)
+scarab_test(test_analysis LIBS scarab_analysis SOURCES tests/analysis/test_statistics.cpp tests/analysis/test_claims.cpp)
+scarab_test(test_batch LIBS scarab_batch SOURCES tests/batch/test_sensitivity.cpp tests/batch/test_robot_file.cpp)
+scarab_test(test_robot_session LIBS scarab_robot SOURCES tests/robot/test_robot_session.cpp)
 scarab_test(test_cli LIBS scarab_experiments SOURCES tests/apps/test_signals_command.cpp tests/apps/test_run_command.cpp
   tests/apps/test_robot_command.cpp)
 add_dependencies(test_cli scarab)

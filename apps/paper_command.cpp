@@ -16,9 +16,9 @@
 #include "apps/parallel_sweep.hpp"
 #include "apps/python_scripts.hpp"
 #include "apps/report_replay.hpp"
-#include "experiments/claims.hpp"
-#include "experiments/results.hpp"
-#include "experiments/sensitivity.hpp"
+#include "analysis/claims.hpp"
+#include "trial/results.hpp"
+#include "batch/sensitivity.hpp"
 #include "hw/realtime_clock.hpp"
 
 namespace scarab::app {

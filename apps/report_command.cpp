@@ -11,8 +11,8 @@
 #include "apps/commands.hpp"
 #include "apps/python_scripts.hpp"
 #include "apps/report_replay.hpp"
-#include "experiments/results.hpp"
-#include "experiments/sweep.hpp"
+#include "trial/results.hpp"
+#include "batch/sweep.hpp"
 
 namespace scarab::app {
 namespace {

@@ -4,7 +4,7 @@
 
 #include "apps/commands.hpp"
 #include "apps/python_scripts.hpp"
-#include "experiments/results.hpp"
+#include "trial/results.hpp"
 
 namespace scarab::app {
 

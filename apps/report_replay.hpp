@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "experiments/sweep.hpp"
+#include "batch/sweep.hpp"
 
 namespace scarab::app {
 

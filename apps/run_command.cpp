@@ -10,9 +10,9 @@
 
 #include "apps/commands.hpp"
 #include "apps/scenario_options.hpp"
-#include "experiments/results.hpp"
-#include "experiments/scenario.hpp"
-#include "experiments/trial.hpp"
+#include "trial/results.hpp"
+#include "trial/scenario.hpp"
+#include "trial/trial.hpp"
 #include "hw/realtime_clock.hpp"
 #include "sim/renderer.hpp"
 #include "sim/video.hpp"

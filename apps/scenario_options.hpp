@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "experiments/scenario.hpp"
+#include "trial/scenario.hpp"
 
 namespace scarab::app {
 

@@ -12,7 +12,7 @@
 
 #include "apps/commands.hpp"
 #include "apps/scenario_options.hpp"
-#include "experiments/stroke.hpp"
+#include "trial/stroke.hpp"
 
 namespace scarab::app {
 namespace {

@@ -15,7 +15,7 @@
 
 #include "apps/commands.hpp"
 #include "apps/parallel_sweep.hpp"
-#include "experiments/sweep.hpp"
+#include "batch/sweep.hpp"
 
 namespace scarab::app {
 namespace {

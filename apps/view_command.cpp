@@ -13,7 +13,7 @@
 
 #include "apps/commands.hpp"
 #include "apps/scenario_options.hpp"
-#include "experiments/trial.hpp"
+#include "trial/trial.hpp"
 #include "hw/realtime_clock.hpp"
 #include "sim/viewer.hpp"
 

@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "experiments/trial.hpp"
+#include "trial/trial.hpp"
 #include "runtime/control_loop.hpp"
 
 namespace {

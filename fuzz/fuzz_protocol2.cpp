@@ -6,6 +6,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <cstdlib>
+#include <optional>
 
 #include "hw/bus_emulator.hpp"
 #include "hw/protocol2.hpp"
@@ -35,11 +36,18 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     scarab::hw::BusEmulator emulator;
     emulator.add_servo(1);
     emulator.add_servo(2);
+    // Half the streams through the reused packet (the bus's next(Packet&)),
+    // half through a fresh one each time.
+    const bool reuse = size > 1 && (data[1] & 1) != 0;
+    p2::Packet reused;
     for (std::size_t at = 0; at < size; at += chunk) {
       parser.feed(bytes.subspan(at, std::min(chunk, size - at)));
-      while (auto packet = parser.next()) {
-        check_roundtrip(*packet, status);
-        if (!status) (void)emulator.handle(*packet);
+      while (true) {
+        std::optional<p2::Packet> fresh;
+        if (reuse ? !parser.next(reused) : !(fresh = parser.next())) break;
+        const p2::Packet& packet = reuse ? reused : *fresh;
+        check_roundtrip(packet, status);
+        if (!status) (void)emulator.handle(packet);
       }
     }
     if (auto one = p2::parse_one(bytes, status)) check_roundtrip(*one, status);

@@ -1,7 +1,7 @@
 # The paper's claims (Leung, Gorb, Manoonpong 2024; ../shared/design/
 # paper-facts.md) and the rules that judge them: the one place where the
 # paper's numbers and the rules are written. `scarab paper` judges a run's
-# trial records by it (src/experiments/claims.cpp) and copies it beside its
+# trial records by it (src/analysis/claims.cpp) and copies it beside its
 # claims.json; the report reads both. Written 2026-12-17, before any run
 # on seeds 1001-1020 under these rules; a change to it is a change of the
 # rules, to be made before the run it judges.

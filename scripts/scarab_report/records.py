@@ -1,6 +1,6 @@
 """The trial records, summaries and claims as scarab writes them.
 
-The one place the report names a key of a record (src/experiments/record.hpp
+The one place the report names a key of a record (src/trial/record.hpp
 lists them for the C++ side); CTest's Scripts.ReportReadsTheKeysScarabWrites
 checks every key path here against a record `scarab run` writes. A record of
 another schema is refused.
@@ -121,7 +121,7 @@ def load_sweep(sweep_dir):
     return summary, trials
 
 
-CLAIMS_SCHEMA = 3  # kClaimsSchema in src/experiments/claims.hpp
+CLAIMS_SCHEMA = 3  # kClaimsSchema in src/analysis/claims.hpp
 
 
 def load_claims(paper_dir):

@@ -190,6 +190,7 @@ void DynamixelBus::sync_read_into(const xm430::Entry& entry, std::span<const std
   }
   slot_.fill(-1);
   for (std::size_t k = 0; k < ids.size(); ++k) {
+    if (slot_[ids[k]] >= 0) throw std::invalid_argument("sync_read_into: servo " + std::to_string(ids[k]) + " asked twice");
     slot_[ids[k]] = static_cast<int>(k);
     answered[k] = false;
   }
@@ -219,8 +220,10 @@ void DynamixelBus::sync_read_into(const xm430::Entry& entry, std::span<const std
       if (answered[static_cast<std::size_t>(slot_[id])]) continue;
       if (!replied_[id]) ++stats_.timeouts;
       still_missing_.push_back(id);
-      note("bus: " + servo_text(id) + ": no valid reply to SYNC_READ " + std::string(entry.name) +
-           (attempt < options_.retries ? ", retrying" : ""));
+      if (options_.log) {
+        note("bus: " + servo_text(id) + ": no valid reply to SYNC_READ " + std::string(entry.name) +
+             (attempt < options_.retries ? ", retrying" : ""));
+      }
     }
     pending_.swap(still_missing_);
   }

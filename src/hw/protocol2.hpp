@@ -129,7 +129,9 @@ class PacketParser {
   void feed(std::span<const std::uint8_t> bytes);
   std::optional<Packet> next();
   /// The same into `packet`, whose parameters keep their capacity (no
-  /// allocation once it has held a packet as long); false if none is complete.
+  /// allocation once it has held a packet as long); false if none is
+  /// complete, and then `packet` holds nothing of use (it may have been
+  /// overwritten by a skipped packet of the other kind).
   bool next(Packet& packet);
   void clear() { buffer_.clear(); }
   std::size_t buffered() const { return buffer_.size(); }

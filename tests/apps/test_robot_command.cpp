@@ -10,10 +10,10 @@
 #include <optional>
 #include <thread>
 
-#include "experiments/hil_bridge.hpp"
-#include "experiments/robot_session.hpp"
-#include "experiments/scenario.hpp"
-#include "experiments/trial.hpp"
+#include "robot/hil_bridge.hpp"
+#include "robot/robot_session.hpp"
+#include "trial/scenario.hpp"
+#include "trial/trial.hpp"
 #include "hw/bus_emulator.hpp"
 #include "hw/imu_source.hpp"
 #include "support/cli.hpp"

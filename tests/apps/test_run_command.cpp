@@ -8,8 +8,8 @@
 
 #include <mujoco/mujoco.h>
 
-#include "experiments/scenario.hpp"
-#include "experiments/trial.hpp"
+#include "trial/scenario.hpp"
+#include "trial/trial.hpp"
 #include "sim/world.hpp"
 #include "support/cli.hpp"
 

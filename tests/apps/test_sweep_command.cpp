@@ -16,7 +16,7 @@
 #include <thread>
 #include <vector>
 
-#include "experiments/claims.hpp"
+#include "analysis/claims.hpp"
 #include "support/cli.hpp"
 
 namespace {

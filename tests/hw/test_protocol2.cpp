@@ -59,6 +59,36 @@ TEST(Protocol2, SyncAndBulkPackets) {
   EXPECT_EQ(bulk_read(bulk), hex("FF FF FD 00 FE 0D 00 92 01 90 00 02 00 02 92 00 01 00 1A 05"));
 }
 
+TEST(Protocol2, TheBuildersSyncWriteIsTheSyncWriteOfServoData) {
+  // Values whose bytes hold the header pattern FF FF FD: stuffed alike.
+  const std::vector<std::uint8_t> ids = {1, 2, 0xFD};
+  const std::vector<std::uint32_t> values = {0x00FDFFFFu, 2048u, 0xFFFFFFFFu};
+  std::vector<ServoData> entries;
+  for (std::size_t k = 0; k < ids.size(); ++k) {
+    Bytes data;
+    append_u32(data, values[k]);
+    entries.push_back({ids[k], data});
+  }
+  PacketBuilder builder;
+  EXPECT_EQ(builder.sync_write(116, 4, ids, values), sync_write(116, 4, entries));
+  EXPECT_EQ(builder.sync_read(132, 4, ids), sync_read(132, 4, ids));
+  // Built again into the same buffers: the same bytes.
+  builder.sync_read(132, 4, std::vector<std::uint8_t>{7});
+  EXPECT_EQ(builder.sync_write(116, 4, ids, values), sync_write(116, 4, entries));
+  EXPECT_THROW(builder.sync_write(116, 4, ids, std::vector<std::uint32_t>{1}), std::invalid_argument);
+  // The parser's reused packet holds each packet whole.
+  PacketParser parser(false);
+  Packet packet;
+  parser.feed(sync_write(116, 4, entries));
+  parser.feed(ping(3));
+  ASSERT_TRUE(parser.next(packet));
+  EXPECT_EQ(packet.params.size(), 4u + 3u * 5u);
+  ASSERT_TRUE(parser.next(packet));
+  EXPECT_EQ(packet.id, 3);
+  EXPECT_TRUE(packet.params.empty());
+  EXPECT_FALSE(parser.next(packet));
+}
+
 TEST(Protocol2, StatusPacketsOfTheManual) {
   // Ping reply of ID 1: model 0x0406, firmware 0x26.
   const Bytes ping_reply = hex("FF FF FD 00 01 07 00 55 00 06 04 26 65 5D");

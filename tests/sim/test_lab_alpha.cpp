@@ -8,8 +8,8 @@
 #include <map>
 
 #include "config/robot_yaml.hpp"
-#include "experiments/scenario.hpp"
-#include "experiments/trial.hpp"
+#include "trial/scenario.hpp"
+#include "trial/trial.hpp"
 #include "sim/model_builder.hpp"
 #include "sim/world.hpp"
 #include "support/alpha_legs.hpp"

@@ -9,8 +9,8 @@
 
 #include "config/robot_yaml.hpp"
 #include "config/yaml_io.hpp"
-#include "experiments/scenario.hpp"
-#include "experiments/trial.hpp"
+#include "trial/scenario.hpp"
+#include "trial/trial.hpp"
 #include "sim/model_builder.hpp"
 #include "sim/placement.hpp"
 #include "sim/world.hpp"

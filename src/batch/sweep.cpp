@@ -1,0 +1,450 @@
+#include "batch/sweep.hpp"
+
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <mutex>
+#include <set>
+#include <sstream>
+
+#include "analysis/claims.hpp"
+#include "analysis/statistics.hpp"
+#include "config/yaml_io.hpp"
+#include "trial/results.hpp"
+#include "hw/realtime_clock.hpp"
+
+namespace scarab::experiments {
+
+using config::ConfigError;
+
+namespace {
+
+std::string scalar_text(const YAML::Node& node, const std::string& source, const std::string& where) {
+  if (!node.IsScalar()) throw ConfigError(source + ": " + where + ": expected a single value");
+  return node.Scalar();
+}
+
+std::vector<std::string> overrides_of(const YAML::Node& map, const std::string& source,
+                                      const std::string& where) {
+  std::vector<std::string> out;
+  if (!map || map.IsNull()) return out;
+  if (!map.IsMap()) throw ConfigError(source + ": " + where + ": expected a mapping of KEY: VALUE");
+  for (const auto& kv : map) {
+    const std::string key = kv.first.as<std::string>();
+    std::string value = scalar_text(kv.second, source, where + "." + key);
+    if (key == "robot_file" && !value.empty() && std::filesystem::path(value).is_relative()) {
+      // The experiment file's neighbour (as a scenario file's), made absolute
+      // so that the resolved experiment resumes from anywhere.
+      value = std::filesystem::absolute(std::filesystem::path(source).parent_path() / value).lexically_normal().string();
+    }
+    out.push_back(key + "=" + value);
+  }
+  return out;
+}
+
+std::string read_text(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+/// The summary's mean: 0 for a condition without values (e.g. no success).
+double mean_or_zero(const std::vector<double>& v) { return v.empty() ? 0.0 : mean(v); }
+
+double stddev(const std::vector<double>& v) {
+  if (v.size() < 2) return 0.0;
+  const double m = mean(v);
+  double s = 0.0;
+  for (double x : v) s += (x - m) * (x - m);
+  return std::sqrt(s / (v.size() - 1));
+}
+
+nlohmann::json stats(const std::vector<double>& v) {
+  return {{"mean", mean_or_zero(v)}, {"std", stddev(v)}, {"n", v.size()}};
+}
+
+}  // namespace
+
+Experiment load_experiment(const std::string& path) {
+  const YAML::Node doc = config::load_yaml_file(path);
+  if (!doc.IsMap()) throw ConfigError(path + ": the file must hold a mapping");
+  Experiment e;
+  const std::set<std::string> known = {"name", "trials", "first_seed", "set", "factors"};
+  for (const auto& kv : doc) {
+    const std::string key = kv.first.as<std::string>();
+    if (!known.count(key)) {
+      throw ConfigError(path + ": " + key + ": unknown key (known here: factors, first_seed, name, set, trials)");
+    }
+  }
+  config::YamlReader reader(doc, path, "");
+  reader.text("name", e.name);
+  reader.integer("trials", e.trials, 1, 100000);
+  reader.integer("first_seed", e.first_seed, 0L, 2147483647L);
+  e.base = overrides_of(doc["set"], path, "set");
+  const YAML::Node factors = doc["factors"];
+  if (!factors || !factors.IsMap() || factors.size() == 0) {
+    throw ConfigError(path + ": factors: expected a mapping of factors, each a mapping of levels");
+  }
+  std::vector<ExperimentCondition> conditions = {{"", {}}};
+  for (const auto& factor : factors) {
+    const std::string fname = factor.first.as<std::string>();
+    if (!factor.second.IsMap() || factor.second.size() == 0) {
+      throw ConfigError(path + ": factors." + fname + ": expected a mapping of levels");
+    }
+    std::vector<ExperimentCondition> next;
+    for (const auto& partial : conditions) {
+      for (const auto& level : factor.second) {
+        const std::string lname = level.first.as<std::string>();
+        ExperimentCondition c = partial;
+        c.name += (c.name.empty() ? "" : "/") + lname;
+        for (auto& o : overrides_of(level.second, path, "factors." + fname + "." + lname)) c.overrides.push_back(o);
+        next.push_back(std::move(c));
+      }
+    }
+    conditions = std::move(next);
+  }
+  e.conditions = std::move(conditions);
+  // Resolve every condition now: a bad key or value fails before any trial.
+  for (std::size_t c = 0; c < e.conditions.size(); ++c) {
+    try {
+      scenario_for(e, {c, e.first_seed});
+    } catch (const ConfigError& err) {
+      throw ConfigError(path + ": condition " + e.conditions[c].name + ": " + err.what());
+    }
+  }
+  return e;
+}
+
+std::string experiment_to_yaml(const Experiment& e) {
+  YAML::Emitter out;
+  out << YAML::BeginMap;
+  out << YAML::Key << "name" << YAML::Value << e.name;
+  out << YAML::Key << "trials" << YAML::Value << e.trials;
+  out << YAML::Key << "first_seed" << YAML::Value << e.first_seed;
+  out << YAML::Key << "set" << YAML::Value << YAML::BeginSeq;
+  for (const auto& o : e.base) out << o;
+  out << YAML::EndSeq;
+  out << YAML::Key << "conditions" << YAML::Value << YAML::BeginSeq;
+  for (const auto& c : e.conditions) {
+    out << YAML::BeginMap << YAML::Key << "name" << YAML::Value << c.name;
+    out << YAML::Key << "set" << YAML::Value << YAML::BeginSeq;
+    for (const auto& o : c.overrides) out << o;
+    out << YAML::EndSeq << YAML::EndMap;
+  }
+  out << YAML::EndSeq << YAML::EndMap;
+  return std::string(out.c_str()) + "\n";
+}
+
+Experiment experiment_from_yaml(const std::string& text, const std::string& source) {
+  try {
+    const YAML::Node doc = YAML::Load(text);
+    Experiment e;
+    e.name = doc["name"].as<std::string>();
+    e.trials = doc["trials"].as<int>();
+    e.first_seed = doc["first_seed"].as<long>();
+    for (const auto& o : doc["set"]) e.base.push_back(o.as<std::string>());
+    for (const auto& c : doc["conditions"]) {
+      ExperimentCondition cond{c["name"].as<std::string>(), {}};
+      for (const auto& o : c["set"]) cond.overrides.push_back(o.as<std::string>());
+      e.conditions.push_back(std::move(cond));
+    }
+    return e;
+  } catch (const YAML::Exception& err) {
+    throw ConfigError(source + ": not a resolved experiment (" + err.what() + ")");
+  }
+}
+
+std::vector<TrialKey> all_trials(const Experiment& e) {
+  std::vector<TrialKey> keys;
+  for (std::size_t c = 0; c < e.conditions.size(); ++c) {
+    for (int t = 0; t < e.trials; ++t) keys.push_back({c, e.first_seed + t});
+  }
+  return keys;
+}
+
+std::string trial_id(const Experiment& e, const TrialKey& key) {
+  return e.conditions[key.condition].name + "#" + std::to_string(key.seed);
+}
+
+Scenario scenario_for(const Experiment& e, const TrialKey& key) {
+  Scenario s = default_scenario();
+  // A task's preset resets the controller and the body pose: it comes
+  // first, wherever the experiment names it, so that no other value it set
+  // is lost.
+  const auto is_task = [](const std::string& o) { return o.rfind("task=", 0) == 0; };
+  for (const auto* list : {&e.base, &e.conditions[key.condition].overrides}) {
+    for (const auto& o : *list) {
+      if (is_task(o)) apply_override(s, o);
+    }
+  }
+  for (const auto* list : {&e.base, &e.conditions[key.condition].overrides}) {
+    for (const auto& o : *list) {
+      if (!is_task(o)) apply_override(s, o);
+    }
+  }
+  s.seed = key.seed;
+  return s;
+}
+
+TrialLog::Contents TrialLog::read() const {
+  Contents out;
+  std::ifstream in(path_);
+  std::string line;
+  int n = 0;
+  while (std::getline(in, line)) {
+    ++n;
+    if (line.empty()) continue;
+    nlohmann::json j;
+    try {
+      j = nlohmann::json::parse(line);
+    } catch (const std::exception&) {
+      out.damaged_lines.push_back(n);
+      continue;
+    }
+    const std::string where = path_ + ":" + std::to_string(n);
+    try {
+      TrialRecord r = record_from_json(j, where);
+      if (r.id.empty()) throw RecordError(where + ": id: empty");
+      out.records.push_back(std::move(r));
+    } catch (const SchemaError&) {
+      // A trial's record of another schema: the file is another scarab's, so
+      // say so rather than run every trial again; without an id the line is
+      // merely damaged.
+      if (j.contains("id")) throw;
+      out.damaged_lines.push_back(n);
+    } catch (const RecordError&) {
+      out.damaged_lines.push_back(n);
+    }
+  }
+  return out;
+}
+
+void TrialLog::append(const TrialRecord& record) const {
+  const std::string line = record_to_json(record).dump() + "\n";
+  const int fd = ::open(path_.c_str(), O_RDWR | O_CREAT | O_APPEND, 0644);
+  if (fd < 0) throw std::runtime_error(path_ + ": cannot open for appending");
+  if (::flock(fd, LOCK_EX) != 0) {
+    ::close(fd);
+    throw std::runtime_error(path_ + ": cannot lock");
+  }
+  // A record cut short by a crash has no newline: end it first, so that the
+  // new record starts on its own line (the cut one is reported as damaged).
+  const off_t size = ::lseek(fd, 0, SEEK_END);
+  if (size > 0) {
+    char last = '\n';
+    if (::pread(fd, &last, 1, size - 1) == 1 && last != '\n') {
+      if (::write(fd, "\n", 1) != 1) {
+        ::close(fd);
+        throw std::runtime_error(path_ + ": write failed");
+      }
+    }
+  }
+  const ssize_t written = ::write(fd, line.data(), line.size());
+  ::fsync(fd);
+  ::flock(fd, LOCK_UN);
+  ::close(fd);
+  if (written != static_cast<ssize_t>(line.size())) throw std::runtime_error(path_ + ": write failed");
+}
+
+TrialRecord trial_record(const Experiment& e, const TrialKey& key, const TrialOutcome& outcome, double wall_time_s) {
+  TrialRecord r = make_record(outcome, wall_time_s);
+  r.id = trial_id(e, key);
+  r.condition_name = e.conditions[key.condition].name;
+  return r;
+}
+
+/// The monitors' thresholds the trials ran with (the experiment's first
+/// condition: no experiment varies them), for the report's words.
+static nlohmann::json monitors_json(const Experiment& e) {
+  if (e.conditions.empty()) return nlohmann::json::object();
+  const TrialParams& t = scenario_for(e, {0, e.first_seed}).trial;
+  return {{"success_distance_m", t.success_distance_m}, {"time_limit_s", t.time_limit_s},
+          {"sideways_roll_deg", t.sideways_roll_deg},   {"lost_ball_time_s", t.lost_ball_time_s},
+          {"fall_offset_ball_radii", t.fall_offset_ball_radii}, {"pitch_off_deg", t.pitch_off_deg},
+          {"stall_distance_m", t.stall_distance_m},     {"stall_window_s", t.stall_window_s},
+          {"parallel_tolerance_deg", t.parallel_tolerance_deg}, {"parallel_window_s", t.parallel_window_s},
+          {"parallel_spread_deg", t.parallel_spread_deg},
+          {"parallel_hold_s", t.parallel_hold_s}};
+}
+
+static nlohmann::json condition_json(const TrialCondition& c) {
+  return {{"ball", c.ball}, {"terrain", c.terrain}, {"legs", c.legs}, {"controller", c.controller}, {"object", c.object}};
+}
+
+nlohmann::json summarize(const Experiment& e, const std::vector<TrialRecord>& records) {
+  std::map<std::string, const TrialRecord*> by_id;
+  for (const auto& r : records) by_id.emplace(r.id, &r);
+  nlohmann::json conditions = nlohmann::json::array();
+  int total = 0, done = 0;
+  for (std::size_t c = 0; c < e.conditions.size(); ++c) {
+    std::vector<double> speed, speed_l, cot, froude, tripod, atypical, roll, pitch, wall_yaw;
+    int n = 0, successes = 0, parallel = 0, parallel_by_hold = 0, wall_trials = 0, met_wall = 0;
+    std::map<std::string, int> failures;
+    double size_ratio = 0.0, weight_ratio = 0.0, roughness_ratio = 0.0;
+    TrialCondition condition_values;
+    for (int t = 0; t < e.trials; ++t) {
+      ++total;
+      const auto it = by_id.find(trial_id(e, {c, e.first_seed + t}));
+      if (it == by_id.end()) continue;
+      const TrialRecord& rec = *it->second;
+      const TrialResult& r = rec.result;
+      ++n;
+      ++done;
+      condition_values = rec.condition;
+      size_ratio = r.size_ratio;
+      weight_ratio = r.weight_ratio;
+      roughness_ratio = r.terrain_roughness_ratio;
+      if (r.success) {
+        ++successes;
+        speed.push_back(100.0 * r.mean_speed_mps);
+        speed_l.push_back(r.mean_speed_leg_lengths_per_s);
+        cot.push_back(r.cost_of_transport);
+        froude.push_back(r.froude);
+      } else {
+        ++failures[std::string(kFailureNames[static_cast<std::size_t>(r.failure)])];
+      }
+      tripod.push_back(r.support.tripod);
+      atypical.push_back(r.support.atypical_tripod);
+      roll.push_back(100.0 * r.roll_activation);
+      pitch.push_back(100.0 * r.pitch_activation);
+      if (r.wall) {
+        ++wall_trials;
+        parallel += r.wall->parallel;
+        parallel_by_hold += r.wall->parallel_by_hold;
+        met_wall += r.wall->contact_time_s.has_value();
+        wall_yaw.push_back(std::abs(r.wall->final_yaw_to_wall_deg));
+      }
+    }
+    nlohmann::json cj = {{"name", e.conditions[c].name},
+                         {"condition", condition_json(condition_values)},
+                         {"trials", n},
+                         {"planned_trials", e.trials},
+                         {"successes", successes},
+                         {"success_rate", n ? static_cast<double>(successes) / n : 0.0},
+                         {"success_interval", interval_json(wilson_interval(successes, n))},
+                         {"failures", failures},
+                         {"speed_cm_per_s", stats(speed)},
+                         {"speed_leg_lengths_per_s", stats(speed_l)},
+                         {"cost_of_transport", stats(cot)},
+                         {"froude", stats(froude)},
+                         {"tripod_share", stats(tripod)},
+                         {"atypical_tripod_share", stats(atypical)},
+                         {"roll_activation_percent", stats(roll)},
+                         {"pitch_activation_percent", stats(pitch)},
+                         {"size_ratio", size_ratio},
+                         {"weight_ratio", weight_ratio},
+                         {"terrain_roughness_ratio", roughness_ratio}};
+    if (wall_trials > 0) {
+      cj["wall"] = {{"parallel", parallel},
+                    {"parallel_by_hold", parallel_by_hold},
+                    {"ball_met_wall", met_wall},
+                    {"trials", wall_trials},
+                    {"final_abs_yaw_to_wall_deg", stats(wall_yaw)}};
+    }
+    cj["speed_note"] = "speed, cost of transport and Froude number over successful trials";
+    conditions.push_back(cj);
+  }
+  return {{"schema", kTrialRecordSchema}, {"experiment", e.name},     {"trials_done", done},
+          {"trials_planned", total},       {"monitors", monitors_json(e)}, {"conditions", conditions}};
+}
+
+SweepReport run_sweep(const Experiment& e, const std::string& out_dir, const SweepOptions& o) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  fs::create_directories(out_dir, ec);
+  if (ec) throw std::runtime_error(out_dir + ": cannot create the output directory: " + ec.message());
+  const std::string exp_path = out_dir + "/experiment.yaml";
+  const std::string resolved = experiment_to_yaml(e);
+  if (fs::exists(exp_path)) {
+    // Resuming: the directory must hold the same conditions (more trials
+    // per condition may be added).
+    Experiment old = experiment_from_yaml(read_text(exp_path), exp_path);
+    bool same = old.base == e.base && old.conditions.size() == e.conditions.size() &&
+                old.first_seed == e.first_seed;
+    for (std::size_t c = 0; same && c < e.conditions.size(); ++c) {
+      same = old.conditions[c].name == e.conditions[c].name && old.conditions[c].overrides == e.conditions[c].overrides;
+    }
+    if (!same) throw std::runtime_error(out_dir + ": holds results of a different experiment (see its experiment.yaml)");
+  }
+  if (o.rank == 0) {
+    std::ofstream(exp_path + ".tmp") << resolved;
+    fs::rename(exp_path + ".tmp", exp_path, ec);
+  }
+
+  const TrialLog log(out_dir + "/trials.jsonl");
+  const TrialLog::Contents existing = log.read();
+  SweepReport report;
+  report.damaged_lines = existing.damaged_lines;
+  std::set<std::string> finished;
+  for (const auto& r : existing.records) finished.insert(r.id);
+
+  std::vector<TrialKey> todo;
+  const auto keys = all_trials(e);
+  for (std::size_t k = 0; k < keys.size(); ++k) {
+    if (static_cast<int>(k % o.shard_count) != o.shard_index) continue;
+    const std::size_t in_shard = k / o.shard_count;
+    if (static_cast<int>(in_shard % o.ranks) != o.rank) continue;
+    ++report.planned;
+    if (finished.count(trial_id(e, keys[k]))) {
+      ++report.skipped;
+      continue;
+    }
+    todo.push_back(keys[k]);
+  }
+
+  std::atomic<int> done{0}, successes{0};
+  std::mutex print_mutex;
+  const double start = hw::RealTimeClock::now_s();  // wall time for progress and records only
+  auto run_one = [&](std::size_t i) {
+    const TrialKey& key = todo[i];
+    const double t0 = hw::RealTimeClock::now_s();
+    const TrialOutcome outcome = run_trial(scenario_for(e, key));
+    const double wall = hw::RealTimeClock::now_s() - t0;
+    log.append(trial_record(e, key, outcome, wall));
+    const int n = ++done;
+    const int s = (successes += outcome.result.success ? 1 : 0);
+    if (o.progress) {
+      const double elapsed = hw::RealTimeClock::now_s() - start;
+      const double left = elapsed / n * (static_cast<double>(todo.size()) - n);
+      std::lock_guard<std::mutex> lock(print_mutex);
+      std::fprintf(stderr, "\r%d/%zu trials done, %d successes, %.0f s elapsed, about %.0f s left   ", n,
+                   todo.size(), s, elapsed, left);
+      if (n == static_cast<int>(todo.size())) std::fputc('\n', stderr);
+      std::fflush(stderr);
+    }
+  };
+  tbb::task_arena arena(std::max(1, o.jobs));
+  arena.execute([&] {
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, todo.size(), 1),
+                      [&](const tbb::blocked_range<std::size_t>& r) {
+                        for (std::size_t i = r.begin(); i != r.end(); ++i) run_one(i);
+                      },
+                      tbb::simple_partitioner());
+  });
+  report.ran = done;
+  report.successes = successes;
+  return report;
+}
+
+nlohmann::json write_summary(const Experiment& e, const std::string& out_dir) {
+  const TrialLog log(out_dir + "/trials.jsonl");
+  const auto contents = log.read();
+  nlohmann::json summary = summarize(e, contents.records);
+  summary["damaged_lines"] = contents.damaged_lines;
+  write_json_file(out_dir + "/summary.json", summary);
+  return summary;
+}
+
+}  // namespace scarab::experiments

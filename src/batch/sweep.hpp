@@ -1,0 +1,103 @@
+#pragma once
+// Experiments: a matrix of conditions x seeds, run in parallel (threads,
+// MPI ranks, batch shards), with results appended whole to a JSON-lines file
+// so that an interrupted sweep resumes without losing or repeating trials.
+#include <nlohmann/json.hpp>
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "trial/record.hpp"
+#include "trial/scenario.hpp"
+#include "trial/trial.hpp"
+
+namespace scarab::experiments {
+
+struct ExperimentCondition {
+  std::string name;                    // e.g. "soft/flat/FL/LCPG+ROC"
+  std::vector<std::string> overrides;  // "KEY=VALUE", applied in order
+};
+
+struct Experiment {
+  std::string name;
+  int trials = 5;
+  long first_seed = 1;
+  std::vector<std::string> base;  // applied to every condition first
+  std::vector<ExperimentCondition> conditions;
+};
+
+/// Reads an experiment file (see configs/experiments/figure2.yaml): the
+/// conditions are the cartesian product of the factors' levels. Every
+/// condition's scenario is resolved once here, so a bad key fails at once.
+/// Throws config::ConfigError naming the file and key.
+Experiment load_experiment(const std::string& path);
+
+/// The resolved experiment as YAML (saved beside the results).
+std::string experiment_to_yaml(const Experiment& e);
+/// Reads what experiment_to_yaml wrote.
+Experiment experiment_from_yaml(const std::string& text, const std::string& source);
+
+struct TrialKey {
+  std::size_t condition = 0;
+  long seed = 1;
+};
+
+/// Every trial of the experiment, condition-major, seeds ascending.
+std::vector<TrialKey> all_trials(const Experiment& e);
+/// "condition#seed": the identity of a trial in trials.jsonl.
+std::string trial_id(const Experiment& e, const TrialKey& key);
+Scenario scenario_for(const Experiment& e, const TrialKey& key);
+
+/// trials.jsonl: one trial record (record.hpp) per line, each appended
+/// whole under an exclusive file lock (safe across threads and processes).
+class TrialLog {
+ public:
+  explicit TrialLog(std::string path) : path_(std::move(path)) {}
+  struct Contents {
+    std::vector<TrialRecord> records;  // valid records, file order
+    std::vector<int> damaged_lines;    // 1-based line numbers
+  };
+  /// Lines that are not whole records count as damaged; a record of
+  /// another schema throws RecordError (the file is another program's).
+  Contents read() const;
+  void append(const TrialRecord& record) const;
+  const std::string& path() const { return path_; }
+
+ private:
+  std::string path_;
+};
+
+/// The record of one finished trial, with its id and the condition's name.
+TrialRecord trial_record(const Experiment& e, const TrialKey& key, const TrialOutcome& outcome, double wall_time_s);
+
+/// Per-condition statistics, in the experiment's condition order. Records
+/// are matched by id; duplicates count once. Nothing depends on wall time.
+nlohmann::json summarize(const Experiment& e, const std::vector<TrialRecord>& records);
+
+struct SweepOptions {
+  int jobs = 1;
+  int shard_index = 0;  // this shard, 0-based
+  int shard_count = 1;
+  int rank = 0;         // MPI rank and size (1 without MPI)
+  int ranks = 1;
+  bool progress = false;  // a progress line on stderr
+};
+
+struct SweepReport {
+  int planned = 0;   // trials of this shard/rank
+  int skipped = 0;   // already in trials.jsonl
+  int ran = 0;
+  int successes = 0;
+  std::vector<int> damaged_lines;
+};
+
+/// Runs this process's share of the experiment's unfinished trials into
+/// out_dir (trials.jsonl, experiment.yaml). Throws on a directory that
+/// holds another experiment.
+SweepReport run_sweep(const Experiment& e, const std::string& out_dir, const SweepOptions& options);
+
+/// Writes out_dir/summary.json from out_dir/trials.jsonl.
+nlohmann::json write_summary(const Experiment& e, const std::string& out_dir);
+
+}  // namespace scarab::experiments

@@ -1,0 +1,326 @@
+#include "robot/robot_session.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <optional>
+#include <sstream>
+#include <vector>
+
+#include "core/plant.hpp"
+#include "core/roc.hpp"
+#include "trial/results.hpp"
+#include "trial/scenario.hpp"
+#include "trial/trial.hpp"
+
+namespace scarab::experiments {
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+/// Thrown inside the session when a second stop request asks for torque off.
+struct EmergencyStop {};
+
+runtime::LoopPlan robot_loop_plan(const RobotRunOptions& o) {
+  runtime::LoopPlan plan;
+  plan.control_rate_hz = o.controller.control_rate_hz;
+  plan.ramp_s = o.robot.safety.pose_duration_s;
+  plan.pitch_reference_s = o.task == RobotTask::Run && o.measure_pitch_reference ? runtime::kPitchReferenceHoldS : 0.0;
+  if (o.task == RobotTask::Pose) {
+    plan.gait_steps = 0;  // once in the posture, done (holding it)
+    plan.return_after_gait = false;
+  } else {
+    plan.gait_steps = o.duration_s > 0.0 ? std::lround(o.duration_s * o.controller.control_rate_hz) : -1;
+  }
+  return plan;
+}
+
+class RobotSession {
+ public:
+  RobotSession(hw::DynamixelRobot& robot, const RobotRunOptions& options, const std::atomic<int>& stop,
+               Clock& clock)
+      : robot_(robot),
+        clock_(clock),
+        options_(options),
+        stop_(stop),
+        safety_(options.robot.safety),
+        loop_(options.controller, options.robot, robot_loop_plan(options)),
+        report_{} {
+    report_.timing = hw::LoopTiming(1.0 / options.controller.control_rate_hz);
+    // A run of known length records its ticks without allocating: the
+    // ramps, the pitch hold and the gait, with a second's margin.
+    const runtime::LoopPlan plan = robot_loop_plan(options);
+    if (plan.gait_steps >= 0) {
+      const double rate = plan.control_rate_hz;
+      const auto ticks = static_cast<std::size_t>(
+          std::ceil((2.0 * plan.ramp_s + plan.pitch_reference_s + 1.0) * rate) + static_cast<double>(plan.gait_steps));
+      report_.timing.reserve(ticks);
+      if (!options.log_dir.empty()) samples_.reserve(ticks);
+    }
+  }
+
+  RobotRunReport run();
+  /// Writes the log (if a directory was given) with the report's figures.
+  void write_log(const RobotRunReport& report) const;
+
+ private:
+  hw::DynamixelRobot& robot_;
+  Clock& clock_;
+  const RobotRunOptions& options_;
+  const std::atomic<int>& stop_;
+  const SafetyLimits& safety_;
+  runtime::ControlLoop loop_;
+  RobotRunReport report_;
+  double start_s_ = 0.0;
+  bool stop_seen_ = false, loop_fault_seen_ = false;
+  std::optional<runtime::Phase> told_;
+  std::array<double, kBodyJointCount> body_present_{};
+  std::vector<TrialSample> samples_;
+
+  void check_servos();
+  void check_start_positions(const JointArray& present) const;
+  void check_health();
+  /// Ticks the loop until it is done (the pose task: until the posture is
+  /// reached), with the session's rules around each tick: stop requests,
+  /// phases told, the log, the loop's timing, the servos' health.
+  void run_ticks();
+  /// A fault the loop met (the IMU): exit 3, the loop already on its way back.
+  void note_loop_fault();
+  void hold_after_fault();
+  void tell_phase();
+  void log_sample(const PlantReading& reading, const JointArray& goals);
+  void tell(std::string_view phase) const {
+    if (options_.on_phase) options_.on_phase(phase);
+  }
+  void check_emergency() const {
+    if (stop_.load() >= 2) throw EmergencyStop{};
+  }
+};
+
+void RobotSession::check_servos() {
+  std::vector<std::string> wrong_model;
+  const std::vector<int> missing = robot_.missing_servos(&wrong_model);
+  if (!missing.empty()) {
+    std::string ids;
+    for (int id : missing) ids += (ids.empty() ? "" : ", ") + std::to_string(id);
+    throw hw::HardwareFault("servo(s) " + ids + " do not answer (check wiring, power, IDs and baud rate)");
+  }
+  if (!wrong_model.empty()) throw hw::HardwareFault(wrong_model.front());
+}
+
+/// The first goal may lie at most one rate-limit step from where a joint
+/// is: a joint further outside its limits would jump into them.
+void check_start_position(const ServoJoint& j, const std::string& label, double angle, double max_step_rad) {
+  const double outside = std::max(j.min_rad - angle, angle - j.max_rad);
+  if (outside <= max_step_rad) return;
+  char text[200];
+  std::snprintf(text, sizeof text,
+                "servo %d (%s) is at %.3f rad, %.3f rad outside its limits [%.3f, %.3f]: move it into "
+                "range by hand (torque is off) and start again",
+                j.id, label.c_str(), angle, outside, j.min_rad, j.max_rad);
+  throw hw::HardwareFault(text);
+}
+
+void RobotSession::check_start_positions(const JointArray& present) const {
+  for (std::size_t k = 0; k < options_.robot.leg_joint_count(); ++k) {
+    check_start_position(options_.robot.leg_servos[k], leg_joint_label(options_.robot, k), present[k], safety_.max_step_rad);
+  }
+  for (std::size_t k = 0; k < kBodyJointCount; ++k) {
+    check_start_position(options_.robot.body[k].servo, "body." + std::string(kBodyJointNames[k]), body_present_[k],
+                         safety_.max_step_rad);
+  }
+}
+
+void RobotSession::check_health() {
+  const auto problems = hw::health_problems(robot_.read_health(), safety_);
+  if (problems.empty()) return;
+  for (const auto& p : problems) {
+    if (p.hardware_error) robot_.torque_off(p.id);
+  }
+  throw hw::HardwareFault(problems.front().text);
+}
+
+void RobotSession::tell_phase() {
+  const runtime::Phase phase = loop_.phase();
+  if (told_ == phase) return;
+  told_ = phase;
+  switch (phase) {
+    case runtime::Phase::Gait: tell("gait (a stop request: back to the posture and hold)"); return;
+    case runtime::Phase::BackToPosture:
+      tell(report_.exit_code == kExitHardwareFault ? "holding after a fault" : "back to the posture");
+      return;
+    case runtime::Phase::Done: return;
+    default: tell(runtime::name(phase));
+  }
+}
+
+void RobotSession::note_loop_fault() {
+  if (loop_fault_seen_ || loop_.fault() == runtime::LoopFault::None) return;
+  loop_fault_seen_ = true;
+  report_.exit_code = kExitHardwareFault;
+  report_.imu_lost = true;
+  if (loop_.fault() == runtime::LoopFault::NoImuForPitchReference) {
+    report_.reason = "no sample from the IMU while measuring the pitch reference";
+  } else {
+    const double age = loop_.lost_imu_age_s();
+    report_.reason = std::isinf(age) ? "no sample from the IMU" : "IMU silent for " + std::to_string(age) + " s";
+  }
+}
+
+void RobotSession::run_ticks() {
+  const int health_every = safety_.health_every_steps;
+  while (!loop_.done()) {
+    check_emergency();
+    if (stop_.load() >= 1 && !stop_seen_) {
+      stop_seen_ = true;
+      if (loop_.phase() != runtime::Phase::BackToPosture) report_.reason = "stopped by a signal";
+      loop_.stop();
+    }
+    tell_phase();
+    const runtime::Tick& tick = loop_.tick(robot_, clock_);
+    log_sample(tick.reading, tick.goals);
+    note_loop_fault();
+    if (tick.phase == runtime::Phase::Gait && loop_.gait_steps() % health_every == 0) check_health();
+    report_.timing.record(tick.start_s, clock_.now_s());  // the health check's reads included
+  }
+}
+
+void RobotSession::hold_after_fault() {
+  // Hold the posture if the bus still answers; a servo torqued off by its
+  // own error stays off.
+  try {
+    loop_.return_after_fault();
+    told_.reset();
+    run_ticks();
+  } catch (const hw::HardwareFault&) {
+    // The bus no longer answers: nothing more can be commanded.
+  } catch (const EmergencyStop&) {
+    robot_.torque_off_all();
+  }
+}
+
+void RobotSession::log_sample(const PlantReading& reading, const JointArray& goals) {
+  TrialSample s{};
+  s.time_s = clock_.now_s() - start_s_;
+  s.ball = {kNaN, kNaN, kNaN};
+  s.ball_quat = {kNaN, kNaN, kNaN, kNaN};
+  s.body = {kNaN, kNaN, kNaN};
+  map_imu(options_.controller.imu, reading.imu.roll_deg, reading.imu.pitch_deg, s.roll_deg, s.pitch_deg);
+  s.yaw_deg = kNaN;
+  s.joint_angles = reading.joint_angles_rad;
+  s.targets = goals;
+  s.contacts.fill(sim::FootContact::None);
+  record_controller(s, loop_.control().controller());
+  s.foot_normal_force_n.fill(kNaN);
+  s.ball_load_n.fill(kNaN);
+  s.ground_load_n.fill(kNaN);
+  s.feet.fill({kNaN, kNaN, kNaN});
+  s.ball_distance_m = kNaN;
+  s.body_distance_m = kNaN;
+  if (!options_.log_dir.empty()) samples_.push_back(s);
+}
+
+void RobotSession::write_log(const RobotRunReport& report) const {
+  if (options_.log_dir.empty()) return;
+  TrialOutcome outcome;
+  set_task(outcome.resolved, options_.scenario_task);
+  outcome.resolved.controller = options_.controller;
+  outcome.resolved.controller.roc.pitch_reference_deg = loop_.pitch_reference_deg();
+  outcome.resolved.robot = options_.robot;
+  outcome.samples = samples_;
+  TrialResult& r = outcome.result;
+  r.duration_s = samples_.empty() ? 0.0 : samples_.back().time_s;
+  r.ball_distance_m = kNaN;
+  r.body_distance_m = kNaN;
+  r.stance_speed_mps.fill(kNaN);  // the robot senses no foot positions
+  r.slip_speed_mps.fill(kNaN);
+  r.loads.ball_load_n.fill(kNaN);  // nor the feet's forces
+  r.loads.ground_load_n.fill(kNaN);
+  r.loads.body_on_ball_share = kNaN;
+  r.loads.support_load_in_swing_n.fill(kNaN);
+  r.loads.support_load_in_stance_n.fill(kNaN);
+  r.orientation = orientation_histogram(samples_);
+  r.failure = report.imu_lost ? Failure::ImuLost : Failure::None;
+  r.failure_detail = report.reason;
+  r.pitch_reference_deg = loop_.pitch_reference_deg();
+  r.imu_hold_steps = report.imu_hold_steps;
+  GaitCounter counter;
+  // The robot senses no foot contacts: no stance is counted.
+  for (const TrialSample& s : samples_) counter.add(StanceFlags{}, s.roll_active, s.pitch_active);
+  r.roll_activation = counter.roll_activity();
+  r.pitch_activation = counter.pitch_activity();
+  nlohmann::json hardware = {
+      {"plant", "dynamixel"},
+      {"dry_run", robot_.dry_run()},
+      {"exit_code", report.exit_code},
+      {"reason", report.reason},
+      {"gait_steps", report.gait_steps},
+      {"loop_period_mean_s", report.timing.mean_period_s()},
+      {"loop_period_p99_s", report.timing.p99_period_s()},
+      {"loop_period_max_s", report.timing.max_period_s()},
+      {"loop_overruns", report.timing.overruns()},
+      {"bus", {{"instructions", report.bus.instructions}, {"timeouts", report.bus.timeouts},
+               {"crc_errors", report.bus.crc_errors}, {"retries", report.bus.retries},
+               {"failures", report.bus.failures}, {"status_errors", report.bus.status_errors}}}};
+  write_trial_outputs(options_.log_dir, outcome, r.duration_s, {{"hardware", hardware}});
+}
+
+RobotRunReport RobotSession::run() {
+  start_s_ = clock_.now_s();
+  bool torque_on = false;
+  try {
+    check_servos();
+    check_health();
+    robot_.configure_servos();  // torque is off: mode, limits, profile, read back
+    const JointArray present = robot_.read_leg_angles();
+    body_present_ = robot_.read_body_angles();
+    check_start_positions(present);
+    loop_.start(present, body_present_, clock_.now_s());
+    robot_.enable_torque();
+    torque_on = true;
+    run_ticks();
+    if (report_.reason.empty()) {
+      report_.reason = options_.task == RobotTask::Pose ? "in the rolling posture" : "duration reached";
+    }
+  } catch (const hw::HardwareFault& fault) {
+    // On the way back after the loop's own fault (the IMU), the bus failing
+    // too ends the run: that first fault stays the reason.
+    const bool returning = loop_fault_seen_;
+    report_.exit_code = kExitHardwareFault;
+    if (!returning) report_.reason = fault.what();
+    if (torque_on && !returning) hold_after_fault();
+  } catch (const EmergencyStop&) {
+    robot_.torque_off_all();
+    report_.reason = "second stop request: torque off";
+  }
+  report_.gait_steps = loop_.gait_steps();
+  report_.imu_hold_steps = loop_.imu_hold_steps();
+  report_.rate_limited_steps = loop_.control().guard().limited_steps();
+  return report_;
+}
+
+}  // namespace
+
+std::string RobotRunReport::summary() const {
+  std::ostringstream s;
+  s << "robot:     " << (exit_code == kExitOk ? "done" : "FAULT") << " (" << reason << ")\n";
+  s << "gait:      " << gait_steps << " control steps, " << imu_hold_steps << " held for a silent IMU, "
+    << rate_limited_steps << " rate- or limit-clamped\n";
+  s << "loop:      " << timing.summary() << "\n";
+  s << "bus:       " << bus.instructions << " instructions, " << bus.timeouts << " timeouts, " << bus.crc_errors
+    << " CRC errors, " << bus.retries << " retries, " << bus.failures << " failures, " << bus.status_errors
+    << " status errors\n";
+  return s.str();
+}
+
+RobotRunReport run_robot(hw::DynamixelRobot& robot, const hw::DynamixelBus& bus, const RobotRunOptions& options,
+                         const std::atomic<int>& stop_requests, Clock& clock) {
+  RobotSession session(robot, options, stop_requests, clock);
+  RobotRunReport report = session.run();
+  report.bus = bus.stats();
+  session.write_log(report);
+  return report;
+}
+
+}  // namespace scarab::experiments

@@ -1,0 +1,72 @@
+#include "trial/failure.hpp"
+
+#include <cmath>
+
+namespace scarab::experiments {
+
+FailureSignals failure_signals(const std::vector<FailureSample>& steps, double pitch_reference_deg) {
+  FailureSignals s;
+  if (steps.empty()) return s;
+  const FailureSample& first = steps.front();
+  const FailureSample& last = steps.back();
+  // The rolling direction: from the body to the ball at the gait's start
+  // (the robot pushes the ball away from itself), and its normal.
+  double ux = first.ball_x - first.body_x, uy = first.ball_y - first.body_y;
+  const double length = std::hypot(ux, uy);
+  if (length > 0.0) {
+    ux /= length;
+    uy /= length;
+  } else {
+    ux = -1.0;  // the robot faces +x and rolls the ball towards -x
+    uy = 0.0;
+  }
+  const auto along = [&](const FailureSample& p) { return (p.ball_x - p.body_x) * ux + (p.ball_y - p.body_y) * uy; };
+  const auto across = [&](const FailureSample& p) { return -(p.ball_x - p.body_x) * uy + (p.ball_y - p.body_y) * ux; };
+  s.ball_ahead_m = along(last) - along(first);
+  s.ball_aside_m = std::abs(across(last) - across(first));
+  double last_on_ball = first.time_s;
+  for (const FailureSample& p : steps) {
+    s.max_abs_roll_deg = std::fmax(s.max_abs_roll_deg, std::abs(p.roll_deg));
+    if (p.robot_on_ball) last_on_ball = p.time_s;
+  }
+  s.end_roll_deg = last.roll_deg;
+  s.end_pitch_deg = last.pitch_deg;
+  s.pitch_change_deg = last.pitch_deg - pitch_reference_deg;
+  s.time_off_ball_s = last.time_s - last_on_ball;
+  s.body_on_ground = last.body_on_ground;
+  return s;
+}
+
+Failure classify_failure(TrialEnd end, const FailureSignals& s, const FailureThresholds& t) {
+  switch (end) {
+    case TrialEnd::Running:
+    case TrialEnd::Success:
+      return Failure::None;
+    case TrialEnd::Unstable:
+      return Failure::SimUnstable;
+    case TrialEnd::Stalled:
+      return Failure::PushedInPlace;
+    case TrialEnd::TimeLimit:
+      return Failure::Timeout;
+    case TrialEnd::ImuLost:
+      return Failure::ImuLost;
+    case TrialEnd::Fell:
+      return Failure::FellOver;
+    case TrialEnd::RollBeyondLimit:
+    case TrialEnd::LostBall:
+    case TrialEnd::BodyOnGround:
+      break;
+  }
+  if (std::abs(s.end_roll_deg) > t.sideways_roll_deg) return Failure::FellSideways;
+  // Each gap as a share of the offset that means the robot left the ball;
+  // where both grew past it, the larger decides.
+  const double offset_m = t.fall_offset_ball_radii * t.ball_radius_m;
+  const double aside = s.ball_aside_m / offset_m;
+  const double ahead = s.ball_ahead_m / offset_m;
+  if (aside >= 1.0 && aside >= ahead) return Failure::FellSideways;
+  if (ahead >= 1.0) return Failure::FellOffPitch;
+  if (std::abs(s.pitch_change_deg) >= t.pitch_off_deg) return Failure::FellOffPitch;
+  return Failure::LostBall;
+}
+
+}  // namespace scarab::experiments

@@ -1,0 +1,32 @@
+#pragma once
+// Writing a trial's outputs: result.json, config.yaml, timeseries.csv.
+#include <nlohmann/json.hpp>
+
+#include <string>
+
+#include "trial/trial.hpp"
+
+namespace scarab::experiments {
+
+/// result.json's content. Everything but wall_time_s (added by the caller)
+/// depends only on the scenario.
+nlohmann::json result_to_json(const TrialOutcome& outcome);
+
+void write_timeseries_csv(const std::string& path, const TrialOutcome& outcome);
+
+/// Writes result.json, config.yaml and timeseries.csv into dir (created).
+/// Throws std::runtime_error naming the path that cannot be written.
+void write_trial_outputs(const std::string& dir, const TrialOutcome& outcome, double wall_time_s);
+/// As above, with more top-level entries in result.json (a hardware run's
+/// loop timing and bus counts under "hardware").
+void write_trial_outputs(const std::string& dir, const TrialOutcome& outcome, double wall_time_s,
+                         const nlohmann::json& extra);
+
+/// A few human lines: outcome, distance, speed, ROC activity.
+std::string trial_summary(const TrialOutcome& outcome);
+
+/// Writes j (indented) to path through a temporary file and a rename, so a
+/// reader never sees half a file. Throws std::runtime_error if it cannot.
+void write_json_file(const std::string& path, const nlohmann::json& j);
+
+}  // namespace scarab::experiments

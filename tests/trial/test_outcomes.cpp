@@ -1,0 +1,87 @@
+// What the default condition does with the lab's ALPHA (its makers' 1:1
+// model), the real robot's controller and the honest physics. The paper's
+// outcome (the ball rolled 3 m at 10-20 cm/s in 5 of 5 trials) is NOT
+// reproduced: on development seeds 5-24 no trial succeeds, and on most the
+// robot loses the ball within 2-10 s (docs/results/figure2-fresh-seeds.md,
+// "2026-12-17"). These
+// tests pin the mechanism we measure instead, so that a change to it is
+// seen: the front feet carry most of the weight, the body does not lean on
+// the ball, the middle and hind feet touch the ball on its flanks, well
+// below its top (the lab's hips are 90-116 mm apart across the body, the
+// ball 600 mm wide), and the ball rolls away faster than the paper's band
+// until the robot falls off it. Development seeds 1-4, the calibration's
+// own; nothing here is tuned per condition.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "trial/results.hpp"
+#include "trial/trial.hpp"
+#include "support/alpha_legs.hpp"
+
+namespace scarab::experiments {
+namespace {
+using namespace scarab::alpha;  // ALPHA's legs by name
+
+constexpr double kRadToDeg = 180.0 / 3.14159265358979323846;
+
+struct ContactSummary {
+  double body_on_ball_share = 0.0;
+  /// The front feet's share of the feet's vertical load (ground and ball).
+  double front_load_share = 0.0;
+  /// Mean angle of the middle and hind feet on the ball from its top, deg.
+  double ball_contact_from_top_deg = 0.0;
+  /// Share of the samples with any middle or hind foot on the ball.
+  double feet_on_ball_share = 0.0;
+};
+
+ContactSummary summarise(const TrialOutcome& o, double ball_radius_m) {
+  ContactSummary c;
+  double front = 0.0, all = 0.0, angle_sum = 0.0;
+  long on_ball = 0;
+  const double n = static_cast<double>(o.samples.size());
+  for (const TrialSample& s : o.samples) {
+    c.body_on_ball_share += s.body_on_ball / n;
+    c.feet_on_ball_share += robot_on_ball(s.contacts, alpha::layout()) / n;
+    for (Leg leg : kAllLegs) {
+      const std::size_t l = index(leg);
+      const double load = s.ball_load_n[l] + s.ground_load_n[l];
+      all += load;
+      if (leg == Leg::L1 || leg == Leg::R1) front += load;
+      if (leg == Leg::L1 || leg == Leg::R1 || s.contacts[l] != sim::FootContact::Ball) continue;
+      const double up = (s.feet[l].z - s.ball.z) / ball_radius_m;
+      angle_sum += std::acos(std::clamp(up, -1.0, 1.0)) * kRadToDeg;
+      ++on_ball;
+    }
+  }
+  c.front_load_share = front / all;
+  c.ball_contact_from_top_deg = on_ball > 0 ? angle_sum / static_cast<double>(on_ball) : 0.0;
+  return c;
+}
+
+TEST(Outcomes, TheLabsAlphaCarriesItsWeightOnItsFrontFeetAndTouchesTheBallOnItsFlanks) {
+  for (long seed = 1; seed <= 4; ++seed) {
+    Scenario s = default_scenario();  // soft ball, flat, FL, LCPG+ROC
+    s.seed = seed;
+    const TrialOutcome o = run_trial(s);
+    const ContactSummary c = summarise(o, 0.5 * s.world.ball.diameter_m);
+    const std::string json = result_to_json(o).dump();
+    std::printf("seed %ld: %s, %.2f m at %.3f m/s in %.1f s; front share %.2f, body on ball %.3f, feet on ball %.2f, "
+                "from top %.1f deg\n",
+                seed, o.result.success ? "success" : std::string(kFailureNames[static_cast<std::size_t>(o.result.failure)]).c_str(),
+                o.result.ball_distance_m, o.result.mean_speed_mps, o.result.duration_s, c.front_load_share,
+                c.body_on_ball_share, c.feet_on_ball_share, c.ball_contact_from_top_deg);
+    // Measured on seeds 1-4: front share 0.60-0.84, the body never on the
+    // ball, the middle and hind feet 70-80 degrees from the ball's top.
+    EXPECT_GT(c.front_load_share, 0.55) << json;
+    EXPECT_LT(c.body_on_ball_share, 0.05) << json;
+    EXPECT_GT(c.ball_contact_from_top_deg, 60.0) << json;  // on the flanks
+    EXPECT_LT(c.ball_contact_from_top_deg, 90.0) << json;  // still its upper half
+    EXPECT_GT(o.result.ball_distance_m, 0.1) << json;      // the robot moves the ball
+  }
+}
+
+}  // namespace
+}  // namespace scarab::experiments

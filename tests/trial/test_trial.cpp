@@ -1,0 +1,210 @@
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstring>
+
+#include "trial/results.hpp"
+#include "trial/trial.hpp"
+#include "support/alpha_legs.hpp"
+
+namespace scarab::experiments {
+namespace {
+using namespace scarab::alpha;  // ALPHA's legs by name
+
+Scenario short_scenario(sim::BallKind ball, sim::TerrainKind terrain, sim::LegSetup legs,
+                        ControllerVariant variant, double seconds) {
+  Scenario s = default_scenario();
+  set_ball(s, ball);
+  s.world.terrain_kind = terrain;
+  s.world.leg_setup = legs;
+  s.controller.variant = variant;
+  s.trial.time_limit_s = seconds;
+  return s;
+}
+
+TEST(Trial, EveryConditionRunsTwoSecondsWithoutAMujocoWarning) {
+  for (sim::BallKind b : {sim::BallKind::Soft, sim::BallKind::Rigid}) {
+    for (sim::TerrainKind t : {sim::TerrainKind::Flat, sim::TerrainKind::Uneven, sim::TerrainKind::Wall}) {
+      for (sim::LegSetup l : {sim::LegSetup::NL, sim::LegSetup::FL, sim::LegSetup::FLSM}) {
+        for (ControllerVariant v : {ControllerVariant::Lcpg, ControllerVariant::LcpgRoc}) {
+          const TrialOutcome o = run_trial(short_scenario(b, t, l, v, 2.0));
+          const auto j = result_to_json(o);
+          SCOPED_TRACE(j["condition"].dump());
+          EXPECT_NE(o.result.failure, Failure::SimUnstable) << o.result.failure_detail;
+          EXPECT_FALSE(o.samples.empty());
+        }
+      }
+    }
+  }
+}
+
+TEST(Trial, SameSeedGivesTheSameResultBitForBit) {
+  Scenario s = default_scenario();
+  s.trial.time_limit_s = 6.0;
+  s.world.terrain_kind = sim::TerrainKind::Uneven;
+  const TrialOutcome a = run_trial(s), b = run_trial(s);
+  EXPECT_EQ(result_to_json(a).dump(), result_to_json(b).dump());
+  ASSERT_EQ(a.samples.size(), b.samples.size());
+  for (std::size_t k = 0; k < a.samples.size(); ++k) {
+    ASSERT_EQ(0, std::memcmp(&a.samples[k].ball, &b.samples[k].ball, sizeof(sim::Vec3))) << k;
+    ASSERT_EQ(a.samples[k].joint_angles, b.samples[k].joint_angles) << k;
+  }
+  s.seed = 2;
+  const TrialOutcome c = run_trial(s);
+  EXPECT_NE(result_to_json(a).dump(), result_to_json(c).dump());
+}
+
+// The solver's Jacobian format changes how a step is computed, not what it
+// computes: dense and sparse agree to rounding over seconds of rolling
+// (chaotic contact dynamics could amplify rounding; not within 3 s here).
+TEST(Trial, SparseAndDenseSolversGiveTheSameTrajectory) {
+  for (sim::TerrainKind terrain : {sim::TerrainKind::Flat, sim::TerrainKind::Uneven}) {
+    Scenario s = default_scenario();
+    s.world.terrain_kind = terrain;
+    s.seed = 3;
+    s.trial.time_limit_s = 3.0;
+    s.world.solver.jacobian = sim::ConstraintJacobian::Sparse;
+    const TrialOutcome sparse = run_trial(s);
+    s.world.solver.jacobian = sim::ConstraintJacobian::Dense;
+    const TrialOutcome dense = run_trial(s);
+    ASSERT_EQ(sparse.samples.size(), dense.samples.size());
+    ASSERT_FALSE(sparse.samples.empty());
+    for (std::size_t k = 0; k < sparse.samples.size(); ++k) {
+      for (auto point : {&TrialSample::ball, &TrialSample::body}) {
+        const sim::Vec3 &a = sparse.samples[k].*point, &b = dense.samples[k].*point;
+        ASSERT_NEAR(a.x, b.x, 1e-6) << k;
+        ASSERT_NEAR(a.y, b.y, 1e-6) << k;
+        ASSERT_NEAR(a.z, b.z, 1e-6) << k;
+      }
+    }
+  }
+}
+
+TEST(Trial, ResultCarriesTheConditionAndTheMeasuredReference) {
+  Scenario s = default_scenario();
+  s.trial.time_limit_s = 1.0;
+  const TrialOutcome o = run_trial(s);
+  const auto j = result_to_json(o);
+  EXPECT_EQ(j["condition"]["ball"], "soft");
+  EXPECT_EQ(j["condition"]["terrain"], "flat");
+  EXPECT_EQ(j["condition"]["legs"], "FL");
+  EXPECT_EQ(j["condition"]["controller"], "lcpg+roc");
+  EXPECT_EQ(j["seed"], 1);
+  EXPECT_NEAR(j["robot_mass_kg"].get<double>(), 4.7, 1e-9);
+  EXPECT_NEAR(j["leg_length_m"].get<double>(), 0.35, 1e-12);
+  // theta_r is the settled static pitch, carried into the resolved config.
+  EXPECT_EQ(o.resolved.controller.roc.pitch_reference_deg, o.result.pitch_reference_deg);
+  EXPECT_LT(o.result.pitch_reference_deg, -10.0);  // head down
+}
+
+TEST(Trial, FeetLoadsAreUpwardAndCarryAtMostTheRobotsWeight) {
+  Scenario s = default_scenario();
+  s.trial.time_limit_s = 1.0;
+  const TrialOutcome o = run_trial(s);
+  const LoadShares& loads = o.result.loads;
+  double total = 0.0;
+  for (std::size_t leg = 0; leg < kLegCount; ++leg) total += loads.ball_load_n[leg] + loads.ground_load_n[leg];
+  const double weight = o.result.robot_mass_kg * s.world.gravity_mps2;
+  // The front feet stand on the ground (and never on the ball), the hind
+  // feet press on the ball; legs and body may carry the rest.
+  EXPECT_GT(loads.ground_load_n[index(Leg::L1)] + loads.ground_load_n[index(Leg::R1)], 0.1 * weight);
+  EXPECT_EQ(loads.ball_load_n[index(Leg::L1)], 0.0);
+  EXPECT_GT(loads.ball_load_n[index(Leg::L3)] + loads.ball_load_n[index(Leg::R3)], 0.0);
+  EXPECT_LT(total, 1.1 * weight);
+  long counted = 0;
+  for (long n : o.result.orientation.roll) counted += n;
+  EXPECT_EQ(counted, static_cast<long>(o.samples.size()));
+}
+
+TEST(Trial, SamplesCarryTheControllersSwingCommandOfEveryLeg) {
+  Scenario s = default_scenario();
+  s.trial.time_limit_s = 4.0;
+  const TrialOutcome o = run_trial(s);
+  ASSERT_FALSE(o.samples.empty());
+  for (Leg leg : kAllLegs) {
+    long swing = 0, onsets = 0;
+    bool was = false;
+    for (const TrialSample& sample : o.samples) {
+      const bool now = sample.commanded_swing[index(leg)];
+      swing += now;
+      onsets += now && !was;
+      was = now;
+    }
+    // Short swing, long stance (PC1 high about 7 of 34 steps at MI 0.15),
+    // once per CPG period: several swings in 4 s.
+    const double share = static_cast<double>(swing) / static_cast<double>(o.samples.size());
+    EXPECT_GT(share, 0.05) << name(leg);
+    EXPECT_LT(share, 0.4) << name(leg);
+    EXPECT_GE(onsets, 3) << name(leg);
+  }
+  const auto j = result_to_json(o);
+  for (const char* key : {"support_load_in_swing_n", "support_load_in_stance_n"}) {
+    ASSERT_TRUE(j.contains(key)) << key;
+    EXPECT_TRUE(j[key]["L1"].is_number()) << key;
+  }
+}
+
+}  // namespace
+}  // namespace scarab::experiments
+
+namespace scarab::experiments {
+namespace {
+
+// MuJoCo's buffers are sized once from <size>: large enough for the worst
+// condition with room to spare (a trial that outgrows them fails on the
+// MuJoCo warning), small enough that making the data is not most of a
+// short trial (left to MuJoCo, the stack was 237 MB).
+TEST(Trial, MujocoBuffersFitTheWorstConditionWithRoomAndStaySmall) {
+  Scenario s = short_scenario(sim::BallKind::Soft, sim::TerrainKind::Uneven, sim::LegSetup::NL,
+                              ControllerVariant::LcpgRoc, 3.0);
+  TrialRunner runner(s);
+  int contacts = 0, rows = 0;
+  long stack = 0;
+  while (!runner.finished()) {
+    runner.step();
+    const mjData* d = runner.world().data();
+    contacts = std::max(contacts, d->maxuse_con);
+    rows = std::max(rows, d->maxuse_efc);
+    stack = std::max<long>(stack, d->maxuse_stack);
+  }
+  const mjModel* m = runner.world().model();
+  EXPECT_GT(contacts, 0);
+  EXPECT_LE(2 * contacts, m->nconmax);
+  EXPECT_LE(2 * rows, m->njmax);
+  EXPECT_LE(10 * stack, m->nstack);
+  EXPECT_LE(static_cast<double>(m->nstack) * sizeof(mjtNum), 8e6);  // bytes
+}
+
+}  // namespace
+}  // namespace scarab::experiments
+
+namespace scarab::experiments {
+namespace {
+
+TEST(Trial, WallTrialsSucceedExactlyWhenTheRobotBecameParallelAfterTheBallMetTheWall) {
+  for (long seed : {2L, 3L}) {
+    Scenario s = short_scenario(sim::BallKind::Soft, sim::TerrainKind::Wall, sim::LegSetup::FLSM,
+                                ControllerVariant::LcpgRoc, 3.0);
+    s.seed = seed;
+    const TrialOutcome o = run_trial(s);
+    ASSERT_TRUE(o.result.wall.has_value());
+    const WallResult& w = *o.result.wall;
+    EXPECT_EQ(o.result.success, w.parallel);
+    EXPECT_EQ(w.parallel_time_s.has_value(), w.parallel);
+    EXPECT_EQ(w.parallel_by_hold_time_s.has_value(), w.parallel_by_hold);
+    if (w.parallel_time_s) {
+      ASSERT_TRUE(w.contact_time_s.has_value());
+      EXPECT_GE(*w.parallel_time_s - *w.contact_time_s, s.trial.parallel_window_s - 0.02);
+    }
+    EXPECT_EQ(w.window_s, s.trial.parallel_window_s);
+    EXPECT_EQ(w.hold_s, s.trial.parallel_hold_s);
+    EXPECT_EQ(w.yaw_to_wall_trace_deg.size(), static_cast<std::size_t>(o.samples.size() + 29) / 30);
+    const auto j = result_to_json(o);
+    EXPECT_TRUE(j["wall"].contains("contact_time_s"));
+    EXPECT_TRUE(j["wall"].contains("parallel_time_s"));
+    EXPECT_TRUE(j["wall"].contains("parallel_by_hold"));
+  }
+}
+
+}  // namespace
+}  // namespace scarab::experiments
