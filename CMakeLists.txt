@@ -3,6 +3,8 @@ project(scarab VERSION 0.1.0 LANGUAGES CXX)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
+# The Python module links the libraries into a shared object.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
@@ -186,6 +188,27 @@ scarab_test(test_media LIBS scarab_experiments SOURCES tests/apps/test_media.cpp
 scarab_test(test_sweep LIBS scarab_experiments SOURCES tests/apps/test_sweep_command.cpp)
 add_dependencies(test_media scarab)
 add_dependencies(test_sweep scarab)
+# The Python module `scarab` (pybind11: Debian's pybind11-dev), in
+# build/python: built where pybind11 is found, not under the sanitizers (a
+# sanitized module would need the sanitizer preloaded into python3). Its
+# tests (tests/python, python3-pytest) run through CTest.
+# For the system Python (/usr/bin/python3, which the module's tests and the
+# report run), whatever python3 comes first on the PATH.
+set(PYTHON_EXECUTABLE /usr/bin/python3)
+find_package(pybind11 CONFIG QUIET)
+if(pybind11_FOUND AND NOT SCARAB_SANITIZE)
+  # NO_EXTRAS: no link-time optimisation (minutes of a serial link on 2 cores for nothing the trial needs).
+  pybind11_add_module(scarab_python NO_EXTRAS src/python/scarab_module.cpp)
+  set_target_properties(scarab_python PROPERTIES OUTPUT_NAME scarab
+    LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python)
+  target_link_libraries(scarab_python PRIVATE scarab_trial)
+  add_test(NAME Python.Module COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${CMAKE_SOURCE_DIR}/tests/python)
+  set_tests_properties(Python.Module PROPERTIES
+    ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;SCARAB_BIN=$<TARGET_FILE:scarab>;SCARAB_SOURCE_DIR=${CMAKE_SOURCE_DIR}")
+elseif(NOT SCARAB_SANITIZE)
+  message(WARNING "pybind11 not found (apt install pybind11-dev): the Python module is not built")
+endif()
+
 # The importer of the lab's model (scripts/import_lab_usd.py) on an excerpt.
 add_test(NAME Scripts.ImportLabUsdReproducesTheRobotFile
   COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/scripts/test_import_lab_usd.py -v)
@@ -204,12 +227,15 @@ if(SCARAB_FUZZ)
   target_link_options(fuzz_protocol2 PRIVATE -fsanitize=fuzzer)
 endif()
 
-add_executable(bench_controller bench/bench_controller.cpp)
-target_link_libraries(bench_controller PRIVATE scarab_config benchmark::benchmark)
-target_compile_definitions(bench_controller PRIVATE SCARAB_CONFIGS_DIR="${CMAKE_SOURCE_DIR}/configs")
+# The benchmarks (`make bench`); a sanitized build times nothing, so it skips them.
+if(NOT SCARAB_SANITIZE)
+  add_executable(bench_controller bench/bench_controller.cpp)
+  target_link_libraries(bench_controller PRIVATE scarab_config benchmark::benchmark)
+  target_compile_definitions(bench_controller PRIVATE SCARAB_CONFIGS_DIR="${CMAKE_SOURCE_DIR}/configs")
 
-add_executable(bench_bus bench/bench_bus.cpp)
-target_link_libraries(bench_bus PRIVATE scarab_hw scarab_config benchmark::benchmark)
+  add_executable(bench_bus bench/bench_bus.cpp)
+  target_link_libraries(bench_bus PRIVATE scarab_hw scarab_config benchmark::benchmark)
 
-add_executable(bench_trial bench/bench_trial.cpp)
-target_link_libraries(bench_trial PRIVATE scarab_experiments benchmark::benchmark)
+  add_executable(bench_trial bench/bench_trial.cpp)
+  target_link_libraries(bench_trial PRIVATE scarab_experiments benchmark::benchmark)
+endif()

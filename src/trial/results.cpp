@@ -2,6 +2,8 @@
 
 #include "trial/record.hpp"
 
+#include <algorithm>
+#include <array>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -38,57 +40,116 @@ void write_json_file(const std::string& path, const nlohmann::json& j) {
 
 nlohmann::json result_to_json(const TrialOutcome& o) { return record_to_json(make_record(o, 0.0)); }
 
+namespace {
+
+/// The one list of the time series' columns, in their order: `emit(name,
+/// format, value, kind)` for each, `name` a callable giving the column's
+/// name (called only for the header), `value` the sample's (s may be null
+/// for the header). The CSV writer and timeseries_table() both walk it.
+template <class Emit>
+void visit_timeseries(const std::vector<LegSpec>& legs, const TrialSample* s, Emit&& emit) {
+  const std::size_t n = std::min(legs.size(), kMaxLegs);
+  const TrialSample zero{};
+  const TrialSample& x = s ? *s : zero;
+  using Kind = TimeSeriesKind;
+  const auto plain = [&](const char* name, const char* format, double v, Kind kind = Kind::Number) {
+    emit([name] { return std::string(name); }, format, v, kind);
+  };
+  const auto per_leg = [&](const char* prefix, const char* format, auto&& value, Kind kind = Kind::Number) {
+    for (std::size_t l = 0; l < n; ++l) {
+      emit([&, l] { return std::string(prefix) + "." + legs[l].name; }, format, value(l), kind);
+    }
+  };
+  plain("time_s", "%.4f", x.time_s);
+  plain("ball_x", "%.6f", x.ball.x);
+  plain("ball_y", "%.6f", x.ball.y);
+  plain("ball_z", "%.6f", x.ball.z);
+  const std::array<const char*, 4> quat = {"ball_qw", "ball_qx", "ball_qy", "ball_qz"};
+  for (std::size_t k = 0; k < 4; ++k) plain(quat[k], "%.6f", x.ball_quat[k]);
+  plain("body_x", "%.6f", x.body.x);
+  plain("body_y", "%.6f", x.body.y);
+  plain("body_z", "%.6f", x.body.z);
+  plain("roll_deg", "%.4f", x.roll_deg);
+  plain("pitch_deg", "%.4f", x.pitch_deg);
+  plain("yaw_deg", "%.4f", x.yaw_deg);
+  plain("ball_distance_m", "%.6f", x.ball_distance_m);
+  for (const char* kind : {"q", "target"}) {
+    const JointArray& v = std::string_view(kind) == "q" ? x.joint_angles : x.targets;
+    for (std::size_t l = 0; l < n; ++l) {
+      for (Joint j : kAllJoints) {
+        emit([&, kind, l, j] { return std::string(kind) + "." + legs[l].name + "." + std::string(name(j)); }, "%.5f",
+             v[joint_index(l, j)], Kind::Number);
+      }
+    }
+  }
+  per_leg("contact", "", [&](std::size_t l) { return static_cast<double>(x.contacts[l]); }, Kind::Contact);
+  per_leg("force_n", "%.3f", [&](std::size_t l) { return x.foot_normal_force_n[l]; });
+  per_leg("ball_load_n", "%.3f", [&](std::size_t l) { return x.ball_load_n[l]; });
+  per_leg("ground_load_n", "%.3f", [&](std::size_t l) { return x.ground_load_n[l]; });
+  for (std::size_t l = 0; l < n; ++l) {
+    const std::array<double, 3> p = {x.feet[l].x, x.feet[l].y, x.feet[l].z};
+    const std::array<const char*, 3> axes = {"foot_x.", "foot_y.", "foot_z."};
+    for (std::size_t a = 0; a < 3; ++a) {
+      emit([&, l, a] { return std::string(axes[a]) + legs[l].name; }, "%.5f", p[a], Kind::Number);
+    }
+  }
+  plain("body_on_ball", "%.0f", x.body_on_ball ? 1.0 : 0.0, Kind::Flag);
+  plain("m_L", "%.4f", x.m_left);
+  plain("m_R", "%.4f", x.m_right);
+  plain("sf_F", "%.4f", x.sf_front);
+  plain("sf_B", "%.4f", x.sf_back);
+  plain("roll_inhibition", "%.0f", x.roll_inhibition ? 1.0 : 0.0, Kind::Flag);
+  plain("roll_active", "%.0f", x.roll_active ? 1.0 : 0.0, Kind::Flag);
+  plain("pitch_active", "%.0f", x.pitch_active ? 1.0 : 0.0, Kind::Flag);
+  const std::array<const char*, 4> neural = {"cpg0", "cpg1", "P11", "P12"};
+  for (std::size_t l = 0; l < n; ++l) {
+    for (std::size_t k = 0; k < 4; ++k) {
+      emit([&, l, k] { return legs[l].name + "." + neural[k]; }, "%.5f", x.neural[l][k], Kind::Number);
+    }
+  }
+  per_leg("swing", "%.0f", [&](std::size_t l) { return x.commanded_swing[l] ? 1.0 : 0.0; }, Kind::Flag);
+  plain("body_distance_m", "%.6f", x.body_distance_m);
+}
+
+}  // namespace
+
+TimeSeriesTable timeseries_table(const TrialOutcome& o) {
+  TimeSeriesTable t;
+  const std::vector<LegSpec>& legs = o.resolved.robot.legs;
+  visit_timeseries(legs, nullptr, [&](auto&& name, const char*, double, TimeSeriesKind kind) {
+    t.columns.push_back(name());
+    t.kinds.push_back(kind);
+  });
+  t.values.reserve(t.columns.size() * o.samples.size());
+  for (const TrialSample& s : o.samples) {
+    visit_timeseries(legs, &s, [&](auto&&, const char*, double v, TimeSeriesKind) { t.values.push_back(v); });
+  }
+  return t;
+}
+
 void write_timeseries_csv(const std::string& path, const TrialOutcome& o) {
   std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(std::fopen(path.c_str(), "w"), &std::fclose);
   if (!file) throw std::runtime_error(path + ": cannot open for writing");
   std::FILE* f = file.get();
-  std::fputs("time_s,ball_x,ball_y,ball_z,ball_qw,ball_qx,ball_qy,ball_qz,body_x,body_y,body_z,roll_deg,"
-             "pitch_deg,yaw_deg,ball_distance_m", f);
-  // Per-leg columns follow the robot file's legs, in its order.
   const std::vector<LegSpec>& legs = o.resolved.robot.legs;
-  const std::size_t n = std::min(legs.size(), kMaxLegs);
-  const auto per_leg = [&](const char* prefix) {
-    for (std::size_t l = 0; l < n; ++l) std::fprintf(f, ",%s.%s", prefix, legs[l].name.c_str());
-  };
-  for (const char* kind : {"q", "target"}) {
-    for (std::size_t l = 0; l < n; ++l) {
-      for (Joint j : kAllJoints) std::fprintf(f, ",%s.%s.%s", kind, legs[l].name.c_str(), std::string(name(j)).c_str());
-    }
-  }
-  per_leg("contact");
-  per_leg("force_n");
-  per_leg("ball_load_n");
-  per_leg("ground_load_n");
-  for (std::size_t l = 0; l < n; ++l) {
-    for (const char* axis : {"x", "y", "z"}) std::fprintf(f, ",foot_%s.%s", axis, legs[l].name.c_str());
-  }
-  std::fputs(",body_on_ball,m_L,m_R,sf_F,sf_B,roll_inhibition,roll_active,pitch_active", f);
-  for (std::size_t l = 0; l < n; ++l) {
-    for (const char* sig : {"cpg0", "cpg1", "P11", "P12"}) std::fprintf(f, ",%s.%s", legs[l].name.c_str(), sig);
-  }
-  per_leg("swing");
-  std::fputs(",body_distance_m\n", f);
+  bool first = true;
+  visit_timeseries(legs, nullptr, [&](auto&& name, const char*, double, TimeSeriesKind) {
+    std::fprintf(f, "%s%s", first ? "" : ",", name().c_str());
+    first = false;
+  });
+  std::fputc('\n', f);
   for (const TrialSample& s : o.samples) {
-    std::fprintf(f, "%.4f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.4f,%.4f,%.4f,%.6f", s.time_s,
-                 s.ball.x, s.ball.y, s.ball.z, s.ball_quat[0], s.ball_quat[1], s.ball_quat[2], s.ball_quat[3],
-                 s.body.x, s.body.y, s.body.z, s.roll_deg, s.pitch_deg, s.yaw_deg, s.ball_distance_m);
-    for (std::size_t k = 0; k < n * kJointsPerLeg; ++k) std::fprintf(f, ",%.5f", s.joint_angles[k]);
-    for (std::size_t k = 0; k < n * kJointsPerLeg; ++k) std::fprintf(f, ",%.5f", s.targets[k]);
-    for (std::size_t l = 0; l < n; ++l) {
-      std::fprintf(f, ",%s", std::string(sim::kFootContactNames[static_cast<int>(s.contacts[l])]).c_str());
-    }
-    for (std::size_t l = 0; l < n; ++l) std::fprintf(f, ",%.3f", s.foot_normal_force_n[l]);
-    for (std::size_t l = 0; l < n; ++l) std::fprintf(f, ",%.3f", s.ball_load_n[l]);
-    for (std::size_t l = 0; l < n; ++l) std::fprintf(f, ",%.3f", s.ground_load_n[l]);
-    for (std::size_t l = 0; l < n; ++l) std::fprintf(f, ",%.5f,%.5f,%.5f", s.feet[l].x, s.feet[l].y, s.feet[l].z);
-    std::fprintf(f, ",%d,%.4f,%.4f,%.4f,%.4f,%d,%d,%d", s.body_on_ball ? 1 : 0, s.m_left, s.m_right,
-                 s.sf_front, s.sf_back, s.roll_inhibition ? 1 : 0, s.roll_active ? 1 : 0,
-                 s.pitch_active ? 1 : 0);
-    for (std::size_t l = 0; l < n; ++l) {
-      for (double v : s.neural[l]) std::fprintf(f, ",%.5f", v);
-    }
-    for (std::size_t l = 0; l < n; ++l) std::fprintf(f, ",%d", s.commanded_swing[l] ? 1 : 0);
-    std::fprintf(f, ",%.6f\n", s.body_distance_m);
+    first = true;
+    visit_timeseries(legs, &s, [&](auto&&, const char* format, double v, TimeSeriesKind kind) {
+      if (!first) std::fputc(',', f);
+      first = false;
+      if (kind == TimeSeriesKind::Contact) {
+        std::fputs(std::string(sim::kFootContactNames[static_cast<std::size_t>(v)]).c_str(), f);
+      } else {
+        std::fprintf(f, format, v);
+      }
+    });
+    std::fputc('\n', f);
   }
   if (std::fflush(f) != 0 || std::ferror(f)) throw std::runtime_error(path + ": write failed");
 }

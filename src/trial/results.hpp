@@ -3,6 +3,7 @@
 #include <nlohmann/json.hpp>
 
 #include <string>
+#include <vector>
 
 #include "trial/trial.hpp"
 
@@ -12,7 +13,21 @@ namespace scarab::experiments {
 /// depends only on the scenario.
 nlohmann::json result_to_json(const TrialOutcome& outcome);
 
+/// timeseries.csv: one row per control step, the columns of timeseries_table.
 void write_timeseries_csv(const std::string& path, const TrialOutcome& outcome);
+
+/// What a column holds: a number, a foot's contact (its sim::FootContact
+/// code; timeseries.csv writes its name), a 0/1 flag.
+enum class TimeSeriesKind { Number, Contact, Flag };
+/// The time series as one row-major table of doubles: the columns of
+/// timeseries.csv, in its order, for the robot's legs (the one definition
+/// the CSV writer and the Python module share).
+struct TimeSeriesTable {
+  std::vector<std::string> columns;
+  std::vector<TimeSeriesKind> kinds;
+  std::vector<double> values;  // samples x columns
+};
+TimeSeriesTable timeseries_table(const TrialOutcome& outcome);
 
 /// Writes result.json, config.yaml and timeseries.csv into dir (created).
 /// Throws std::runtime_error naming the path that cannot be written.

@@ -106,6 +106,19 @@ void read_scenario_file(Scenario& s, const std::string& path) {
   check_scenario(s, path);
 }
 
+Scenario scenario_from_yaml(const std::string& text, const std::string& source) {
+  YAML::Node doc;
+  try {
+    doc = YAML::Load(text);
+  } catch (const YAML::ParserException& e) {
+    throw ConfigError(source + ":" + std::to_string(e.mark.line + 1) + ": malformed YAML: " + e.msg);
+  }
+  Scenario s = default_scenario();
+  read_with_presets(doc, source, s);
+  check_scenario(s, source);
+  return s;
+}
+
 namespace {
 
 /// "KEY=*F": the field's current value times F, as text (for sensitivity

@@ -285,6 +285,9 @@ Scenario load_scenario(const std::string& path);
 /// The same over s (e.g. after a task's preset): a robot file or task the
 /// file names is read first, then its values.
 void read_scenario_file(Scenario& s, const std::string& path);
+/// A scenario from a document's text (config.yaml's), over the defaults;
+/// ConfigError naming `source` and the field.
+Scenario scenario_from_yaml(const std::string& text, const std::string& source);
 
 /// Sets the ball kind and its preset values.
 void set_ball(Scenario& s, sim::BallKind kind);

@@ -1,0 +1,70 @@
+#pragma once
+// Every field of a parameter struct, as its visit_fields() lists it: the
+// dotted key, its kind and its allowed range or names. The same list the
+// YAML reader checks against, so a tool (the Python module's docstrings,
+// its `fields()`) shows exactly the ranges a file is held to.
+#include <array>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace scarab::config {
+
+struct FieldInfo {
+  std::string key;                   // "world.ball_params.mass_kg"
+  std::string kind;                  // number, integer, boolean, text, choice, vector
+  double min = 0.0, max = 0.0;       // number, integer, vector: the closed range
+  std::vector<std::string> choices;  // choice: the allowed names
+};
+
+class FieldLister {
+ public:
+  template <class Fn>
+  void section(std::string_view key, Fn&& visit_children) {
+    path_.emplace_back(key);
+    visit_children();
+    path_.pop_back();
+  }
+  void number(std::string_view key, double&, double min, double max) { add(key, "number", min, max); }
+  void integer(std::string_view key, int&, int min, int max) { add(key, "integer", min, max); }
+  void integer(std::string_view key, long&, long min, long max) {
+    add(key, "integer", static_cast<double>(min), static_cast<double>(max));
+  }
+  void boolean(std::string_view key, bool&) { add(key, "boolean", 0, 1); }
+  void text(std::string_view key, std::string&) { add(key, "text", 0, 0); }
+  template <class Enum, std::size_t N>
+  void choice(std::string_view key, Enum&, const std::array<std::string_view, N>& names) {
+    add(key, "choice", 0, 0);
+    for (std::string_view n : names) fields.back().choices.emplace_back(n);
+  }
+  template <std::size_t N>
+  void vector(std::string_view key, std::array<double, N>&, double min, double max) {
+    add(key, "vector", min, max);
+  }
+  template <class T>
+  void entries(std::string_view key, std::vector<T>& items) {
+    for (T& item : items) {
+      section(key, [&] { section(item.name, [&] { visit_fields(*this, item); }); });
+    }
+  }
+
+  std::vector<FieldInfo> fields;
+
+ private:
+  void add(std::string_view key, const char* kind, double min, double max) {
+    std::string full;
+    for (const std::string& p : path_) full += p + ".";
+    fields.push_back({full + std::string(key), kind, min, max, {}});
+  }
+  std::vector<std::string> path_;
+};
+
+/// The fields of `value` (a struct with visit_fields), in their order.
+template <class T>
+std::vector<FieldInfo> list_fields(T& value) {
+  FieldLister lister;
+  visit_fields(lister, value);
+  return lister.fields;
+}
+
+}  // namespace scarab::config
