@@ -20,7 +20,10 @@ add_compile_options(-Wall -Wextra -Wpedantic)
 option(SCARAB_SANITIZE "Build with -fsanitize=address,undefined" OFF)
 option(SCARAB_FUZZ "Build the libFuzzer target (clang)" OFF)
 if(SCARAB_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  # -O1 -g1 after the build type's -O2 -g (the last wins): ASan's advice,
+  # line tables for its reports, and a third of -O2 -g's compile time (a
+  # trial's translation unit 14 s against 39 s), which keeps CI in time.
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -O1 -g1)
   add_link_options(-fsanitize=address,undefined)
 endif()
 if(SCARAB_FUZZ)

@@ -15,7 +15,16 @@ ImuStatus imu_status(double imu_age_s, const SafetyLimits& limits) {
 void ControlStep::start(const JointArray& present_rad) { guard_.start_from(present_rad); }
 
 const JointArray& ControlStep::step(const PlantReading& reading, bool gait) {
-  return guard_.apply(gait ? controller_.step(reading.imu) : posture_);
+  if (!gait) return guard_.apply(posture_);
+  const JointArray& targets = controller_.step(reading.imu);
+  switch (action_.kind) {
+    case ActionKind::None: return guard_.apply(targets);
+    case ActionKind::TargetOffsets:
+      for (std::size_t k = 0; k < kMaxJoints; ++k) desired_[k] = targets[k] + action_.values[k];
+      return guard_.apply(desired_);
+    case ActionKind::JointGoals: return guard_.apply(action_.values);
+  }
+  return guard_.apply(targets);
 }
 
 }  // namespace scarab

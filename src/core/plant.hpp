@@ -62,6 +62,18 @@ class PlantDecorator : public Plant {
 enum class ImuStatus { Fresh, Silent, Lost };
 ImuStatus imu_status(double imu_age_s, const SafetyLimits& limits);
 
+/// What a learner or a hand-written reflex puts on top of the controller
+/// each gait step (the Python environment's action): nothing; offsets
+/// added to the controller's joint targets; or joint goals in place of
+/// them (the controller still steps, so its state runs on). Either way the
+/// goals pass the TargetGuard (limits, rate), and only while the gait runs:
+/// a silent IMU's hold, the ramps and the way back ignore it.
+enum class ActionKind { None, TargetOffsets, JointGoals };
+struct GaitAction {
+  ActionKind kind = ActionKind::None;
+  JointArray values{};  // rad, leg-major (joint_index)
+};
+
 /// The control step both plants run: the neural controller on the IMU, then
 /// the TargetGuard (joint limits, rate limit).
 class ControlStep {
@@ -80,11 +92,15 @@ class ControlStep {
   void set_pitch_reference_deg(double theta_r_deg) { controller_.set_pitch_reference_deg(theta_r_deg); }
   const TargetGuard& guard() const { return guard_; }
   const JointArray& posture() const { return posture_; }
+  /// The action of the gait steps from now on (until set again).
+  void set_action(const GaitAction& action) { action_ = action; }
 
  private:
   BallRollingController controller_;
   TargetGuard guard_;
   JointArray posture_;
+  GaitAction action_;
+  JointArray desired_{};
 };
 
 }  // namespace scarab

@@ -12,6 +12,7 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <cmath>
 #include <memory>
 #include <sstream>
 #include <string>
@@ -85,14 +86,7 @@ struct Trial {
   ex::Scenario resolved;
 };
 
-Trial run(const ex::Scenario& scenario, py::object seed) {
-  ex::Scenario s = scenario;
-  if (!seed.is_none()) s.seed = seed.cast<long>();
-  ex::TrialOutcome outcome;
-  {
-    py::gil_scoped_release free_python;  // a trial is seconds of C++: other Python threads run meanwhile
-    outcome = ex::run_trial(s);
-  }
+Trial trial_of(const ex::TrialOutcome& outcome) {
   Trial t;
   const nlohmann::json record = ex::record_to_json(ex::make_record(outcome, 0.0));
   t.record = py::module_::import("json").attr("loads")(record.dump());
@@ -110,6 +104,17 @@ Trial run(const ex::Scenario& scenario, py::object seed) {
   return t;
 }
 
+Trial run(const ex::Scenario& scenario, py::object seed) {
+  ex::Scenario s = scenario;
+  if (!seed.is_none()) s.seed = seed.cast<long>();
+  ex::TrialOutcome outcome;
+  {
+    py::gil_scoped_release free_python;  // a trial is seconds of C++: other Python threads run meanwhile
+    outcome = ex::run_trial(s);
+  }
+  return trial_of(outcome);
+}
+
 py::array series(const Trial& t, const std::string& name) {
   for (std::size_t k = 0; k < t.columns.size(); ++k) {
     if (t.columns[k] == name) {
@@ -120,6 +125,116 @@ py::array series(const Trial& t, const std::string& name) {
   }
   throw py::key_error("no time-series column '" + name + "' (Trial.columns lists them)");
 }
+
+/// The observation of the world as it is: orientation, joints, contacts,
+/// the object and the body (simulation truth, as the record logs them).
+py::dict observation_of(const scarab::sim::World& w, std::size_t joint_count) {
+  double roll = 0.0, pitch = 0.0;
+  w.imu_roll_pitch_deg(roll, pitch);
+  py::array_t<double> orientation(3), joints(static_cast<py::ssize_t>(joint_count));
+  orientation.mutable_at(0) = roll;
+  orientation.mutable_at(1) = pitch;
+  orientation.mutable_at(2) = w.torso_yaw_deg();
+  for (std::size_t k = 0; k < joint_count; ++k) {
+    joints.mutable_at(static_cast<py::ssize_t>(k)) =
+        w.joint_angle(k / scarab::kJointsPerLeg, scarab::kAllJoints[k % scarab::kJointsPerLeg]);
+  }
+  const scarab::sim::FeetReading feet = w.feet();
+  py::array_t<int> contacts(static_cast<py::ssize_t>(w.leg_count()));
+  for (std::size_t l = 0; l < w.leg_count(); ++l) contacts.mutable_at(static_cast<py::ssize_t>(l)) = static_cast<int>(feet.contact[l]);
+  const auto vec = [](const scarab::sim::Vec3& v) {
+    py::array_t<double> a(3);
+    a.mutable_at(0) = v.x;
+    a.mutable_at(1) = v.y;
+    a.mutable_at(2) = v.z;
+    return a;
+  };
+  py::dict obs;
+  obs["orientation_deg"] = orientation;  // roll (right side down > 0), pitch (head up > 0), yaw
+  obs["joint_angles"] = joints;          // rad, leg-major in the robot file's order
+  obs["contacts"] = contacts;            // per leg: 0 none, 1 ground, 2 the object
+  obs["object_position"] = vec(w.ball_position());  // NaN without an object
+  obs["body_position"] = vec(w.torso_position());
+  return obs;
+}
+
+/// The trial stepped one control step at a time, with Gymnasium's
+/// conventions: reset(seed) -> (observation, info); step(action) ->
+/// (observation, reward, terminated, truncated, info). The action is on top
+/// of the paper's controller (ControlStep's GaitAction): "offsets" to its
+/// joint targets, "goals" in their place, or "none"; the safety guard
+/// (limits, rate) passes every goal. Reward: the task's distance gained
+/// this step, m (the ball's rolling, the body's walking).
+class Env {
+ public:
+  Env(const ex::Scenario& scenario, const std::string& action) : scenario_(scenario) {
+    if (action == "offsets") kind_ = scarab::ActionKind::TargetOffsets;
+    else if (action == "goals") kind_ = scarab::ActionKind::JointGoals;
+    else if (action == "none") kind_ = scarab::ActionKind::None;
+    else throw py::value_error("action: '" + action + "' (allowed: offsets, goals, none)");
+  }
+
+  py::tuple reset(py::object seed) {
+    if (!seed.is_none()) scenario_.seed = seed.cast<long>();
+    runner_ = std::make_unique<ex::TrialRunner>(scenario_);
+    last_distance_m_ = 0.0;
+    return py::make_tuple(observation(), info());
+  }
+
+  py::tuple step(py::object action) {
+    if (!runner_) throw py::value_error("step() before reset()");
+    if (runner_->finished()) throw py::value_error("step() after the trial ended: reset() first");
+    scarab::GaitAction a;
+    a.kind = kind_;
+    if (kind_ != scarab::ActionKind::None) {
+      const auto values = action.cast<py::array_t<double, py::array::c_style | py::array::forcecast>>();
+      if (values.ndim() != 1 || static_cast<std::size_t>(values.size()) != joint_count()) {
+        throw py::value_error("action: " + std::to_string(values.size()) + " values (allowed: one per joint, " +
+                              std::to_string(joint_count()) + ")");
+      }
+      for (std::size_t k = 0; k < joint_count(); ++k) {
+        a.values[k] = values.at(static_cast<py::ssize_t>(k));
+        if (!std::isfinite(a.values[k])) throw py::value_error("action: value " + std::to_string(k) + " is not finite");
+      }
+    }
+    runner_->set_action(a);
+    runner_->step();
+    const double distance = runner_->task_distance_m();
+    const double reward = distance - last_distance_m_;
+    last_distance_m_ = distance;
+    const bool terminated = runner_->ended_by_monitor();
+    const bool truncated = !terminated && runner_->finished();
+    return py::make_tuple(observation(), reward, terminated, truncated, info());
+  }
+
+  Trial outcome() const {
+    if (!runner_) throw py::value_error("outcome() before reset()");
+    return trial_of(runner_->outcome());
+  }
+  std::size_t joint_count() const { return scenario_.robot.leg_joint_count(); }
+
+ private:
+  py::dict observation() const { return observation_of(runner_->world(), joint_count()); }
+  py::dict info() const {
+    py::dict d;
+    const auto& samples = runner_->samples();
+    d["time_s"] = samples.empty() ? 0.0 : samples.back().time_s;
+    d["distance_m"] = runner_->task_distance_m();
+    if (runner_->finished()) {  // the outcome once, at the end (it copies the samples)
+      const ex::TrialOutcome o = runner_->outcome();
+      d["success"] = o.result.success;
+      d["failure"] = o.result.failure == ex::Failure::None
+                         ? std::string()
+                         : std::string(ex::kFailureNames[static_cast<std::size_t>(o.result.failure)]);
+    }
+    return d;
+  }
+
+  ex::Scenario scenario_;
+  scarab::ActionKind kind_ = scarab::ActionKind::None;
+  std::unique_ptr<ex::TrialRunner> runner_;
+  double last_distance_m_ = 0.0;
+};
 
 py::list fields(ex::Scenario& s) {
   py::list out;
@@ -192,6 +307,17 @@ PYBIND11_MODULE(scarab, m) {
       .def_readonly("summary", &Trial::summary, "The lines `scarab run` prints.")
       .def_readonly("scenario", &Trial::resolved, "The resolved scenario (config.yaml's).")
       .def("series", &series, py::arg("name"), "One column of the time series (a view, no copy).");
+
+  py::class_<Env>(m, "Env",
+                  "The trial one control step at a time (Gymnasium's conventions): reset(seed) -> (observation, "
+                  "info); step(action) -> (observation, reward, terminated, truncated, info). action='offsets' adds "
+                  "its values to the controller's joint targets, 'goals' replaces them, 'none' ignores them; the "
+                  "safety guard passes every goal. Reward: the task's distance gained this step, m.")
+      .def(py::init<const ex::Scenario&, const std::string&>(), py::arg("scenario"), py::arg("action") = "offsets")
+      .def("reset", &Env::reset, py::arg("seed") = py::none())
+      .def("step", &Env::step, py::arg("action") = py::none())
+      .def("outcome", &Env::outcome, "The trial so far as run() gives it (record, time series).")
+      .def_property_readonly("action_size", &Env::joint_count, "One value per joint (rad), leg-major.");
 
   m.def("run", &run, py::arg("scenario"), py::arg("seed") = py::none(),
         "Runs one trial of the scenario (at its seed, or this one): the trial `scarab run` runs.");

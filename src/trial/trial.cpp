@@ -185,6 +185,16 @@ void TrialRunner::make_plant() {
 
 TrialRunner::~TrialRunner() = default;
 
+namespace {
+/// The task's distance: the ball's (rolling), the body's forward travel (walking).
+double task_distance(TaskKind task, double ball_m, double body_m) { return task == TaskKind::Walking ? body_m : ball_m; }
+}  // namespace
+
+double TrialRunner::task_distance_m() const {
+  if (samples_.empty()) return 0.0;
+  return task_distance(scenario_.task, samples_.back().ball_distance_m, samples_.back().body_distance_m);
+}
+
 bool TrialRunner::finished() const {
   return end_ != TrialEnd::Running || steps_ >= max_steps_ || loop_->done();
 }
@@ -368,7 +378,7 @@ TrialOutcome TrialRunner::outcome() const {
   res.body_distance_m = samples_.empty() ? 0.0 : samples_.back().body_distance_m;
   const bool walking = s.task == TaskKind::Walking;
   // The task's distance: the ball's, or the body's forward travel.
-  const double distance_m = walking ? res.body_distance_m : res.ball_distance_m;
+  const double distance_m = task_distance(s.task, res.ball_distance_m, res.body_distance_m);
   res.mean_speed_mps = res.duration_s > 0.0 ? distance_m / res.duration_s : 0.0;
   res.robot_mass_kg = world_->robot_mass_kg();
   res.ball_mass_kg = world_->ball_mass_kg();

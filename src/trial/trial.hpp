@@ -196,6 +196,16 @@ class TrialRunner {
   const TrialSample& step();
   /// Metrics over the samples so far.
   TrialOutcome outcome() const;
+  /// The action on top of the controller from the next step on (the
+  /// Python environment's; ControlStep::set_action).
+  void set_action(const GaitAction& action) { loop_->set_action(action); }
+  /// The samples so far, one per control step.
+  const std::vector<TrialSample>& samples() const { return samples_; }
+  /// Ended by a monitor (success or a failure), not by the time limit.
+  bool ended_by_monitor() const { return end_ != TrialEnd::Running; }
+  /// The task's distance so far: the ball's (rolling) or the body's
+  /// forward travel (walking), m.
+  double task_distance_m() const;
 
   const sim::World& world() const { return *world_; }
   sim::World& world() { return *world_; }

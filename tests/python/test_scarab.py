@@ -14,8 +14,8 @@ import pytest
 
 import scarab
 
-SCARAB = os.environ.get("SCARAB_BIN", "build/bin/scarab")
-SOURCE = os.environ.get("SCARAB_SOURCE_DIR", ".")
+SCARAB = os.path.abspath(os.environ.get("SCARAB_BIN", "build/bin/scarab"))
+SOURCE = os.path.abspath(os.environ.get("SCARAB_SOURCE_DIR", "."))
 QUADRUPED = os.path.join(SOURCE, "configs", "robots", "alpha-quadruped.yaml")
 
 
@@ -102,3 +102,74 @@ def test_a_scenario_replays_from_its_yaml_and_a_series_is_a_view():
         a.series("no_such_column")
     with pytest.raises(scarab.ConfigError, match="malformed YAML"):
         scarab.Scenario.from_yaml("world: [1, 2")
+
+
+def step_to_the_end(env, action=None):
+    steps, total = 0, 0.0
+    while True:
+        obs, reward, terminated, truncated, info = env.step(action)
+        steps += 1
+        total += reward
+        if terminated or truncated:
+            return steps, total, obs, info, terminated, truncated
+
+
+def test_the_environment_without_an_action_is_the_trial():
+    s = scarab.Scenario()
+    s["trial.time_limit_s"] = 1.5
+    env = scarab.Env(s, action="none")
+    obs, info = env.reset(seed=1001)
+    assert set(obs) == {"orientation_deg", "joint_angles", "contacts", "object_position", "body_position"}
+    assert obs["joint_angles"].shape == (18,) and obs["contacts"].shape == (6,)
+    steps, total, obs, info, terminated, truncated = step_to_the_end(env)
+    record = scarab.run(s, seed=1001).record
+    assert env.outcome().record == record  # bit for bit
+    assert steps == len(scarab.run(s, seed=1001).series("time_s"))
+    assert total == pytest.approx(record["ball_distance_m"], abs=1e-12)  # rewards sum to the distance
+    assert terminated != truncated
+    assert info["success"] == record["success"]
+    with pytest.raises(ValueError, match="reset"):
+        env.step()
+
+
+def test_offsets_and_goals_act_through_the_guard():
+    s = scarab.Scenario()
+    s["trial.time_limit_s"] = 1.0
+    env = scarab.Env(s, action="offsets")
+    env.reset(seed=1001)
+    plain = scarab.run(s, seed=1001).record
+    offsets = np.zeros(env.action_size)
+    offsets[1::3] = 0.3  # every CF down by 0.3 rad
+    step_to_the_end(env, offsets)
+    assert env.outcome().record != plain
+    # Goals far outside the limits: the guard holds every joint inside them.
+    env = scarab.Env(s, action="goals")
+    obs, info = env.reset(seed=1001)
+    for _ in range(30):
+        obs, reward, terminated, truncated, info = env.step(np.full(env.action_size, 10.0))
+        if terminated or truncated:
+            break
+    # Within the servo limits (the model's joint stops lie 0.05 rad outside).
+    joints = s.to_dict()["robot"]["joints"]
+    for k, angle in enumerate(obs["joint_angles"]):
+        leg, joint = s.legs[k // 3], ("BC", "CF", "FT")[k % 3]
+        assert angle <= joints[leg][joint]["max_rad"] + 0.06, (leg, joint, angle)
+    with pytest.raises(ValueError, match="one per joint"):
+        env.step(np.zeros(3))
+    with pytest.raises(ValueError, match="allowed: offsets, goals, none"):
+        scarab.Env(s, action="torques")
+
+
+EXAMPLES = os.path.join(SOURCE, "examples")
+
+
+@pytest.mark.parametrize("script, args, expect", [
+    ("random_policy.py", ["--seconds", "1"], "steps, ball moved"),
+    ("roll_reflex.py", ["--seconds", "1"], "gain 0.005 rad/deg"),
+    ("gain_sweep.py", ["--seeds", "1", "--seconds", "1"], "wrote"),
+])
+def test_the_examples_run(script, args, expect, tmp_path):
+    env = dict(os.environ)
+    out = subprocess.run(["/usr/bin/python3", os.path.join(EXAMPLES, script), *args], cwd=tmp_path, env=env,
+                         check=True, capture_output=True, text=True).stdout
+    assert expect in out
