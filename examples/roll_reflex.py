@@ -1,8 +1,9 @@
 #!/usr/bin/python3
 """A hand-written reflex on top of the paper's controller: when the robot
-rolls, push the low side's middle and hind femurs down a little more (an
-extra roll response beside ROC), and compare the trial with and without it
-on the same seed.
+rolls, push the low side's middle and hind femurs down a little more
+(CF > 0 lowers a femur; an extra roll response beside ROC, which stretches
+the front legs), and compare the trial with and without it on the same
+seed.
 
     PYTHONPATH=build/python /usr/bin/python3 examples/roll_reflex.py [--gain RAD_PER_DEG] [--seed N]
 """
@@ -16,15 +17,15 @@ import scarab
 def run(scenario, seed, gain):
     env = scarab.Env(scenario, action="offsets")
     obs, info = env.reset(seed=seed)
-    legs = scenario.legs
-    cf = [3 * k + 1 for k, name in enumerate(legs)]  # each leg's CF joint (leg-major: BC, CF, FT)
-    left = [name.startswith("L") for name in legs]
+    # The middle and hind legs, each with its CF joint (joints leg-major: BC, CF, FT).
+    on_object = [(3 * k + 1, leg["side"]) for k, leg in enumerate(scenario.leg_specs) if leg["role"] != "front"]
     while True:
         roll = obs["orientation_deg"][0]  # > 0: right side down
+        low_side = "right" if roll > 0 else "left"
         action = np.zeros(env.action_size)
-        for k, joint in enumerate(cf):
-            low_side = (roll > 0) != left[k]
-            action[joint] = gain * abs(roll) if low_side else 0.0
+        for cf, side in on_object:
+            if side == low_side:
+                action[cf] = gain * abs(roll)
         obs, reward, terminated, truncated, info = env.step(action)
         if terminated or truncated:
             return env.outcome().record

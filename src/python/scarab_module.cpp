@@ -67,6 +67,20 @@ py::object lookup(const ex::Scenario& s, const std::string& key) {
   }
 }
 
+/// One --set on a copy, kept only if every check passes: a refused value
+/// leaves the scenario as it was.
+void set_value(ex::Scenario& s, const std::string& key, const py::handle& value) {
+  ex::Scenario changed = s;
+  ex::apply_override(changed, key + "=" + override_text(value));
+  s = std::move(changed);
+}
+
+/// A seed through the scenario's own check (0 .. 2^31 - 1).
+void set_seed(ex::Scenario& s, const py::handle& seed) {
+  if (!py::isinstance<py::int_>(seed) || py::isinstance<py::bool_>(seed)) throw py::type_error("seed: an int");
+  set_value(s, "seed", seed);
+}
+
 ex::Scenario make_scenario(const std::string& task, const std::string& robot, const std::string& file) {
   ex::Scenario s = ex::default_scenario();
   if (!task.empty()) ex::apply_override(s, "task=" + task);
@@ -99,6 +113,7 @@ Trial trial_of(const ex::TrialOutcome& outcome) {
   py::capsule owner(values, [](void* p) { delete static_cast<std::vector<double>*>(p); });
   t.table = py::array_t<double>({rows, cols}, {static_cast<py::ssize_t>(cols * sizeof(double)), static_cast<py::ssize_t>(sizeof(double))},
                                 values->data(), owner);
+  t.table.attr("setflags")(py::arg("write") = false);  // the record's data: its views must not change it
   t.summary = ex::trial_summary(outcome);
   t.resolved = outcome.resolved;
   return t;
@@ -106,7 +121,7 @@ Trial trial_of(const ex::TrialOutcome& outcome) {
 
 Trial run(const ex::Scenario& scenario, py::object seed) {
   ex::Scenario s = scenario;
-  if (!seed.is_none()) s.seed = seed.cast<long>();
+  if (!seed.is_none()) set_seed(s, seed);
   ex::TrialOutcome outcome;
   {
     py::gil_scoped_release free_python;  // a trial is seconds of C++: other Python threads run meanwhile
@@ -175,8 +190,11 @@ class Env {
   }
 
   py::tuple reset(py::object seed) {
-    if (!seed.is_none()) scenario_.seed = seed.cast<long>();
-    runner_ = std::make_unique<ex::TrialRunner>(scenario_);
+    ex::Scenario s = scenario_;
+    if (!seed.is_none()) set_seed(s, seed);
+    auto runner = std::make_unique<ex::TrialRunner>(s);  // a throw leaves the environment as it was
+    scenario_ = std::move(s);
+    runner_ = std::move(runner);
     last_distance_m_ = 0.0;
     return py::make_tuple(observation(), info());
   }
@@ -187,7 +205,13 @@ class Env {
     scarab::GaitAction a;
     a.kind = kind_;
     if (kind_ != scarab::ActionKind::None) {
-      const auto values = action.cast<py::array_t<double, py::array::c_style | py::array::forcecast>>();
+      py::array_t<double, py::array::c_style | py::array::forcecast> values;
+      try {
+        values = action.cast<py::array_t<double, py::array::c_style | py::array::forcecast>>();
+      } catch (const py::cast_error&) {
+        throw py::type_error("action: one number per joint (" + std::to_string(joint_count()) + "), not " +
+                             py::str(action.get_type()).cast<std::string>());
+      }
       if (values.ndim() != 1 || static_cast<std::size_t>(values.size()) != joint_count()) {
         throw py::value_error("action: " + std::to_string(values.size()) + " values (allowed: one per joint, " +
                               std::to_string(joint_count()) + ")");
@@ -220,6 +244,7 @@ class Env {
     const auto& samples = runner_->samples();
     d["time_s"] = samples.empty() ? 0.0 : samples.back().time_s;
     d["distance_m"] = runner_->task_distance_m();
+    d["ended"] = runner_->finished();  // true already at reset if the settling failed (a MuJoCo warning)
     if (runner_->finished()) {  // the outcome once, at the end (it copies the samples)
       const ex::TrialOutcome o = runner_->outcome();
       d["success"] = o.result.success;
@@ -272,15 +297,11 @@ PYBIND11_MODULE(scarab, m) {
           [](const std::string& text) { return ex::scenario_from_yaml(text, "scarab.Scenario.from_yaml"); },
           py::arg("text"), "A scenario from a config.yaml's text (over the defaults).")
       .def(
-          "set", [](ex::Scenario& s, const std::string& key, const py::handle& value) {
-            ex::apply_override(s, key + "=" + override_text(value));
-          },
+          "set", &set_value,
           py::arg("key"), py::arg("value"),
           "Sets one value by its dotted key, with the checks of `--set KEY=VALUE` (ConfigError naming the field "
           "and its range). A task (`task`) or robot file (`robot_file`) resets what it presets.")
-      .def("__setitem__", [](ex::Scenario& s, const std::string& key, const py::handle& value) {
-        ex::apply_override(s, key + "=" + override_text(value));
-      })
+      .def("__setitem__", &set_value)
       .def("__getitem__", [](const ex::Scenario& s, const std::string& key) { return lookup(s, key); })
       .def("to_yaml", [](const ex::Scenario& s) { return ex::scenario_to_yaml(s); },
            "The resolved scenario as config.yaml writes it (replays the trial).")
@@ -288,7 +309,7 @@ PYBIND11_MODULE(scarab, m) {
       .def("fields", &fields,
            "Every field: its dotted key, kind and allowed range or names (the list the YAML reader checks).")
       .def_property(
-          "seed", [](const ex::Scenario& s) { return s.seed; }, [](ex::Scenario& s, long seed) { s.seed = seed; })
+          "seed", [](const ex::Scenario& s) { return s.seed; }, [](ex::Scenario& s, const py::handle& seed) { set_seed(s, seed); })
       .def_property_readonly("task", [](const ex::Scenario& s) {
         return std::string(scarab::config::kTaskNames[static_cast<std::size_t>(s.task)]);
       })
@@ -297,7 +318,19 @@ PYBIND11_MODULE(scarab, m) {
         std::vector<std::string> names;
         for (const scarab::LegSpec& leg : s.robot.legs) names.push_back(leg.name);
         return names;
-      });
+      }, "The robot file's legs, in its order (the joints' order: BC, CF, FT of each).")
+      .def_property_readonly("leg_specs", [](const ex::Scenario& s) {
+        py::list out;
+        for (const scarab::LegSpec& leg : s.robot.legs) {
+          py::dict d;
+          d["name"] = leg.name;
+          d["side"] = std::string(scarab::kSideNames[static_cast<std::size_t>(leg.side)]);
+          d["role"] = std::string(scarab::name(leg.role));
+          d["phase_group"] = leg.phase_group;
+          out.append(d);
+        }
+        return out;
+      }, "Each leg's name, side, role (front, middle, hind) and phase group.");
 
   py::class_<Trial>(m, "Trial", "A finished trial: its record and its time series.")
       .def_readonly("record", &Trial::record, "result.json's content as a dict (wall_time_s 0).")

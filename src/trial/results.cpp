@@ -49,8 +49,8 @@ namespace {
 template <class Emit>
 void visit_timeseries(const std::vector<LegSpec>& legs, const TrialSample* s, Emit&& emit) {
   const std::size_t n = std::min(legs.size(), kMaxLegs);
-  const TrialSample zero{};
-  const TrialSample& x = s ? *s : zero;
+  static const TrialSample kHeaderOnly{};  // the header's pass reads no sample
+  const TrialSample& x = s ? *s : kHeaderOnly;
   using Kind = TimeSeriesKind;
   const auto plain = [&](const char* name, const char* format, double v, Kind kind = Kind::Number) {
     emit([name] { return std::string(name); }, format, v, kind);

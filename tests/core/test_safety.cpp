@@ -220,3 +220,45 @@ TEST(TargetGuard, Interpolate) {
 
 }  // namespace
 }  // namespace scarab
+
+namespace scarab {
+namespace {
+using namespace scarab::alpha;  // ALPHA's legs by name
+
+TEST(ControlStep, AnActionActsThroughTheGuardAndOnlyInTheGait) {
+  const ControllerParams params;
+  const LegLayout& legs = alpha::layout();
+  const double max_step = 0.9;
+  ControlStep plain(params, legs, max_step), offset(params, legs, max_step), goals(params, legs, max_step);
+  BallRollingController reference(params, legs);
+  PlantReading reading;
+  for (ControlStep* c : {&plain, &offset, &goals}) c->start(c->posture());
+  GaitAction add;
+  add.kind = ActionKind::TargetOffsets;
+  add.values[joint_index(Leg::L1, Joint::CF)] = 0.1;
+  offset.set_action(add);
+  GaitAction beyond;
+  beyond.kind = ActionKind::JointGoals;
+  beyond.values.fill(10.0);
+  goals.set_action(beyond);
+  TargetGuard guard(legs, max_step);
+  guard.start_from(plain.posture());
+  for (int t = 0; t < 200; ++t) {
+    reading.imu = {5.0 * std::sin(0.05 * t), -40.0};
+    const JointArray expected = guard.apply(reference.step(reading.imu));
+    const JointArray& q = plain.step(reading);
+    ASSERT_EQ(q, expected) << t;  // no action: the controller through the guard, bit for bit
+    const JointArray& o = offset.step(reading);
+    const std::size_t cf = joint_index(Leg::L1, Joint::CF);
+    EXPECT_NEAR(o[cf], std::min(q[cf] + 0.1, legs.joints[cf].max_rad), 1e-12) << t;
+    EXPECT_EQ(o[joint_index(Leg::R1, Joint::CF)], q[joint_index(Leg::R1, Joint::CF)]) << t;
+    const JointArray& g = goals.step(reading);
+    for (std::size_t k = 0; k < legs.joint_count(); ++k) ASSERT_LE(g[k], legs.joints[k].max_rad) << k;
+  }
+  // Held (a silent IMU): the posture, whatever the action.
+  for (int t = 0; t < 100; ++t) goals.step(reading, /*gait=*/false);
+  EXPECT_EQ(goals.step(reading, false), goals.posture());
+}
+
+}  // namespace
+}  // namespace scarab

@@ -34,18 +34,25 @@ def without_wall_time(record):
     return {k: v for k, v in record.items() if k != "wall_time_s"}
 
 
-@pytest.mark.parametrize("task, extra", [("rolling", []), ("walking", [])])
-def test_the_same_seed_gives_the_command_lines_record_and_time_series(task, extra):
+CONTACT_CODES = {"none": 0, "ground": 1, "ball": 2}
+
+
+@pytest.mark.parametrize("task", ["rolling", "walking"])
+def test_the_same_seed_gives_the_command_lines_record_and_time_series(task):
     s = scarab.Scenario(task=task)
     s["trial.time_limit_s"] = 2.0
     t = scarab.run(s, seed=1001)
-    record, rows = cli_trial(["--task", task, "--seed", "1001", "--set", "trial.time_limit_s=2", *extra])
+    record, rows = cli_trial(["--task", task, "--seed", "1001", "--set", "trial.time_limit_s=2"])
     assert without_wall_time(t.record) == without_wall_time(record)
     assert t.columns == rows[0]
     assert t.table.shape == (len(rows) - 1, len(rows[0]))
-    # The CSV rounds; the table holds the doubles it printed.
-    roll = rows[0].index("roll_deg")
-    assert np.allclose(t.series("roll_deg"), [float(r[roll]) for r in rows[1:]], atol=1e-4)
+    # Every column: the CSV prints the table's doubles rounded (at most 3
+    # decimals), the contacts by name.
+    for k, name in enumerate(rows[0]):
+        if name.startswith("contact."):
+            assert list(t.table[:, k]) == [CONTACT_CODES[r[k]] for r in rows[1:]], name
+        else:
+            assert np.allclose(t.table[:, k], [float(r[k]) for r in rows[1:]], atol=5e-4, equal_nan=True), name
 
 
 def test_the_quadruped_and_the_cylinder_from_python():
@@ -74,6 +81,19 @@ def test_a_bad_value_raises_a_config_error_naming_the_field_and_its_range():
     with pytest.raises(TypeError):
         s["trial.time_limit_s"] = [1, 2]
     assert issubclass(scarab.ConfigError, ValueError)
+    # A refused value leaves the scenario as it was, even one the field
+    # takes and the scenario's checks refuse (rolling needs an object).
+    before = s.to_yaml()
+    with pytest.raises(scarab.ConfigError, match="does not suit task rolling"):
+        s["world.object"] = "none"
+    assert s.to_yaml() == before
+    with pytest.raises(scarab.ConfigError, match="seed"):
+        s.seed = -1
+    with pytest.raises(scarab.ConfigError, match="seed"):
+        scarab.run(s, seed=-1)
+    with pytest.raises(TypeError):
+        s.seed = "one"
+    assert s.to_yaml() == before
 
 
 def test_fields_list_every_key_with_its_range_and_values_read_back():
@@ -126,8 +146,8 @@ def test_the_environment_without_an_action_is_the_trial():
     assert env.outcome().record == record  # bit for bit
     assert steps == len(scarab.run(s, seed=1001).series("time_s"))
     assert total == pytest.approx(record["ball_distance_m"], abs=1e-12)  # rewards sum to the distance
-    assert terminated != truncated
-    assert info["success"] == record["success"]
+    assert truncated == (record["failure"] == "timeout")  # the time limit truncates; a monitor terminates
+    assert info["success"] == record["success"] and info["ended"]
     with pytest.raises(ValueError, match="reset"):
         env.step()
 
@@ -142,20 +162,32 @@ def test_offsets_and_goals_act_through_the_guard():
     offsets[1::3] = 0.3  # every CF down by 0.3 rad
     step_to_the_end(env, offsets)
     assert env.outcome().record != plain
-    # Goals far outside the limits: the guard holds every joint inside them.
+    # Goals far outside the limits, alternately above and below: every goal
+    # sent (the target columns) lies within the joint's limits and moves
+    # at most the rate limit per step.
     env = scarab.Env(s, action="goals")
-    obs, info = env.reset(seed=1001)
-    for _ in range(30):
-        obs, reward, terminated, truncated, info = env.step(np.full(env.action_size, 10.0))
+    env.reset(seed=1001)
+    for step in range(30):
+        obs, reward, terminated, truncated, info = env.step(np.full(env.action_size, 10.0 if step % 2 else -10.0))
         if terminated or truncated:
             break
-    # Within the servo limits (the model's joint stops lie 0.05 rad outside).
+    t = env.outcome()
     joints = s.to_dict()["robot"]["joints"]
-    for k, angle in enumerate(obs["joint_angles"]):
-        leg, joint = s.legs[k // 3], ("BC", "CF", "FT")[k % 3]
-        assert angle <= joints[leg][joint]["max_rad"] + 0.06, (leg, joint, angle)
+    max_step = s["robot.safety.max_step_rad"]
+    for leg in s.legs:
+        for joint in ("BC", "CF", "FT"):
+            goals = t.series(f"target.{leg}.{joint}")
+            limits = joints[leg][joint]
+            assert goals.min() >= limits["min_rad"] - 1e-5 and goals.max() <= limits["max_rad"] + 1e-5, (leg, joint)
+            assert np.all(np.abs(np.diff(goals)) <= max_step + 1e-5), (leg, joint)
+            assert goals.max() - goals.min() > 0.1, (leg, joint)  # the goals did act
     with pytest.raises(ValueError, match="one per joint"):
         env.step(np.zeros(3))
+    for wrong in ("up", object(), {"a": 1}):
+        with pytest.raises((TypeError, ValueError)):  # a Python exception, never a crash
+            env.step(wrong)
+    with pytest.raises(ValueError):
+        t.table[0, 0] = 1.0  # the record's data is read-only
     with pytest.raises(ValueError, match="allowed: offsets, goals, none"):
         scarab.Env(s, action="torques")
 
