@@ -118,15 +118,23 @@ target_link_libraries(scarab_robot PUBLIC scarab_trial scarab_hw scarab_runtime)
 add_library(scarab_experiments INTERFACE)
 target_link_libraries(scarab_experiments INTERFACE scarab_trial scarab_analysis scarab_batch scarab_robot)
 
+# A sweep's report (the replayed trial, scripts/report.py): for the
+# `scarab` command and the Python module alike.
+add_library(scarab_reports apps/report_replay.cpp apps/python_scripts.cpp)
+target_compile_definitions(scarab_reports PRIVATE SCARAB_SCRIPTS_DIR="${CMAKE_SOURCE_DIR}/scripts"
+  SCARAB_CONFIGS_DIR="${CMAKE_SOURCE_DIR}/configs")
+target_include_directories(scarab_reports PUBLIC ${CMAKE_SOURCE_DIR})
+target_link_libraries(scarab_reports PUBLIC scarab_batch CLI11::CLI11)
+
 # The `scarab` command.
 add_executable(scarab apps/scarab_main.cpp apps/scenario_options.cpp apps/signals_command.cpp
   apps/run_command.cpp apps/plot_command.cpp apps/view_command.cpp apps/sweep_command.cpp
-  apps/report_command.cpp apps/python_scripts.cpp apps/robot_command.cpp
-  apps/stroke_command.cpp apps/parallel_sweep.cpp apps/paper_command.cpp apps/report_replay.cpp)
+  apps/report_command.cpp apps/robot_command.cpp
+  apps/stroke_command.cpp apps/parallel_sweep.cpp apps/paper_command.cpp)
 target_compile_definitions(scarab PRIVATE SCARAB_SCRIPTS_DIR="${CMAKE_SOURCE_DIR}/scripts"
   SCARAB_CONFIGS_DIR="${CMAKE_SOURCE_DIR}/configs")
 target_include_directories(scarab PRIVATE ${CMAKE_SOURCE_DIR})
-target_link_libraries(scarab PRIVATE scarab_experiments CLI11::CLI11)
+target_link_libraries(scarab PRIVATE scarab_experiments scarab_reports CLI11::CLI11)
 if(MPI_CXX_FOUND)
   target_link_libraries(scarab PRIVATE MPI::MPI_CXX)
 endif()
@@ -170,7 +178,8 @@ scarab_test(test_core LIBS scarab_config SOURCES
   tests/core/test_servo_profile.cpp)
 scarab_test(test_alloc LIBS scarab_runtime scarab_config SOURCES tests/core/test_allocation.cpp tests/support/allocation_counter.cpp)
 scarab_test(test_runtime LIBS scarab_runtime scarab_config SOURCES tests/runtime/test_control_loop.cpp)
-scarab_test(test_config LIBS scarab_config SOURCES tests/config/test_controller_yaml.cpp tests/config/test_robot_yaml.cpp)
+scarab_test(test_config LIBS scarab_config SOURCES tests/config/test_controller_yaml.cpp tests/config/test_robot_yaml.cpp
+  tests/config/test_field_list.cpp)
 # The model's tests build scenarios (the trial's) to place the robot.
 scarab_test(test_sim LIBS scarab_trial SOURCES
   tests/sim/test_world.cpp tests/sim/test_heightfield_contact.cpp tests/sim/test_lab_alpha.cpp)
@@ -182,7 +191,8 @@ scarab_test(test_outcomes LIBS scarab_trial SOURCES tests/trial/test_outcomes.cp
   tests/trial/test_wall.cpp tests/trial/test_faults.cpp tests/trial/test_measures.cpp
   tests/trial/test_scenario.cpp tests/trial/test_failure.cpp tests/trial/test_record.cpp)
 scarab_test(test_analysis LIBS scarab_analysis SOURCES tests/analysis/test_statistics.cpp tests/analysis/test_claims.cpp)
-scarab_test(test_batch LIBS scarab_batch SOURCES tests/batch/test_sensitivity.cpp tests/batch/test_robot_file.cpp)
+scarab_test(test_batch LIBS scarab_batch SOURCES tests/batch/test_sensitivity.cpp tests/batch/test_robot_file.cpp
+  tests/batch/test_sweep.cpp)
 scarab_test(test_robot_session LIBS scarab_robot SOURCES tests/robot/test_robot_session.cpp)
 scarab_test(test_cli LIBS scarab_experiments SOURCES tests/apps/test_signals_command.cpp tests/apps/test_run_command.cpp
   tests/apps/test_robot_command.cpp)
@@ -191,23 +201,39 @@ scarab_test(test_media LIBS scarab_experiments SOURCES tests/apps/test_media.cpp
 scarab_test(test_sweep LIBS scarab_experiments SOURCES tests/apps/test_sweep_command.cpp)
 add_dependencies(test_media scarab)
 add_dependencies(test_sweep scarab)
-# The Python module `scarab` (pybind11: Debian's pybind11-dev), in
-# build/python: built where pybind11 is found, not under the sanitizers (a
-# sanitized module would need the sanitizer preloaded into python3). Its
-# tests (tests/python, python3-pytest) run through CTest.
+# The Python package `scarab` (pybind11: Debian's pybind11-dev) in
+# build/python/scarab: the extension _scarab and the package's Python files
+# (apps/python/scarab). Built where pybind11 is found, not under the
+# sanitizers (a sanitized module would need the sanitizer preloaded into
+# python3). Its tests (tests/python, python3-pytest) run through CTest.
+# `make install-python` (cmake --install build --component python) puts it
+# in SCARAB_PYTHON_INSTALL_DIR, /usr/bin/python3's site directory unless set.
 # For the system Python (/usr/bin/python3, which the module's tests and the
 # report run), whatever python3 comes first on the PATH.
 set(PYTHON_EXECUTABLE /usr/bin/python3)
 find_package(pybind11 CONFIG QUIET)
 if(pybind11_FOUND AND NOT SCARAB_SANITIZE)
+  set(SCARAB_PYTHON_PACKAGE ${CMAKE_BINARY_DIR}/python/scarab)
   # NO_EXTRAS: no link-time optimisation (minutes of a serial link on 2 cores for nothing the trial needs).
-  pybind11_add_module(scarab_python NO_EXTRAS src/python/scarab_module.cpp)
-  set_target_properties(scarab_python PROPERTIES OUTPUT_NAME scarab
-    LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python)
-  target_link_libraries(scarab_python PRIVATE scarab_trial)
+  pybind11_add_module(scarab_python NO_EXTRAS apps/python/scarab_module.cpp)
+  set_target_properties(scarab_python PROPERTIES OUTPUT_NAME _scarab LIBRARY_OUTPUT_DIRECTORY ${SCARAB_PYTHON_PACKAGE})
+  target_link_libraries(scarab_python PRIVATE scarab_trial scarab_batch scarab_robot scarab_reports)
+  file(GLOB SCARAB_PYTHON_FILES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/apps/python/scarab/*.py)
+  foreach(python_file ${SCARAB_PYTHON_FILES})
+    get_filename_component(python_name ${python_file} NAME)
+    configure_file(${python_file} ${SCARAB_PYTHON_PACKAGE}/${python_name} COPYONLY)
+  endforeach()
+  execute_process(COMMAND /usr/bin/python3 -c "import sysconfig; print(sysconfig.get_path('platlib'))"
+    OUTPUT_VARIABLE SCARAB_PYTHON_SITE OUTPUT_STRIP_TRAILING_WHITESPACE)
+  set(SCARAB_PYTHON_INSTALL_DIR "${SCARAB_PYTHON_SITE}" CACHE PATH "Where make install-python puts the package scarab")
+  install(TARGETS scarab_python LIBRARY DESTINATION ${SCARAB_PYTHON_INSTALL_DIR}/scarab COMPONENT python)
+  install(FILES ${SCARAB_PYTHON_FILES} DESTINATION ${SCARAB_PYTHON_INSTALL_DIR}/scarab COMPONENT python)
   add_test(NAME Python.Module COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${CMAKE_SOURCE_DIR}/tests/python)
   set_tests_properties(Python.Module PROPERTIES
     ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;SCARAB_BIN=$<TARGET_FILE:scarab>;SCARAB_SOURCE_DIR=${CMAKE_SOURCE_DIR}")
+  # The installed package, imported from outside the source and build trees.
+  add_test(NAME Python.Install COMMAND sh ${CMAKE_SOURCE_DIR}/tests/python/install_check.sh ${CMAKE_COMMAND} ${CMAKE_BINARY_DIR}
+    ${CMAKE_BINARY_DIR}/python-install-check ${SCARAB_PYTHON_INSTALL_DIR})
 elseif(NOT SCARAB_SANITIZE)
   message(WARNING "pybind11 not found (apt install pybind11-dev): the Python module is not built")
 endif()

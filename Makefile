@@ -4,7 +4,7 @@ BUILD_DIR ?= build
 JOBS ?= $(shell nproc)
 CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release
 
-.PHONY: all deps configure build test run paper bench sanitize fuzz clean
+.PHONY: all deps configure build test run paper bench sanitize fuzz clean install-python
 
 all: build
 
@@ -19,6 +19,12 @@ build: configure
 
 test: build
 	ctest --test-dir $(BUILD_DIR) --output-on-failure -j $(JOBS)
+
+# The Python package scarab into /usr/bin/python3's site directory
+# (/usr/local/lib/python3.11/dist-packages on Debian 12); elsewhere with
+# CMAKE_FLAGS="-DSCARAB_PYTHON_INSTALL_DIR=$(python3 -m site --user-site)".
+install-python: build
+	cmake --install $(BUILD_DIR) --component python
 
 run: build
 	$(BUILD_DIR)/bin/scarab run --out out/run

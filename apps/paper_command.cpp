@@ -184,7 +184,7 @@ Command add_paper_command(CLI::App& app) {
   cmd->add_option("--out", o->out, "Output directory (resumes what is there)")->required();
   cmd->add_option("--trials", o->trials, "Trials per condition")->check(CLI::Range(1, 100000))->capture_default_str();
   cmd->add_option("--first-seed", o->first_seed, "Seed of each condition's first trial")
-      ->check(CLI::Range(0L, 2147483647L))
+      ->check(CLI::Range(0L, experiments::kMaxSeed))
       ->capture_default_str();
   cmd->add_option("--jobs", o->jobs, "Threads (default: every core, shared among local MPI ranks)")
       ->check(CLI::Range(1, 1024));

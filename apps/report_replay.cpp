@@ -1,6 +1,8 @@
 #include "apps/report_replay.hpp"
 
+#include <fstream>
 #include <set>
+#include <sstream>
 
 #include "apps/commands.hpp"
 #include "apps/python_scripts.hpp"
@@ -33,6 +35,29 @@ void replay_trial(const experiments::Experiment& e, const std::string& id, const
     return;
   }
   throw UsageError("--trial: no trial '" + id + "' in this experiment (ids look like soft/flat/FL/LCPG+ROC#1)");
+}
+
+std::string write_report(const std::string& dir, const std::string& trial) {
+  const std::string exp_path = dir + "/experiment.yaml";
+  std::ifstream in(exp_path);
+  if (!in) throw UsageError(dir + ": no experiment.yaml here (a directory written by `scarab sweep`)");
+  std::stringstream text;
+  text << in.rdbuf();
+  const experiments::Experiment e = experiments::experiment_from_yaml(text.str(), exp_path);
+  experiments::write_summary(e, dir);
+
+  // The trial to replay: the one asked for, else the first success.
+  const auto contents = experiments::TrialLog(dir + "/trials.jsonl").read();
+  const std::string chosen = trial.empty() ? trial_to_replay(e, contents.records) : trial;
+  std::string trial_dir;
+  if (!chosen.empty()) {
+    trial_dir = dir + "/report/trial";
+    replay_trial(e, chosen, trial_dir);
+  }
+  std::vector<std::string> args = {"--claims", std::string(SCARAB_CONFIGS_DIR) + "/paper/claims.yaml", dir};
+  if (!trial_dir.empty()) args.push_back(trial_dir);
+  run_python_script("report.py", args);
+  return chosen;
 }
 
 }  // namespace scarab::app

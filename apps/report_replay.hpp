@@ -26,4 +26,10 @@ enum class TrialFigures { Draw, LeaveToReport };
 void replay_trial(const experiments::Experiment& e, const std::string& id, const std::string& trial_dir,
                   TrialFigures figures = TrialFigures::Draw);
 
+/// `scarab report DIR`: summary.json, the replayed trial (`trial`, else
+/// trial_to_replay's) and report/ (index.html, report.md, figures) of a
+/// sweep's directory. Returns the replayed trial's id ("" if none ran).
+/// Throws UsageError for a directory without experiment.yaml.
+std::string write_report(const std::string& dir, const std::string& trial);
+
 }  // namespace scarab::app

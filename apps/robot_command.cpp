@@ -8,8 +8,6 @@
 #include <cmath>
 #include <csignal>
 #include <cstdio>
-#include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <memory>
 #include <string>
@@ -111,10 +109,12 @@ RobotDescription resolve_robot(const RobotOptions& o, const experiments::Scenari
   return robot;
 }
 
+void log_to_stderr(const std::string& line) { std::fprintf(stderr, "%s\n", line.c_str()); }
+
 hw::BusOptions bus_options(double reply_timeout_ms) {
   hw::BusOptions options;
   options.reply_timeout = std::chrono::microseconds(static_cast<long>(reply_timeout_ms * kMicrosPerMilli));
-  options.log = [](const std::string& line) { std::fprintf(stderr, "%s\n", line.c_str()); };
+  options.log = log_to_stderr;
   return options;
 }
 
@@ -190,47 +190,24 @@ int run_check(const RobotOptions& o) {
 }
 
 int run_on_robot(const RobotOptions& o, experiments::RobotTask task) {
-  const experiments::Scenario scenario = resolve_robot_scenario(o);
-  const RobotDescription robot = resolve_robot(o, scenario);
-  if (const std::string problem = posture_problem(scenario.controller, leg_layout(robot)); !problem.empty()) {
-    throw UsageError(problem);
-  }
-  std::unique_ptr<hw::ImuSource> imu;
-  if (task == experiments::RobotTask::Run) {
-    if (o.imu.empty()) throw UsageError("robot run: --imu is required (udp:PORT or serial:DEV[:BAUD])");
-    try {
-      imu = hw::open_imu_source(o.imu);
-    } catch (const hw::HardwareConfigError& e) {
-      throw UsageError(e.what());
-    }
-  }
-  if (!o.log_dir.empty()) {
-    // Checked before anything moves, so that a run's log is never lost.
-    std::error_code ec;
-    std::filesystem::create_directories(o.log_dir, ec);
-    const auto probe = std::filesystem::path(o.log_dir) / ".scarab-write-test";
-    if (ec || !std::ofstream(probe)) throw UsageError("--log " + o.log_dir + ": cannot write there");
-    std::filesystem::remove(probe, ec);
-  }
-  auto port = open_port(robot.port, robot.baud);
-  hw::WallClock clock;
-  hw::DynamixelBus bus(*port, bus_options(robot.reply_timeout_ms), clock);
-  hw::DynamixelRobot plant(bus, robot, imu.get(), o.dry_run, clock);
-  experiments::RobotRunOptions options;
-  options.controller = scenario.controller;
-  options.robot = robot;
-  options.scenario_task = scenario.task;
-  options.task = task;
-  options.duration_s = o.duration_s;
-  options.log_dir = o.log_dir;
-  options.on_phase = [](std::string_view phase) {
+  experiments::RobotPortSession session;
+  session.scenario = resolve_robot_scenario(o);
+  session.scenario.robot = resolve_robot(o, session.scenario);
+  session.task = task;
+  session.imu = o.imu;
+  session.duration_s = o.duration_s;
+  session.log_dir = o.log_dir;
+  session.dry_run = o.dry_run;
+  session.on_phase = [](std::string_view phase) {
     std::printf("phase:     %.*s\n", static_cast<int>(phase.size()), phase.data());
     std::fflush(stdout);
   };
+  session.bus_log = log_to_stderr;
   install_stop_handlers();
-  const experiments::RobotRunReport report = experiments::run_robot(plant, bus, options, g_stop_requests, clock);
+  const experiments::RobotPortResult result = experiments::run_robot_on_port(session, g_stop_requests);
+  const experiments::RobotRunReport& report = result.report;
   std::fputs(report.summary().c_str(), stdout);
-  if (o.dry_run) std::printf("dry run: %ld writes to the servos suppressed\n", plant.writes_suppressed());
+  if (o.dry_run) std::printf("dry run: %ld writes to the servos suppressed\n", result.writes_suppressed);
   if (!o.log_dir.empty()) std::printf("log:       %s/{result.json,config.yaml,timeseries.csv}\n", o.log_dir.c_str());
   if (report.exit_code != kExitOk) std::fprintf(stderr, "scarab: robot fault: %s\n", report.reason.c_str());
   return report.exit_code;

@@ -36,7 +36,7 @@ void add_scenario_options(CLI::App* cmd, ScenarioOptions& o) {
   cmd->add_option("--terrain", o.terrain, "flat | uneven | wall");
   cmd->add_option("--legs", o.legs, "NL | FL | FL+SM");
   cmd->add_option("--controller", o.controller, "lcpg | lcpg+roc | lcpg+roll | lcpg+pitch");
-  cmd->add_option("--seed", o.seed, "Seed of the trial's randomness")->check(CLI::Range(0L, 2147483647L));
+  cmd->add_option("--seed", o.seed, "Seed of the trial's randomness")->check(CLI::Range(0L, experiments::kMaxSeed));
   cmd->add_option("--set", o.overrides,
                   "KEY=VALUE for any scenario or controller field, e.g. trial.time_limit_s=20 "
                   "(repeatable)");

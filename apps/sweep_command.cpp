@@ -117,7 +117,7 @@ Command add_sweep_command(CLI::App& app) {
       ->required()
       ->check(CLI::ExistingFile);
   cmd->add_option("--out", o->out, "Output directory (resumes what is there)")->required();
-  cmd->add_option("--trials", o->trials, "Trials per condition (seeds first_seed...)")->check(CLI::Range(1, 100000));
+  cmd->add_option("--trials", o->trials, "Trials per condition (seeds first_seed...)")->check(CLI::Range(1, experiments::kMaxTrialsPerCondition));
   cmd->add_option("--jobs", o->jobs, "Threads (default: every core, shared among local MPI ranks)")
       ->check(CLI::Range(1, 1024));
   cmd->add_option("--shard", o->shard, "Run only shard I of N (0 <= I < N), for batch job arrays");

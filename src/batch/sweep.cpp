@@ -90,14 +90,14 @@ Experiment load_experiment(const std::string& path) {
   }
   config::YamlReader reader(doc, path, "");
   reader.text("name", e.name);
-  reader.integer("trials", e.trials, 1, 100000);
-  reader.integer("first_seed", e.first_seed, 0L, 2147483647L);
+  reader.integer("trials", e.trials, 1, kMaxTrialsPerCondition);
+  reader.integer("first_seed", e.first_seed, 0L, kMaxSeed);
   e.base = overrides_of(doc["set"], path, "set");
   const YAML::Node factors = doc["factors"];
   if (!factors || !factors.IsMap() || factors.size() == 0) {
     throw ConfigError(path + ": factors: expected a mapping of factors, each a mapping of levels");
   }
-  std::vector<ExperimentCondition> conditions = {{"", {}}};
+  std::vector<ExperimentCondition> conditions = {{"", {}, {}}};
   for (const auto& factor : factors) {
     const std::string fname = factor.first.as<std::string>();
     if (!factor.second.IsMap() || factor.second.size() == 0) {
@@ -141,7 +141,9 @@ std::string experiment_to_yaml(const Experiment& e) {
     out << YAML::BeginMap << YAML::Key << "name" << YAML::Value << c.name;
     out << YAML::Key << "set" << YAML::Value << YAML::BeginSeq;
     for (const auto& o : c.overrides) out << o;
-    out << YAML::EndSeq << YAML::EndMap;
+    out << YAML::EndSeq;
+    if (!c.scenario_yaml.empty()) out << YAML::Key << "scenario" << YAML::Value << YAML::Literal << c.scenario_yaml;
+    out << YAML::EndMap;
   }
   out << YAML::EndSeq << YAML::EndMap;
   return std::string(out.c_str()) + "\n";
@@ -156,8 +158,9 @@ Experiment experiment_from_yaml(const std::string& text, const std::string& sour
     e.first_seed = doc["first_seed"].as<long>();
     for (const auto& o : doc["set"]) e.base.push_back(o.as<std::string>());
     for (const auto& c : doc["conditions"]) {
-      ExperimentCondition cond{c["name"].as<std::string>(), {}};
+      ExperimentCondition cond{c["name"].as<std::string>(), {}, {}};
       for (const auto& o : c["set"]) cond.overrides.push_back(o.as<std::string>());
+      if (c["scenario"]) cond.scenario_yaml = c["scenario"].as<std::string>();
       e.conditions.push_back(std::move(cond));
     }
     return e;
@@ -178,8 +181,45 @@ std::string trial_id(const Experiment& e, const TrialKey& key) {
   return e.conditions[key.condition].name + "#" + std::to_string(key.seed);
 }
 
+Experiment experiment_of_scenarios(const std::vector<Scenario>& scenarios, const std::vector<std::string>& names,
+                                   int trials, long first_seed, const std::string& name) {
+  const std::string source = "experiment " + name;
+  if (scenarios.empty()) throw ConfigError(source + ": no scenarios (allowed: one or more)");
+  if (!names.empty() && names.size() != scenarios.size()) {
+    throw ConfigError(source + ": " + std::to_string(names.size()) + " names for " + std::to_string(scenarios.size()) +
+                      " scenarios (allowed: one name per scenario, or none)");
+  }
+  if (trials < 1 || trials > kMaxTrialsPerCondition) {
+    throw ConfigError(source + ": trials " + std::to_string(trials) + " (allowed: 1 to " +
+                      std::to_string(kMaxTrialsPerCondition) + ")");
+  }
+  if (first_seed < 0 || first_seed + trials - 1 > kMaxSeed) {
+    throw ConfigError(source + ": first_seed " + std::to_string(first_seed) + " (allowed: 0 to " +
+                      std::to_string(kMaxSeed - trials + 1) + " for " + std::to_string(trials) + " trials)");
+  }
+  Experiment e;
+  e.name = name;
+  e.trials = trials;
+  e.first_seed = first_seed;
+  std::set<std::string> seen;
+  for (std::size_t k = 0; k < scenarios.size(); ++k) {
+    ExperimentCondition c;
+    c.name = names.empty() ? "scenario-" + std::to_string(k + 1) : names[k];
+    if (c.name.empty() || c.name.find('#') != std::string::npos || !seen.insert(c.name).second) {
+      throw ConfigError(source + ": condition name '" + c.name +
+                        "' (allowed: a non-empty name without '#', each once)");
+    }
+    c.scenario_yaml = scenario_to_yaml(scenarios[k]);
+    e.conditions.push_back(std::move(c));
+  }
+  return e;
+}
+
 Scenario scenario_for(const Experiment& e, const TrialKey& key) {
-  Scenario s = default_scenario();
+  const ExperimentCondition& condition = e.conditions[key.condition];
+  Scenario s = condition.scenario_yaml.empty()
+                   ? default_scenario()
+                   : scenario_from_yaml(condition.scenario_yaml, "experiment condition " + condition.name);
   // A task's preset resets the controller and the body pose: it comes
   // first, wherever the experiment names it, so that no other value it set
   // is lost.
@@ -374,7 +414,8 @@ SweepReport run_sweep(const Experiment& e, const std::string& out_dir, const Swe
     bool same = old.base == e.base && old.conditions.size() == e.conditions.size() &&
                 old.first_seed == e.first_seed;
     for (std::size_t c = 0; same && c < e.conditions.size(); ++c) {
-      same = old.conditions[c].name == e.conditions[c].name && old.conditions[c].overrides == e.conditions[c].overrides;
+      same = old.conditions[c].name == e.conditions[c].name && old.conditions[c].overrides == e.conditions[c].overrides &&
+             old.conditions[c].scenario_yaml == e.conditions[c].scenario_yaml;
     }
     if (!same) throw std::runtime_error(out_dir + ": holds results of a different experiment (see its experiment.yaml)");
   }

@@ -14,9 +14,15 @@
 
 namespace scarab::experiments {
 
+/// Trials per condition an experiment may ask for.
+inline constexpr int kMaxTrialsPerCondition = 100000;
+
 struct ExperimentCondition {
   std::string name;                    // e.g. "soft/flat/FL/LCPG+ROC"
   std::vector<std::string> overrides;  // "KEY=VALUE", applied in order
+  /// A whole scenario (config.yaml's text) the overrides start from; empty:
+  /// the defaults. The Python module's sweeps of scenarios use it.
+  std::string scenario_yaml;
 };
 
 struct Experiment {
@@ -32,6 +38,13 @@ struct Experiment {
 /// condition's scenario is resolved once here, so a bad key fails at once.
 /// Throws config::ConfigError naming the file and key.
 Experiment load_experiment(const std::string& path);
+
+/// An experiment whose conditions are whole scenarios (their own seeds are
+/// replaced by first_seed...): one condition per scenario, named by `names`
+/// (default "scenario-1", ...). Throws config::ConfigError on a repeated
+/// name, an empty list or a count outside its range.
+Experiment experiment_of_scenarios(const std::vector<Scenario>& scenarios, const std::vector<std::string>& names,
+                                   int trials, long first_seed, const std::string& name);
 
 /// The resolved experiment as YAML (saved beside the results).
 std::string experiment_to_yaml(const Experiment& e);

@@ -6,15 +6,37 @@
 #include <array>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 namespace scarab::config {
+
+/// A field's unit from its key's suffix, the project's naming rule (a
+/// length is `_m`, a stiffness `_nm_per_rad`): "" for a count, a name, a
+/// weight or a servo's raw register value.
+inline std::string_view unit_of_field(std::string_view key) {
+  // Longest suffixes first: "_nm_per_rad" before "_rad".
+  static constexpr std::array<std::pair<std::string_view, std::string_view>, 20> kUnits = {{
+      {"_nms_per_rad", "N m s/rad"}, {"_nm_per_rad", "N m/rad"}, {"_rad_per_deg", "rad/deg"},
+      {"_kgm2", "kg m^2"},           {"_radps", "rad/s"},        {"_mps2", "m/s^2"},
+      {"_radii", "ball radii"},      {"_steps", "control steps"}, {"_mps", "m/s"},
+      {"_rad", "rad"},               {"_deg", "deg"},            {"_kg", "kg"},
+      {"_hz", "Hz"},                 {"_ms", "ms"},              {"_nm", "N m"},
+      {"_m", "m"},                   {"_s", "s"},                {"_n", "N"},
+      {"_v", "V"},                   {"_c", "degC"},
+  }};
+  for (const auto& [suffix, unit] : kUnits) {
+    if (key.size() > suffix.size() && key.substr(key.size() - suffix.size()) == suffix) return unit;
+  }
+  return {};
+}
 
 struct FieldInfo {
   std::string key;                   // "world.ball_params.mass_kg"
   std::string kind;                  // number, integer, boolean, text, choice, vector
   double min = 0.0, max = 0.0;       // number, integer, vector: the closed range
   std::vector<std::string> choices;  // choice: the allowed names
+  std::string unit;                  // unit_of_field(key): "m", "rad/deg", "" (none)
 };
 
 class FieldLister {
@@ -54,7 +76,7 @@ class FieldLister {
   void add(std::string_view key, const char* kind, double min, double max) {
     std::string full;
     for (const std::string& p : path_) full += p + ".";
-    fields.push_back({full + std::string(key), kind, min, max, {}});
+    fields.push_back({full + std::string(key), kind, min, max, {}, std::string(unit_of_field(key))});
   }
   std::vector<std::string> path_;
 };

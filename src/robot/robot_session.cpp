@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <memory>
 #include <limits>
 #include <optional>
 #include <sstream>
@@ -10,6 +13,7 @@
 
 #include "core/plant.hpp"
 #include "core/roc.hpp"
+#include "config/yaml_io.hpp"
 #include "trial/results.hpp"
 #include "trial/scenario.hpp"
 #include "trial/trial.hpp"
@@ -321,6 +325,59 @@ RobotRunReport run_robot(hw::DynamixelRobot& robot, const hw::DynamixelBus& bus,
   report.bus = bus.stats();
   session.write_log(report);
   return report;
+}
+
+namespace {
+
+constexpr double kMicrosPerMilli = 1000.0;
+
+/// The log directory, checked before anything moves so that a run's log
+/// is never lost.
+void check_log_dir(const std::string& dir) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  const auto probe = std::filesystem::path(dir) / ".scarab-write-test";
+  if (ec || !std::ofstream(probe)) throw config::ConfigError("--log " + dir + ": cannot write there");
+  std::filesystem::remove(probe, ec);
+}
+
+}  // namespace
+
+RobotPortResult run_robot_on_port(const RobotPortSession& session, const std::atomic<int>& stop_requests) {
+  const RobotDescription& robot = session.scenario.robot;
+  if (const std::string problem = posture_problem(session.scenario.controller, leg_layout(robot)); !problem.empty()) {
+    throw config::ConfigError(problem);
+  }
+  std::unique_ptr<hw::ImuSource> imu;
+  std::unique_ptr<hw::SerialPort> port;
+  try {
+    if (session.task == RobotTask::Run) {
+      if (session.imu.empty()) throw config::ConfigError("robot run: --imu is required (udp:PORT or serial:DEV[:BAUD])");
+      imu = hw::open_imu_source(session.imu);
+    }
+    if (!session.log_dir.empty()) check_log_dir(session.log_dir);
+    port = std::make_unique<hw::SerialPort>(robot.port, robot.baud);
+  } catch (const hw::HardwareConfigError& e) {
+    throw config::ConfigError(e.what());
+  }
+  hw::WallClock clock;
+  hw::BusOptions bus_options;
+  bus_options.reply_timeout = std::chrono::microseconds(static_cast<long>(robot.reply_timeout_ms * kMicrosPerMilli));
+  bus_options.log = session.bus_log;
+  hw::DynamixelBus bus(*port, bus_options, clock);
+  hw::DynamixelRobot plant(bus, robot, imu.get(), session.dry_run, clock);
+  RobotRunOptions options;
+  options.controller = session.scenario.controller;
+  options.robot = robot;
+  options.scenario_task = session.scenario.task;
+  options.task = session.task;
+  options.duration_s = session.duration_s;
+  options.log_dir = session.log_dir;
+  options.on_phase = session.on_phase;
+  RobotPortResult result;
+  result.report = run_robot(plant, bus, options, stop_requests, clock);
+  result.writes_suppressed = plant.writes_suppressed();
+  return result;
 }
 
 }  // namespace scarab::experiments

@@ -25,7 +25,9 @@
 #include "core/robot_description.hpp"
 #include "trial/scenario.hpp"
 #include "hw/dynamixel_robot.hpp"
+#include "hw/imu_source.hpp"
 #include "hw/realtime_clock.hpp"
+#include "hw/serial_port.hpp"
 #include "runtime/control_loop.hpp"
 
 namespace scarab::experiments {
@@ -79,5 +81,31 @@ struct RobotRunReport {
 /// with its reason.
 RobotRunReport run_robot(hw::DynamixelRobot& robot, const hw::DynamixelBus& bus, const RobotRunOptions& options,
                          const std::atomic<int>& stop_requests, Clock& clock);
+
+/// `scarab robot pose | run` once its options are resolved, for the command
+/// and the Python module alike: the bus at the robot file's port and baud,
+/// the IMU, the plant (dry run: every write to the servos suppressed), the
+/// session on the wall clock.
+struct RobotPortSession {
+  Scenario scenario;  ///< resolved: controller, robot (port, baud), task
+  RobotTask task = RobotTask::Run;
+  std::string imu;    ///< udp:PORT or serial:DEV[:BAUD]; the run needs one
+  double duration_s = 0.0;  ///< seconds of gait; 0 until a stop request
+  std::string log_dir;      ///< empty: no log
+  bool dry_run = false;
+  std::function<void(std::string_view)> on_phase;  ///< RobotRunOptions::on_phase
+  std::function<void(const std::string&)> bus_log;  ///< one line per bus error
+};
+
+struct RobotPortResult {
+  RobotRunReport report;
+  long writes_suppressed = 0;  ///< a dry run's writes not sent
+};
+
+/// Bad input (a posture outside the joint limits, no or a malformed IMU
+/// source, a log directory that cannot be written, a port that does not
+/// open) throws config::ConfigError before anything moves; a hardware fault
+/// is the report's exit 3.
+RobotPortResult run_robot_on_port(const RobotPortSession& session, const std::atomic<int>& stop_requests);
 
 }  // namespace scarab::experiments

@@ -106,6 +106,8 @@ class ControlLoop {
   /// Age of the reading that ended the gait on a lost IMU, s.
   double lost_imu_age_s() const { return lost_imu_age_s_; }
   const ControlStep& control() const { return control_; }
+  /// What the last tick did (its phase, reading, IMU status, goals).
+  const Tick& last_tick() const { return tick_; }
   /// The gait steps' action from now on (ControlStep::set_action).
   void set_action(const GaitAction& action) { control_.set_action(action); }
   const LoopPlan& plan() const { return plan_; }

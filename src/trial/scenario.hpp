@@ -131,6 +131,9 @@ struct TrialParams {
   FaultParams faults;
 };
 
+/// The largest seed: 2^31 - 1, so that a seed fits every int that holds it.
+inline constexpr long kMaxSeed = 2147483647L;
+
 struct Scenario {
   /// The task. A document that names it reads its task file first
   /// (set_task), then its own values over it.
@@ -264,7 +267,7 @@ void visit_fields(V& v, TrialParams& t) {
 template <class V>
 void visit_fields(V& v, Scenario& s) {
   v.choice("task", s.task, config::kTaskNames);
-  v.integer("seed", s.seed, 0L, 2147483647L);
+  v.integer("seed", s.seed, 0L, kMaxSeed);
   v.section("world", [&] { visit_fields(v, s.world); });
   v.section("controller", [&] { visit_fields(v, s.controller); });
   v.section("trial", [&] { visit_fields(v, s.trial); });

@@ -199,6 +199,10 @@ class TrialRunner {
   /// The action on top of the controller from the next step on (the
   /// Python environment's; ControlStep::set_action).
   void set_action(const GaitAction& action) { loop_->set_action(action); }
+  /// What the control loop's last tick did: its phase, the plant's reading
+  /// as the controller got it (the simulated IMU), the IMU's status. The
+  /// action acted on that tick only in the gait with a fresh IMU.
+  const runtime::Tick& last_tick() const { return loop_->last_tick(); }
   /// The samples so far, one per control step.
   const std::vector<TrialSample>& samples() const { return samples_; }
   /// Ended by a monitor (success or a failure), not by the time limit.

@@ -1,4 +1,4 @@
-"""The Python module `scarab` (src/python/scarab_module.cpp) against the
+"""The Python package `scarab` (apps/python: the extension _scarab) against the
 command line: the same seed gives the same record and time series, bad
 values raise scarab.ConfigError naming the field and its range.
 
@@ -59,7 +59,7 @@ def test_the_quadruped_and_the_cylinder_from_python():
     s = scarab.Scenario(robot=QUADRUPED)
     s["world.object"] = "cylinder"
     assert s.legs == ["L1", "L3", "R1", "R3"]
-    assert s.robot == "ALPHA-Q"
+    assert s.robot.name == "ALPHA-Q"
     t = scarab.run(s, seed=1001)
     assert [leg["name"] for leg in t.record["legs"]] == s.legs
     assert t.record["condition"]["object"] == "cylinder"
@@ -115,7 +115,8 @@ def test_a_scenario_replays_from_its_yaml_and_a_series_is_a_view():
     again = scarab.Scenario.from_yaml(s.to_yaml())
     assert again.to_yaml() == s.to_yaml()
     a, b = scarab.run(s), scarab.run(again)
-    assert a.record == b.record
+    assert without_wall_time(a.record) == without_wall_time(b.record)
+    assert a.wall_time_s == a.record["wall_time_s"] > 0
     roll = a.series("roll_deg")
     assert np.shares_memory(roll, a.table)  # no copy per column
     with pytest.raises(KeyError):
@@ -139,17 +140,40 @@ def test_the_environment_without_an_action_is_the_trial():
     s["trial.time_limit_s"] = 1.5
     env = scarab.Env(s, action="none")
     obs, info = env.reset(seed=1001)
-    assert set(obs) == {"orientation_deg", "joint_angles", "contacts", "object_position", "body_position"}
+    assert set(obs) == {"orientation_deg", "imu_deg", "joint_angles", "contacts", "object_position", "body_position"}
     assert obs["joint_angles"].shape == (18,) and obs["contacts"].shape == (6,)
     steps, total, obs, info, terminated, truncated = step_to_the_end(env)
     record = scarab.run(s, seed=1001).record
-    assert env.outcome().record == record  # bit for bit
+    assert without_wall_time(env.outcome().record) == without_wall_time(record)  # bit for bit
     assert steps == len(scarab.run(s, seed=1001).series("time_s"))
     assert total == pytest.approx(record["ball_distance_m"], abs=1e-12)  # rewards sum to the distance
     assert truncated == (record["failure"] == "timeout")  # the time limit truncates; a monitor terminates
     assert info["success"] == record["success"] and info["ended"]
     with pytest.raises(ValueError, match="reset"):
         env.step()
+
+
+def test_the_observation_holds_the_imu_and_info_says_when_the_action_acts():
+    s = scarab.Scenario()
+    s.trial.time_limit_s = 2.0
+    s.trial.faults.imu_dropout_period_s = 1.0  # the IMU silent for 20 steps (0.33 s) each second
+    s.trial.faults.imu_dropout_steps = 20
+    env = scarab.Env(s, action="offsets")
+    obs, info = env.reset(seed=1001)
+    assert obs["imu_deg"].shape == (2,) and info["phase"] == "pitch reference"  # the last tick before the gait
+    applied, imu_roll, true_roll = [], [], []
+    while True:
+        obs, reward, terminated, truncated, info = env.step(np.zeros(env.action_size))
+        assert info["phase"] == "gait"
+        applied.append(info["action_applied"])
+        imu_roll.append(obs["imu_deg"][0])
+        true_roll.append(obs["orientation_deg"][0])
+        if terminated or truncated:
+            break
+    held = env.outcome().record["imu_hold_steps"]
+    assert held > 0 and applied.count(False) == held  # a silent IMU holds the posture: no action then
+    assert not np.array_equal(imu_roll, true_roll)  # the controller's reading is the noisy IMU, not the truth
+    assert np.corrcoef(imu_roll, true_roll)[0, 1] > 0.5
 
 
 def test_offsets_and_goals_act_through_the_guard():
@@ -198,7 +222,7 @@ EXAMPLES = os.path.join(SOURCE, "examples")
 @pytest.mark.parametrize("script, args, expect", [
     ("random_policy.py", ["--seconds", "1"], "steps, ball moved"),
     ("roll_reflex.py", ["--seconds", "1"], "gain 0.005 rad/deg"),
-    ("gain_sweep.py", ["--seeds", "1", "--seconds", "1"], "wrote"),
+    ("gain_sweep.py", ["--seeds", "1", "--seconds", "1", "--jobs", "2"], "wrote"),
 ])
 def test_the_examples_run(script, args, expect, tmp_path):
     env = dict(os.environ)

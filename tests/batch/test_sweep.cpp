@@ -1,0 +1,56 @@
+// Experiments of whole scenarios (the Python module's sweeps of scenarios):
+// each condition's scenario survives the experiment.yaml a sweep keeps, and
+// a trial of it is that scenario at the trial's seed.
+#include "batch/sweep.hpp"
+
+#include <gtest/gtest.h>
+
+#include "config/yaml_io.hpp"
+
+namespace scarab::experiments {
+namespace {
+
+std::vector<Scenario> two_scenarios() {
+  Scenario flat = default_scenario();
+  apply_override(flat, "trial.time_limit_s=3");
+  Scenario walking = default_scenario();
+  apply_override(walking, "task=walking");
+  apply_override(walking, "world.terrain=uneven");
+  return {flat, walking};
+}
+
+TEST(ExperimentOfScenarios, EachTrialIsItsScenarioAtTheTrialsSeed) {
+  const auto scenarios = two_scenarios();
+  const Experiment e = experiment_of_scenarios(scenarios, {"flat", "walk"}, 3, 1001, "mine");
+  ASSERT_EQ(e.conditions.size(), 2u);
+  EXPECT_EQ(trial_id(e, {1, 1002}), "walk#1002");
+  Scenario expected = scenarios[1];
+  expected.seed = 1002;
+  EXPECT_EQ(scenario_to_yaml(scenario_for(e, {1, 1002})), scenario_to_yaml(expected));
+  EXPECT_EQ(all_trials(e).size(), 6u);
+}
+
+TEST(ExperimentOfScenarios, SurvivesTheSweepsExperimentFile) {
+  const Experiment e = experiment_of_scenarios(two_scenarios(), {}, 2, 7, "mine");
+  EXPECT_EQ(e.conditions[0].name, "scenario-1");
+  const Experiment back = experiment_from_yaml(experiment_to_yaml(e), "experiment.yaml");
+  ASSERT_EQ(back.conditions.size(), 2u);
+  for (std::size_t c = 0; c < 2; ++c) {
+    EXPECT_EQ(back.conditions[c].scenario_yaml, e.conditions[c].scenario_yaml);
+    EXPECT_EQ(scenario_to_yaml(scenario_for(back, {c, 8})), scenario_to_yaml(scenario_for(e, {c, 8})));
+  }
+}
+
+TEST(ExperimentOfScenarios, RefusesWhatCannotBeASweep) {
+  const auto s = two_scenarios();
+  EXPECT_THROW(experiment_of_scenarios({}, {}, 1, 1, "x"), config::ConfigError);
+  EXPECT_THROW(experiment_of_scenarios(s, {"a", "a"}, 1, 1, "x"), config::ConfigError);
+  EXPECT_THROW(experiment_of_scenarios(s, {"a#1", "b"}, 1, 1, "x"), config::ConfigError);
+  EXPECT_THROW(experiment_of_scenarios(s, {"a"}, 1, 1, "x"), config::ConfigError);
+  EXPECT_THROW(experiment_of_scenarios(s, {}, 0, 1, "x"), config::ConfigError);
+  EXPECT_THROW(experiment_of_scenarios(s, {}, 2, kMaxSeed, "x"), config::ConfigError);
+  EXPECT_NO_THROW(experiment_of_scenarios(s, {}, 1, kMaxSeed, "x"));
+}
+
+}  // namespace
+}  // namespace scarab::experiments

@@ -1,0 +1,42 @@
+"""The hardware path from Python: scarab.robot_run on the bus emulator
+(scarab.BusEmulator), as `scarab robot run --dry-run` runs it."""
+import json
+import os
+import subprocess
+
+import pytest
+
+import scarab
+
+SOURCE = os.path.abspath(os.environ.get("SCARAB_SOURCE_DIR", "."))
+
+
+def test_the_dry_run_example_reads_every_servo_and_writes_none(tmp_path):
+    out = subprocess.run(["/usr/bin/python3", os.path.join(SOURCE, "examples", "robot_dry_run.py"),
+                          "--seconds", "0.5", "--log", str(tmp_path / "log")],
+                         cwd=tmp_path, check=True, capture_output=True, text=True, timeout=120).stdout
+    assert "to the posture -> pitch reference -> gait" in out and "exit code 0" in out
+    with open(tmp_path / "log" / "result.json") as f:
+        record = json.load(f)
+    assert record["robot"] == "ALPHA" and record["task"] == "rolling"
+    suppressed = int(out.split(" writes to the servos suppressed")[0].rsplit(" ", 1)[1])
+    assert suppressed > 0
+
+
+def test_bad_robot_input_raises_before_anything_moves(tmp_path):
+    s = scarab.Scenario()
+    with scarab.BusEmulator(s) as bus:
+        with pytest.raises(scarab.ConfigError, match="--imu is required"):
+            scarab.robot_run(s, port=bus.device, duration_s=1, dry_run=True)
+        with pytest.raises(scarab.ConfigError, match="imu"):
+            scarab.robot_run(s, port=bus.device, imu="tcp:1", duration_s=1, dry_run=True)
+        with pytest.raises(ValueError, match="allowed: run, pose"):
+            scarab.robot_run(s, port=bus.device, task="dance")
+        with pytest.raises(ValueError, match="duration_s"):
+            scarab.robot_run(s, port=bus.device, imu="udp:5999", duration_s=-1)
+    with pytest.raises(scarab.ConfigError):
+        scarab.robot_run(s, port="/dev/no-such-port", imu="udp:5999", duration_s=1, dry_run=True)
+    closed = scarab.BusEmulator(s)
+    closed.close()
+    with pytest.raises(ValueError, match="closed"):
+        closed.device
