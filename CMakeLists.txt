@@ -215,7 +215,8 @@ find_package(pybind11 CONFIG QUIET)
 if(pybind11_FOUND AND NOT SCARAB_SANITIZE)
   set(SCARAB_PYTHON_PACKAGE ${CMAKE_BINARY_DIR}/python/scarab)
   # NO_EXTRAS: no link-time optimisation (minutes of a serial link on 2 cores for nothing the trial needs).
-  pybind11_add_module(scarab_python NO_EXTRAS apps/python/scarab_module.cpp)
+  pybind11_add_module(scarab_python NO_EXTRAS apps/python/scarab_module.cpp apps/python/py_scenario.cpp
+    apps/python/py_trial.cpp apps/python/py_sweep.cpp apps/python/py_robot.cpp)
   set_target_properties(scarab_python PROPERTIES OUTPUT_NAME _scarab LIBRARY_OUTPUT_DIRECTORY ${SCARAB_PYTHON_PACKAGE})
   target_link_libraries(scarab_python PRIVATE scarab_trial scarab_batch scarab_robot scarab_reports)
   file(GLOB SCARAB_PYTHON_FILES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/apps/python/scarab/*.py)

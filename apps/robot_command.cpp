@@ -102,10 +102,7 @@ RobotDescription resolve_robot(const RobotOptions& o, const experiments::Scenari
   RobotDescription robot = scenario.robot;
   if (!o.port.empty()) robot.port = o.port;
   if (o.baud > 0) robot.baud = o.baud;
-  if (hw::xm430::baud_register(robot.baud) < 0 || !hw::supported_baud(robot.baud)) {
-    throw UsageError("baud " + std::to_string(robot.baud) +
-                     ": not a Dynamixel rate (allowed: 57600, 115200, 1000000, 2000000, 3000000, 4000000)");
-  }
+  experiments::check_baud(robot.baud);
   return robot;
 }
 
@@ -293,7 +290,7 @@ Command add_robot_command(CLI::App& app) {
   add_port_options(run, o);
   add_controller_options(run, o.scenario);
   run->add_option("--imu", o.imu, "IMU source: udp:PORT or serial:DEV[:BAUD], one 'ROLL_DEG PITCH_DEG' per sample");
-  run->add_option("--duration", o.duration_s, "Seconds of gait (default: until Ctrl-C)")->check(CLI::Range(0.0, 86400.0));
+  run->add_option("--duration", o.duration_s, "Seconds of gait (default: until Ctrl-C)")->check(CLI::Range(0.0, experiments::kMaxRobotRunS));
   run->add_option("--log", o.log_dir, "Write timeseries.csv, config.yaml and result.json here");
   run->add_flag("--dry-run", o.dry_run, "Everything except writing to the servos");
 

@@ -119,7 +119,7 @@ Command add_sweep_command(CLI::App& app) {
   cmd->add_option("--out", o->out, "Output directory (resumes what is there)")->required();
   cmd->add_option("--trials", o->trials, "Trials per condition (seeds first_seed...)")->check(CLI::Range(1, experiments::kMaxTrialsPerCondition));
   cmd->add_option("--jobs", o->jobs, "Threads (default: every core, shared among local MPI ranks)")
-      ->check(CLI::Range(1, 1024));
+      ->check(CLI::Range(1, experiments::kMaxSweepJobs));
   cmd->add_option("--shard", o->shard, "Run only shard I of N (0 <= I < N), for batch job arrays");
   return {cmd, [o] { return run_sweep_command(*o); }};
 }

@@ -92,6 +92,7 @@ Experiment load_experiment(const std::string& path) {
   reader.text("name", e.name);
   reader.integer("trials", e.trials, 1, kMaxTrialsPerCondition);
   reader.integer("first_seed", e.first_seed, 0L, kMaxSeed);
+  check_trial_seeds(e.trials, e.first_seed, path);
   e.base = overrides_of(doc["set"], path, "set");
   const YAML::Node factors = doc["factors"];
   if (!factors || !factors.IsMap() || factors.size() == 0) {
@@ -181,6 +182,17 @@ std::string trial_id(const Experiment& e, const TrialKey& key) {
   return e.conditions[key.condition].name + "#" + std::to_string(key.seed);
 }
 
+void check_trial_seeds(int trials, long first_seed, const std::string& source) {
+  if (trials < 1 || trials > kMaxTrialsPerCondition) {
+    throw ConfigError(source + ": trials " + std::to_string(trials) + " (allowed: 1 to " +
+                      std::to_string(kMaxTrialsPerCondition) + ")");
+  }
+  if (first_seed < 0 || first_seed > kMaxSeed - (trials - 1)) {
+    throw ConfigError(source + ": first_seed " + std::to_string(first_seed) + " (allowed: 0 to " +
+                      std::to_string(kMaxSeed - trials + 1) + " for " + std::to_string(trials) + " trials)");
+  }
+}
+
 Experiment experiment_of_scenarios(const std::vector<Scenario>& scenarios, const std::vector<std::string>& names,
                                    int trials, long first_seed, const std::string& name) {
   const std::string source = "experiment " + name;
@@ -189,14 +201,7 @@ Experiment experiment_of_scenarios(const std::vector<Scenario>& scenarios, const
     throw ConfigError(source + ": " + std::to_string(names.size()) + " names for " + std::to_string(scenarios.size()) +
                       " scenarios (allowed: one name per scenario, or none)");
   }
-  if (trials < 1 || trials > kMaxTrialsPerCondition) {
-    throw ConfigError(source + ": trials " + std::to_string(trials) + " (allowed: 1 to " +
-                      std::to_string(kMaxTrialsPerCondition) + ")");
-  }
-  if (first_seed < 0 || first_seed + trials - 1 > kMaxSeed) {
-    throw ConfigError(source + ": first_seed " + std::to_string(first_seed) + " (allowed: 0 to " +
-                      std::to_string(kMaxSeed - trials + 1) + " for " + std::to_string(trials) + " trials)");
-  }
+  check_trial_seeds(trials, first_seed, source);
   Experiment e;
   e.name = name;
   e.trials = trials;
@@ -209,13 +214,18 @@ Experiment experiment_of_scenarios(const std::vector<Scenario>& scenarios, const
       throw ConfigError(source + ": condition name '" + c.name +
                         "' (allowed: a non-empty name without '#', each once)");
     }
-    c.scenario_yaml = scenario_to_yaml(scenarios[k]);
+    Scenario without_seed = scenarios[k];
+    without_seed.seed = 0;  // each trial's own seed replaces it
+    c.scenario_yaml = scenario_to_yaml(without_seed);
     e.conditions.push_back(std::move(c));
   }
   return e;
 }
 
 Scenario scenario_for(const Experiment& e, const TrialKey& key) {
+  if (key.seed < 0 || key.seed > kMaxSeed) {
+    throw ConfigError("seed " + std::to_string(key.seed) + " (allowed: 0 to " + std::to_string(kMaxSeed) + ")");
+  }
   const ExperimentCondition& condition = e.conditions[key.condition];
   Scenario s = condition.scenario_yaml.empty()
                    ? default_scenario()
@@ -402,6 +412,7 @@ nlohmann::json summarize(const Experiment& e, const std::vector<TrialRecord>& re
 
 SweepReport run_sweep(const Experiment& e, const std::string& out_dir, const SweepOptions& o) {
   namespace fs = std::filesystem;
+  check_trial_seeds(e.trials, e.first_seed, "experiment " + e.name);
   std::error_code ec;
   fs::create_directories(out_dir, ec);
   if (ec) throw std::runtime_error(out_dir + ": cannot create the output directory: " + ec.message());
@@ -417,7 +428,7 @@ SweepReport run_sweep(const Experiment& e, const std::string& out_dir, const Swe
       same = old.conditions[c].name == e.conditions[c].name && old.conditions[c].overrides == e.conditions[c].overrides &&
              old.conditions[c].scenario_yaml == e.conditions[c].scenario_yaml;
     }
-    if (!same) throw std::runtime_error(out_dir + ": holds results of a different experiment (see its experiment.yaml)");
+    if (!same) throw ConfigError(out_dir + ": holds results of a different experiment (see its experiment.yaml)");
   }
   if (o.rank == 0) {
     std::ofstream(exp_path + ".tmp") << resolved;
@@ -449,6 +460,7 @@ SweepReport run_sweep(const Experiment& e, const std::string& out_dir, const Swe
   std::mutex print_mutex;
   const double start = hw::RealTimeClock::now_s();  // wall time for progress and records only
   auto run_one = [&](std::size_t i) {
+    if (o.stop && o.stop->load()) return;
     const TrialKey& key = todo[i];
     const double t0 = hw::RealTimeClock::now_s();
     const TrialOutcome outcome = run_trial(scenario_for(e, key));

@@ -4,6 +4,7 @@
 // so that an interrupted sweep resumes without losing or repeating trials.
 #include <nlohmann/json.hpp>
 
+#include <atomic>
 #include <functional>
 #include <string>
 #include <vector>
@@ -16,6 +17,12 @@ namespace scarab::experiments {
 
 /// Trials per condition an experiment may ask for.
 inline constexpr int kMaxTrialsPerCondition = 100000;
+/// Threads a sweep may run on.
+inline constexpr int kMaxSweepJobs = 1024;
+
+/// Trials first_seed .. first_seed + trials - 1 within 1..kMaxTrialsPerCondition
+/// trials and seeds 0..kMaxSeed; throws config::ConfigError naming `source`.
+void check_trial_seeds(int trials, long first_seed, const std::string& source);
 
 struct ExperimentCondition {
   std::string name;                    // e.g. "soft/flat/FL/LCPG+ROC"
@@ -40,7 +47,8 @@ struct Experiment {
 Experiment load_experiment(const std::string& path);
 
 /// An experiment whose conditions are whole scenarios (their own seeds are
-/// replaced by first_seed...): one condition per scenario, named by `names`
+/// replaced by first_seed..., and not kept: scenarios that differ only in
+/// their seed are the same condition, so a sweep of them resumes): one condition per scenario, named by `names`
 /// (default "scenario-1", ...). Throws config::ConfigError on a repeated
 /// name, an empty list or a count outside its range.
 Experiment experiment_of_scenarios(const std::vector<Scenario>& scenarios, const std::vector<std::string>& names,
@@ -60,6 +68,8 @@ struct TrialKey {
 std::vector<TrialKey> all_trials(const Experiment& e);
 /// "condition#seed": the identity of a trial in trials.jsonl.
 std::string trial_id(const Experiment& e, const TrialKey& key);
+/// The scenario of one trial; a seed outside 0..kMaxSeed throws
+/// config::ConfigError.
 Scenario scenario_for(const Experiment& e, const TrialKey& key);
 
 /// trials.jsonl: one trial record (record.hpp) per line, each appended
@@ -95,6 +105,9 @@ struct SweepOptions {
   int rank = 0;         // MPI rank and size (1 without MPI)
   int ranks = 1;
   bool progress = false;  // a progress line on stderr
+  /// Set by another thread to stop: the trials under way finish and are
+  /// kept, no other begins (the Python module's Ctrl-C). Null: never.
+  const std::atomic<bool>* stop = nullptr;
 };
 
 struct SweepReport {
@@ -106,8 +119,8 @@ struct SweepReport {
 };
 
 /// Runs this process's share of the experiment's unfinished trials into
-/// out_dir (trials.jsonl, experiment.yaml). Throws on a directory that
-/// holds another experiment.
+/// out_dir (trials.jsonl, experiment.yaml). Throws config::ConfigError on a
+/// directory that holds another experiment.
 SweepReport run_sweep(const Experiment& e, const std::string& out_dir, const SweepOptions& options);
 
 /// Writes out_dir/summary.json from out_dir/trials.jsonl.

@@ -337,14 +337,26 @@ void check_log_dir(const std::string& dir) {
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   const auto probe = std::filesystem::path(dir) / ".scarab-write-test";
-  if (ec || !std::ofstream(probe)) throw config::ConfigError("--log " + dir + ": cannot write there");
+  if (ec || !std::ofstream(probe)) throw config::ConfigError("--log " + dir + ": cannot write there (Python: log_dir=)");
   std::filesystem::remove(probe, ec);
 }
 
 }  // namespace
 
+void check_baud(long baud) {
+  if (hw::xm430::baud_register(baud) < 0 || !hw::supported_baud(baud)) {
+    throw config::ConfigError("baud " + std::to_string(baud) +
+                              ": not a Dynamixel rate (allowed: 57600, 115200, 1000000, 2000000, 3000000, 4000000)");
+  }
+}
+
 RobotPortResult run_robot_on_port(const RobotPortSession& session, const std::atomic<int>& stop_requests) {
   const RobotDescription& robot = session.scenario.robot;
+  check_baud(robot.baud);
+  if (!(session.duration_s >= 0.0 && session.duration_s <= kMaxRobotRunS)) {
+    throw config::ConfigError("duration " + std::to_string(session.duration_s) + " s (allowed: 0, until a stop request, to " +
+                              std::to_string(static_cast<long>(kMaxRobotRunS)) + ")");
+  }
   if (const std::string problem = posture_problem(session.scenario.controller, leg_layout(robot)); !problem.empty()) {
     throw config::ConfigError(problem);
   }
@@ -352,7 +364,9 @@ RobotPortResult run_robot_on_port(const RobotPortSession& session, const std::at
   std::unique_ptr<hw::SerialPort> port;
   try {
     if (session.task == RobotTask::Run) {
-      if (session.imu.empty()) throw config::ConfigError("robot run: --imu is required (udp:PORT or serial:DEV[:BAUD])");
+      if (session.imu.empty()) {
+        throw config::ConfigError("robot run: --imu is required (Python: imu=; udp:PORT or serial:DEV[:BAUD])");
+      }
       imu = hw::open_imu_source(session.imu);
     }
     if (!session.log_dir.empty()) check_log_dir(session.log_dir);

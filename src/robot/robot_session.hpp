@@ -82,6 +82,13 @@ struct RobotRunReport {
 RobotRunReport run_robot(hw::DynamixelRobot& robot, const hw::DynamixelBus& bus, const RobotRunOptions& options,
                          const std::atomic<int>& stop_requests, Clock& clock);
 
+/// The longest run asked for at once: a day of gait, s.
+inline constexpr double kMaxRobotRunS = 86400.0;
+
+/// A baud rate the servos and the port both offer; throws config::ConfigError
+/// naming the rates allowed.
+void check_baud(long baud);
+
 /// `scarab robot pose | run` once its options are resolved, for the command
 /// and the Python module alike: the bus at the robot file's port and baud,
 /// the IMU, the plant (dry run: every write to the servos suppressed), the
@@ -90,7 +97,7 @@ struct RobotPortSession {
   Scenario scenario;  ///< resolved: controller, robot (port, baud), task
   RobotTask task = RobotTask::Run;
   std::string imu;    ///< udp:PORT or serial:DEV[:BAUD]; the run needs one
-  double duration_s = 0.0;  ///< seconds of gait; 0 until a stop request
+  double duration_s = 0.0;  ///< seconds of gait, [0, kMaxRobotRunS]; 0 until a stop request
   std::string log_dir;      ///< empty: no log
   bool dry_run = false;
   std::function<void(std::string_view)> on_phase;  ///< RobotRunOptions::on_phase
@@ -102,9 +109,10 @@ struct RobotPortResult {
   long writes_suppressed = 0;  ///< a dry run's writes not sent
 };
 
-/// Bad input (a posture outside the joint limits, no or a malformed IMU
-/// source, a log directory that cannot be written, a port that does not
-/// open) throws config::ConfigError before anything moves; a hardware fault
+/// Bad input (a baud rate the servos do not offer, a duration out of range,
+/// a posture outside the joint limits, no or a malformed IMU source, a log
+/// directory that cannot be written, a port that does not open) throws
+/// config::ConfigError before anything moves; a hardware fault
 /// is the report's exit 3.
 RobotPortResult run_robot_on_port(const RobotPortSession& session, const std::atomic<int>& stop_requests);
 

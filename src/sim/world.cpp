@@ -128,7 +128,8 @@ World::World(const std::string& model_path) {
   mjcf_.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
   // The legs, in the order of their actuators: "<leg>_BC" starts one.
   std::vector<std::string> legs;
-  const std::string bc_suffix = "_" + std::string(name(Joint::BC));
+  std::string bc_suffix(1, '_');  // built in two steps: GCC 12 warns falsely (-Wrestrict) on "_" + string
+  bc_suffix += name(Joint::BC);
   for (int a = 0; a < model_->nu; ++a) {
     const std::string n = mj_id2name(model_, mjOBJ_ACTUATOR, a) ? mj_id2name(model_, mjOBJ_ACTUATOR, a) : "";
     if (n.size() > bc_suffix.size() && n.compare(n.size() - bc_suffix.size(), bc_suffix.size(), bc_suffix) == 0) {
@@ -353,8 +354,25 @@ std::array<double, 4> World::ball_quat() const {
 
 double World::ball_horizontal_speed_mps() const {
   if (!has_ball()) return 0.0;
-  const int dof = model_->jnt_dofadr[model_->body_jntadr[ball_body_]];
-  return std::hypot(data_->qvel[dof], data_->qvel[dof + 1]);
+  const Vec3 v = ball_velocity_mps();
+  return std::hypot(v.x, v.y);
+}
+
+Vec3 World::ball_velocity_mps() const {
+  if (!has_ball()) return {kNaN, kNaN, kNaN};
+  // A free joint's first three velocities: its origin's, world frame.
+  const mjtNum* v = data_->qvel + model_->jnt_dofadr[model_->body_jntadr[ball_body_]];
+  return {v[0], v[1], v[2]};
+}
+
+Vec3 World::ball_angular_velocity_radps() const {
+  if (!has_ball()) return {kNaN, kNaN, kNaN};
+  // A free joint's last three velocities are in the body's own frame:
+  // rotated to the world's by the body's orientation (xmat, row-major).
+  const mjtNum* local = data_->qvel + model_->jnt_dofadr[model_->body_jntadr[ball_body_]] + 3;
+  mjtNum world[3];
+  mju_rotVecMat(world, local, data_->xmat + 9 * ball_body_);
+  return {world[0], world[1], world[2]};
 }
 
 double World::robot_mass_kg() const {

@@ -116,6 +116,10 @@ class World {
   std::array<double, 4> ball_quat() const;
   /// Speed of the ball's centre over the ground, m/s.
   double ball_horizontal_speed_mps() const;
+  /// Velocity of the ball's centre, world frame, m/s (NaN without a ball).
+  Vec3 ball_velocity_mps() const;
+  /// The ball's angular velocity, world frame, rad/s (NaN without a ball).
+  Vec3 ball_angular_velocity_radps() const;
   /// The torso's position: the centre of mass of the torso body itself
   /// (ALPHA's rear body, base_link), world frame, m. Not the body's frame
   /// origin: in the lab's model that lies at floor level, 0.35 m below the

@@ -9,12 +9,15 @@ import sys
 STAND_IN = os.path.join(os.path.dirname(os.path.abspath(__file__)), "gymnasium_stand_in")
 
 WITH_GYMNASIUM = """
+import pickle
 import sys
 import numpy as np
 import gymnasium
 import scarab
 assert scarab.gymnasium_ids == ["scarab/Rolling-v0", "scarab/Walking-v0"], scarab.gymnasium_ids
-env = gymnasium.make("scarab/Rolling-v0", action="offsets", set={"trial.time_limit_s": 1.0})
+mine = scarab.Scenario()
+env = gymnasium.make("scarab/Rolling-v0", scenario=mine, action="offsets", set={"trial.time_limit_s": 1.0})
+assert mine.trial.time_limit_s != 1.0  # the caller's scenario is copied, not changed
 assert isinstance(env, gymnasium.Env)
 obs, info = env.reset(seed=1001)
 assert env.observation_space.contains(obs), obs
@@ -26,16 +29,23 @@ while True:
     assert env.observation_space.contains(obs), obs
     if terminated or truncated:
         break
-plain = scarab.run(env.scenario, seed=1001).record
-assert env.outcome().record["ball_distance_m"] == plain["ball_distance_m"]
+scenario = env.unwrapped.scenario
+plain = scarab.run(scenario, seed=1001).record
+assert env.unwrapped.outcome().record["ball_distance_m"] == plain["ball_distance_m"]
 goals = gymnasium.make("scarab/Rolling-v0", action="goals")
 low, high = goals.action_space.low, goals.action_space.high
 s = scarab.Scenario()
 assert low[0] == s.robot.joints.L1.BC.min_rad and high[2] == s.robot.joints.L1.FT.max_rad
-walking = gymnasium.make("scarab/Walking-v0")
-assert walking.scenario.task == "walking"
+walking = gymnasium.make("scarab/Walking-v0", set={"trial.time_limit_s": 0.5})
+assert walking.unwrapped.scenario.task == "walking"
+obs, info = walking.reset(seed=1001)
+assert "object_position" not in obs and walking.observation_space.contains(obs), obs
+obs, *_ = walking.step(np.zeros(18))
+assert walking.observation_space.contains(obs), obs
 quadruped = gymnasium.make("scarab/Rolling-v0", robot=sys.argv[1])
 assert quadruped.action_space.shape == (12,) and quadruped.observation_space["contacts"].shape == (4,)
+entry = gymnasium.registry["scarab/Rolling-v0"].entry_point
+assert entry == "scarab._gym:ScarabEnv" and pickle.loads(pickle.dumps(scarab._gym.ScarabEnv)) is scarab._gym.ScarabEnv
 print("registered", steps)
 """
 

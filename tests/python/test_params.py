@@ -60,6 +60,9 @@ def test_setting_an_attribute_is_checked_as_set_is():
         s.robot.legs.L9
     with pytest.raises(TypeError):
         s.seed = 1.5
+    with pytest.raises(scarab.ConfigError, match=r"seed: expected an integer in \[0, 2147483647\]"):
+        s.seed = 2 ** 70
+    assert type(s).seed.__doc__ == "seed: integer; allowed: 0 to 2147483647"
 
 
 def test_a_task_robot_and_controller_file_load_into_attributes():

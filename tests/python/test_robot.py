@@ -2,6 +2,7 @@
 (scarab.BusEmulator), as `scarab robot run --dry-run` runs it."""
 import json
 import os
+import signal
 import subprocess
 
 import pytest
@@ -32,8 +33,13 @@ def test_bad_robot_input_raises_before_anything_moves(tmp_path):
             scarab.robot_run(s, port=bus.device, imu="tcp:1", duration_s=1, dry_run=True)
         with pytest.raises(ValueError, match="allowed: run, pose"):
             scarab.robot_run(s, port=bus.device, task="dance")
-        with pytest.raises(ValueError, match="duration_s"):
+        with pytest.raises(scarab.ConfigError, match="duration"):
             scarab.robot_run(s, port=bus.device, imu="udp:5999", duration_s=-1)
+        wrong_baud = s.copy()
+        wrong_baud.robot.baud = 230400  # within the field's range, not a Dynamixel rate
+        with pytest.raises(scarab.ConfigError, match="not a Dynamixel rate"):
+            scarab.robot_run(wrong_baud, port=bus.device, task="pose", dry_run=True)
+    assert signal.getsignal(signal.SIGINT) is signal.default_int_handler  # Python's handler is back
     with pytest.raises(scarab.ConfigError):
         scarab.robot_run(s, port="/dev/no-such-port", imu="udp:5999", duration_s=1, dry_run=True)
     closed = scarab.BusEmulator(s)

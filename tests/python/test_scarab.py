@@ -140,7 +140,8 @@ def test_the_environment_without_an_action_is_the_trial():
     s["trial.time_limit_s"] = 1.5
     env = scarab.Env(s, action="none")
     obs, info = env.reset(seed=1001)
-    assert set(obs) == {"orientation_deg", "imu_deg", "joint_angles", "contacts", "object_position", "body_position"}
+    assert set(obs) == {"orientation_deg", "imu_deg", "joint_angles", "contacts", "object_position", "object_velocity",
+                        "object_angular_velocity", "body_position"}
     assert obs["joint_angles"].shape == (18,) and obs["contacts"].shape == (6,)
     steps, total, obs, info, terminated, truncated = step_to_the_end(env)
     record = scarab.run(s, seed=1001).record
@@ -174,6 +175,30 @@ def test_the_observation_holds_the_imu_and_info_says_when_the_action_acts():
     assert held > 0 and applied.count(False) == held  # a silent IMU holds the posture: no action then
     assert not np.array_equal(imu_roll, true_roll)  # the controller's reading is the noisy IMU, not the truth
     assert np.corrcoef(imu_roll, true_roll)[0, 1] > 0.5
+
+
+def test_the_balls_velocities_are_its_motions_in_the_world_frame():
+    s = scarab.Scenario()
+    s.trial.time_limit_s = 3.0
+    env = scarab.Env(s, action="none")
+    obs, info = env.reset(seed=1001)
+    radius = s.world.ball_params.diameter_m / 2
+    positions, velocities, spins = [], [], []
+    while True:
+        obs, reward, terminated, truncated, info = env.step()
+        positions.append(obs["object_position"])
+        velocities.append(obs["object_velocity"])
+        spins.append(obs["object_angular_velocity"])
+        if terminated or truncated:
+            break
+    positions, velocities, spins = map(np.array, (positions, velocities, spins))
+    dt = 1.0 / s.controller.control_rate_hz
+    moved = np.diff(positions[:, 0]) / dt
+    assert np.corrcoef(moved, velocities[1:, 0])[0, 1] > 0.9
+    # Rolling on the ground without slipping: v_x = omega_y R, v_y = -omega_x R,
+    # which holds only if the spin is in the world frame as the ball turns.
+    assert np.corrcoef(velocities[:, 0], spins[:, 1] * radius)[0, 1] > 0.9
+    assert np.corrcoef(velocities[:, 1], -spins[:, 0] * radius)[0, 1] > 0.9
 
 
 def test_offsets_and_goals_act_through_the_guard():

@@ -4,7 +4,9 @@ columns, the same records `scarab sweep` writes; the report as `scarab
 report` makes it."""
 import json
 import os
+import signal
 import subprocess
+import time
 
 import numpy as np
 import pytest
@@ -75,11 +77,24 @@ def test_a_sweep_resumes_and_its_table_holds_the_records_columns(tmp_path):
     one = scarab.run(e.scenario("uneven", 1002))
     record = next(r for r in second.records if r["id"] == "uneven#1002")
     assert without_wall_time(one.record) == {**without_wall_time(record), "id": "", "condition_name": ""}
+    # The same conditions built again (their own seeds differ, and are not
+    # used): the sweep resumes, nothing runs again.
+    rebuilt = []
+    for terrain, seed in (("flat", 5), ("uneven", 6)):
+        s = scarab.Scenario()
+        s.trial.time_limit_s = 0.8
+        s.world.terrain = terrain
+        s.seed = seed
+        rebuilt.append(s)
+    again = scarab.sweep(scarab.Experiment.of(rebuilt, names=["flat", "uneven"], trials=2, first_seed=1001), out=out)
+    assert (again.skipped, again.ran) == (4, 0)
     back = scarab.load_sweep(out)
     assert by_id(back.records) == by_id(second.records) and back.ran == 0
-    columns = scarab.records_table([one.record, one.record])
-    assert columns["seed"].tolist() == [1002.0, 1002.0]
-    with pytest.raises(RuntimeError, match="different experiment"):
+    columns = scarab.records_table([one.record, {**one.record, "ball_distance_m": float("nan")}])
+    assert columns["seed"].tolist() == [1002.0, 1002.0] and np.isnan(columns["ball_distance_m"][1])
+    with pytest.raises(TypeError, match=r"records\[0\]\.x"):
+        scarab.records_table([{"x": object()}])
+    with pytest.raises(scarab.ConfigError, match="different experiment"):
         scarab.sweep(scarab.Experiment.of(scenarios[:1], trials=1, first_seed=1001), out=out)
 
 
@@ -97,6 +112,11 @@ def test_bad_sweeps_raise_named_errors(tmp_path):
         scarab.Experiment(str(tmp_path / "missing.yaml"))
     with pytest.raises(ValueError, match="jobs"):
         scarab.sweep(scarab.Experiment.of([s]), out=str(tmp_path / "x"), jobs=-1)
+    e = scarab.Experiment.of([s], first_seed=2147483647)
+    with pytest.raises(scarab.ConfigError, match="first_seed"):
+        e.trials = 5
+    with pytest.raises(scarab.ConfigError, match="seed"):
+        e.scenario("scenario-1", -5)
     with pytest.raises(scarab.ConfigError, match="experiment.yaml"):
         scarab.load_sweep(str(tmp_path / "nothing"))
     with pytest.raises(scarab.UsageError, match="no experiment.yaml"):
@@ -113,3 +133,32 @@ def test_the_report_from_python(tmp_path):
     for name in ("index.html", "report.md"):
         assert os.path.getsize(os.path.join(out, "report", name)) > 0
     assert os.path.exists(os.path.join(out, "report", "trial", "result.json"))
+
+
+INTERRUPTED = """
+import sys, scarab
+s = scarab.Scenario()
+s.trial.time_limit_s = 1.0
+e = scarab.Experiment.of([s], trials=40, first_seed=1001)
+try:
+    scarab.sweep(e, out=sys.argv[1], jobs=1)
+except KeyboardInterrupt:
+    print("interrupted")
+"""
+
+
+def test_ctrl_c_stops_a_sweep_that_then_resumes(tmp_path):
+    out = tmp_path / "sweep"
+    proc = subprocess.Popen(["/usr/bin/python3", "-c", INTERRUPTED, str(out)], stdout=subprocess.PIPE, text=True,
+                            env=dict(os.environ))
+    log = out / "trials.jsonl"
+    while not (log.exists() and log.read_text().count("\n") >= 2):  # two trials done: it runs
+        assert proc.poll() is None, "the sweep ended before it was interrupted"
+        time.sleep(0.05)
+    proc.send_signal(signal.SIGINT)
+    stdout, _ = proc.communicate(timeout=30)  # the trial under way finishes, no other begins
+    assert "interrupted" in stdout
+    done = log.read_text().count("\n")
+    assert 2 <= done < 40
+    back = scarab.load_sweep(str(out))
+    assert len(back.records) == done and not back.damaged_lines

@@ -14,7 +14,9 @@ def _describe(field):
     """A field's docstring: its key, kind, unit and allowed values."""
     kind = field["kind"]
     unit = f" ({field['unit']})" if field.get("unit") else ""
-    if kind in ("number", "integer"):
+    if kind == "integer":
+        allowed = f"{int(field['min'])} to {int(field['max'])}"
+    elif kind == "number":
         allowed = f"{field['min']:g} to {field['max']:g}"
     elif kind == "vector":
         allowed = f"each element {field['min']:g} to {field['max']:g}"
