@@ -187,7 +187,7 @@ Command add_paper_command(CLI::App& app) {
       ->check(CLI::Range(0L, experiments::kMaxSeed))
       ->capture_default_str();
   cmd->add_option("--jobs", o->jobs, "Threads (default: every core, shared among local MPI ranks)")
-      ->check(CLI::Range(1, 1024));
+      ->check(CLI::Range(1, experiments::kMaxSweepJobs));
   cmd->add_option("--shard", o->shard, "Run only shard I of N (0 <= I < N) of each experiment");
   cmd->add_option("--set", o->set, "KEY=VALUE for every trial, e.g. trial.time_limit_s=20 (repeatable)");
   cmd->add_option("--figure2", o->figure2, "Fig. 2's experiment file")->check(CLI::ExistingFile)->capture_default_str();

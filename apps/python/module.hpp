@@ -33,6 +33,10 @@ void set_seed(ex::Scenario& s, const py::handle& seed);
 py::object from_json(const nlohmann::json& j);
 nlohmann::json to_json(const py::handle& value, const std::string& key);
 
+/// An int argument of any size within [min, max]: TypeError for anything but
+/// an int, config::ConfigError naming `name` and the range otherwise.
+long long int_argument(const py::handle& value, const std::string& name, long long min, long long max);
+
 /// A text file's content; config::ConfigError naming it and `what` if it
 /// cannot be read.
 std::string read_text_file(const std::string& path, const std::string& what);

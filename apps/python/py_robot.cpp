@@ -15,13 +15,16 @@
 namespace scarab::python {
 namespace {
 
+constexpr long kMaxWireBaud = 4000000;  // the XM430's fastest rate, baud
+
 /// The bus emulator of `scarab robot emulate`: the robot file's servos on a
 /// pseudo-terminal, served from a thread while the object lives.
 class BusEmulator {
  public:
-  BusEmulator(const ex::Scenario& scenario, long wire_baud) {
-    if (wire_baud < 0) throw py::value_error("wire_baud: " + std::to_string(wire_baud) + " (allowed: 0 or more)");
-    bus_ = std::make_unique<scarab::hw::PtyBusEmulator>(wire_baud);
+  BusEmulator(const ex::Scenario& scenario, const py::handle& wire_baud) {
+    // 0: no wire delay; else a Dynamixel rate's delays.
+    bus_ = std::make_unique<scarab::hw::PtyBusEmulator>(
+        static_cast<long>(int_argument(wire_baud, "wire_baud", 0, kMaxWireBaud)));
     bus_->with([&](scarab::hw::BusEmulator& e) {
       scarab::hw::add_robot_servos(e, scenario.robot);
       return 0;
@@ -114,7 +117,7 @@ void bind_robot(py::module_& m) {
   py::class_<BusEmulator>(m, "BusEmulator",
                           "`scarab robot emulate`: the robot file's servos (XM430, Protocol 2.0) on a "
                           "pseudo-terminal, to try the hardware path without a robot. A context manager.")
-      .def(py::init<const ex::Scenario&, long>(), py::arg("scenario"), py::arg("wire_baud") = 0)
+      .def(py::init<const ex::Scenario&, const py::handle&>(), py::arg("scenario"), py::arg("wire_baud") = py::int_(0))
       .def_property_readonly("device", &BusEmulator::device, "The device to open, e.g. /dev/pts/7.")
       .def("close", &BusEmulator::close)
       .def("__enter__", [](BusEmulator& b) -> BusEmulator& { return b; }, py::return_value_policy::reference)

@@ -103,7 +103,17 @@ py::object lookup(const ex::Scenario& s, const std::string& key) {
 /// leaves the scenario as it was.
 void set_override(ex::Scenario& s, const std::string& key, const py::handle& value) {
   ex::Scenario changed = s;
-  ex::apply_override(changed, key + "=" + override_text(value));
+  const std::string assignment = key + "=" + override_text(value);
+  try {
+    ex::apply_override(changed, assignment);
+  } catch (const scarab::config::ConfigError& e) {
+    // The command line's message begins "--set KEY=VALUE: "; from Python
+    // the field and its range follow "Scenario.set: ".
+    const std::string prefix = "--set " + assignment + ": ";
+    const std::string message = e.what();
+    if (message.rfind(prefix, 0) != 0) throw;
+    throw scarab::config::ConfigError("Scenario.set: " + message.substr(prefix.size()));
+  }
   s = std::move(changed);
 }
 

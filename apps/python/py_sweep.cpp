@@ -6,6 +6,7 @@
 #include <chrono>
 #include <exception>
 #include <map>
+#include <memory>
 #include <string>
 #include <thread>
 #include <vector>
@@ -128,13 +129,13 @@ constexpr auto kSignalPollPeriod = std::chrono::milliseconds(100);
 
 /// run_sweep on a worker thread while this one, holding the GIL only to
 /// look, polls Python's signals: Ctrl-C stops the sweep (the trials under
-/// way finish and are kept, so it resumes) and raises KeyboardInterrupt.
+/// way finish and are kept, so it resumes) and raises KeyboardInterrupt
+/// once they have. Only the main thread sees Ctrl-C (Python's rule).
 ex::SweepReport interruptible_sweep(const ex::Experiment& e, const std::string& out, ex::SweepOptions options) {
   std::atomic<bool> stop{false}, done{false};
   options.stop = &stop;
   ex::SweepReport report;
   std::exception_ptr error;
-  bool interrupted = false;
   std::thread worker;
   {
     py::gil_scoped_release free_python;
@@ -147,43 +148,46 @@ ex::SweepReport interruptible_sweep(const ex::Experiment& e, const std::string& 
       done = true;
     });
   }
+  std::unique_ptr<py::error_already_set> interrupt;  // KeyboardInterrupt, taken off Python's indicator
   while (!done) {
     {
       py::gil_scoped_release free_python;
       std::this_thread::sleep_for(kSignalPollPeriod);
     }
-    if (!interrupted && PyErr_CheckSignals() != 0) {
-      interrupted = true;  // the Python error stays set until we raise it
+    if (!interrupt && !done && PyErr_CheckSignals() != 0) {
+      interrupt = std::make_unique<py::error_already_set>();
       stop = true;
+      py::print("scarab.sweep: stopping once the trials under way are done (they are kept; it resumes)",
+                py::arg("file") = py::module_::import("sys").attr("stderr"));
     }
   }
   {
     py::gil_scoped_release free_python;
     worker.join();
+    if (!error) ex::write_summary(e, out);  // also after a stop: summary.json is the directory's as it stands
   }
-  if (interrupted) throw py::error_already_set();
-  if (error) std::rethrow_exception(error);
+  if (error) std::rethrow_exception(error);  // the sweep's own error says more than the interrupt
+  if (interrupt) throw *interrupt;
   return report;
 }
 
 /// `scarab sweep`: this process's unfinished trials of the experiment into
 /// out (trials.jsonl, experiment.yaml, summary.json) on `jobs` threads (0:
 /// every core); what is already there is kept and not run again.
-Sweep run_sweep(const ex::Experiment& e, const std::string& out, int jobs, bool progress) {
-  if (jobs < 0 || jobs > ex::kMaxSweepJobs) {
-    throw py::value_error("jobs: " + std::to_string(jobs) + " (allowed: 0 for every core, or 1 to " +
-                          std::to_string(ex::kMaxSweepJobs) + ")");
-  }
+Sweep run_sweep(const ex::Experiment& e, const std::string& out, const py::handle& jobs_argument, bool progress) {
+  // 0: every core.
+  const auto jobs = static_cast<int>(int_argument(jobs_argument, "jobs", 0, ex::kMaxSweepJobs));
   ex::SweepOptions options;
   options.jobs = jobs > 0 ? jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   options.progress = progress;
-  const ex::SweepReport report = interruptible_sweep(e, out, options);
-  Json summary;
+  const ex::Experiment fixed = e;  // the caller's object may change in another thread meanwhile
+  const ex::SweepReport report = interruptible_sweep(fixed, out, options);
   ex::TrialLog::Contents contents;
+  Json summary;
   {
     py::gil_scoped_release free_python;
-    summary = ex::write_summary(e, out);
     contents = ex::TrialLog(out + "/trials.jsonl").read();
+    summary = ex::summarize(fixed, contents.records);
   }
   Sweep s = sweep_of(out, contents, summary);
   s.planned = report.planned;
@@ -200,11 +204,19 @@ Sweep load_sweep(const std::string& out) {
   return sweep_of(out, contents, ex::summarize(e, contents.records));
 }
 
-ex::Scenario condition_scenario(const ex::Experiment& e, const std::string& condition, long seed) {
+ex::Scenario condition_scenario(const ex::Experiment& e, const std::string& condition, const py::handle& seed) {
+  const long checked = static_cast<long>(int_argument(seed, "seed", 0, ex::kMaxSeed));
   for (std::size_t c = 0; c < e.conditions.size(); ++c) {
-    if (e.conditions[c].name == condition) return ex::scenario_for(e, {c, seed});
+    if (e.conditions[c].name == condition) return ex::scenario_for(e, {c, checked});
   }
   throw py::key_error("no condition '" + condition + "' (Experiment.conditions lists them)");
+}
+
+ex::Experiment experiment_of(const std::vector<ex::Scenario>& scenarios, const std::vector<std::string>& names,
+                             const py::handle& trials, const py::handle& first_seed, const std::string& name) {
+  return ex::experiment_of_scenarios(scenarios, names,
+                                     static_cast<int>(int_argument(trials, "trials", 1, ex::kMaxTrialsPerCondition)),
+                                     static_cast<long>(int_argument(first_seed, "first_seed", 0, ex::kMaxSeed)), name);
 }
 
 std::vector<std::string> condition_names(const ex::Experiment& e) {
@@ -219,14 +231,15 @@ void bind_experiment(py::module_& m) {
                              "(configs/experiments/*.yaml) or from scenarios (Experiment.of).")
       .def(py::init(&ex::load_experiment), py::arg("file"),
            "Reads an experiment file; every condition is resolved at once (ConfigError naming the file and key).")
-      .def_static("of", &ex::experiment_of_scenarios, py::arg("scenarios"), py::arg("names") = std::vector<std::string>{},
+      .def_static("of", &experiment_of, py::arg("scenarios"), py::arg("names") = std::vector<std::string>{},
                   py::arg("trials") = 1, py::arg("first_seed") = 1, py::arg("name") = "python",
                   "One condition per scenario (named by names, default scenario-1, ...), each run at seeds "
                   "first_seed .. first_seed + trials - 1 (the scenarios' own seeds are not used).")
       .def_readonly("name", &ex::Experiment::name)
       .def_property(
           "trials", [](const ex::Experiment& e) { return e.trials; },
-          [](ex::Experiment& e, int trials) {
+          [](ex::Experiment& e, const py::handle& value) {
+            const auto trials = static_cast<int>(int_argument(value, "trials", 1, ex::kMaxTrialsPerCondition));
             ex::check_trial_seeds(trials, e.first_seed, "experiment " + e.name);
             e.trials = trials;
           },
@@ -253,7 +266,8 @@ void bind_sweep(py::module_& m) {
       .def_readonly("skipped", &Sweep::skipped, "Trials already in the directory, not run again.")
       .def_readonly("ran", &Sweep::ran, "Trials this call ran.")
       .def_readonly("damaged_lines", &Sweep::damaged_lines, "trials.jsonl's lines that were not whole records.");
-  m.def("sweep", &run_sweep, py::arg("experiment"), py::arg("out"), py::arg("jobs") = 0, py::arg("progress") = false,
+  m.def("sweep", &run_sweep, py::arg("experiment"), py::arg("out"), py::arg("jobs") = py::int_(0),
+        py::arg("progress") = false,
         "Runs the experiment's unfinished trials into out on jobs threads (0: every core), as `scarab sweep "
         "FILE --out DIR --jobs N` does: an interrupted sweep resumes (Ctrl-C lets the trials under way finish and "
         "raises KeyboardInterrupt), a directory of another experiment is refused (ConfigError).");

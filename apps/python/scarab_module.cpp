@@ -63,6 +63,19 @@ nlohmann::json to_json(const py::handle& value, const std::string& key) {
                        py::str(value.get_type()).cast<std::string>());
 }
 
+long long int_argument(const py::handle& value, const std::string& name, long long min, long long max) {
+  if (!py::isinstance<py::int_>(value) || py::isinstance<py::bool_>(value)) {
+    throw py::type_error(name + ": an int, not " + py::str(value.get_type()).cast<std::string>());
+  }
+  const py::int_ number = py::reinterpret_borrow<py::int_>(value);
+  const bool within = number >= py::int_(min) && number <= py::int_(max);  // Python's comparison: any size
+  if (!within) {
+    throw scarab::config::ConfigError(name + ": " + py::str(value).cast<std::string>() + " (allowed: " +
+                                      std::to_string(min) + " to " + std::to_string(max) + ")");
+  }
+  return number.cast<long long>();
+}
+
 std::string read_text_file(const std::string& path, const std::string& what) {
   std::ifstream in(path);
   if (!in) throw scarab::config::ConfigError(path + ": cannot read " + what);

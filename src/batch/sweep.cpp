@@ -1,6 +1,7 @@
 #include "batch/sweep.hpp"
 
 #include <fcntl.h>
+#include <cerrno>
 #include <sys/file.h>
 #include <unistd.h>
 
@@ -158,6 +159,7 @@ Experiment experiment_from_yaml(const std::string& text, const std::string& sour
     e.trials = doc["trials"].as<int>();
     e.first_seed = doc["first_seed"].as<long>();
     for (const auto& o : doc["set"]) e.base.push_back(o.as<std::string>());
+    check_trial_seeds(e.trials, e.first_seed, source);
     for (const auto& c : doc["conditions"]) {
       ExperimentCondition cond{c["name"].as<std::string>(), {}, {}};
       for (const auto& o : c["set"]) cond.overrides.push_back(o.as<std::string>());
@@ -285,7 +287,11 @@ void TrialLog::append(const TrialRecord& record) const {
   const std::string line = record_to_json(record).dump() + "\n";
   const int fd = ::open(path_.c_str(), O_RDWR | O_CREAT | O_APPEND, 0644);
   if (fd < 0) throw std::runtime_error(path_ + ": cannot open for appending");
-  if (::flock(fd, LOCK_EX) != 0) {
+  int locked = -1;
+  do {
+    locked = ::flock(fd, LOCK_EX);
+  } while (locked != 0 && errno == EINTR);  // a signal (Ctrl-C in Python) while waiting: the record is still kept
+  if (locked != 0) {
     ::close(fd);
     throw std::runtime_error(path_ + ": cannot lock");
   }
@@ -474,7 +480,7 @@ SweepReport run_sweep(const Experiment& e, const std::string& out_dir, const Swe
       std::lock_guard<std::mutex> lock(print_mutex);
       std::fprintf(stderr, "\r%d/%zu trials done, %d successes, %.0f s elapsed, about %.0f s left   ", n,
                    todo.size(), s, elapsed, left);
-      if (n == static_cast<int>(todo.size())) std::fputc('\n', stderr);
+      if (n == static_cast<int>(todo.size()) || (o.stop && o.stop->load())) std::fputc('\n', stderr);
       std::fflush(stderr);
     }
   };

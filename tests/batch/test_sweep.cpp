@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "config/yaml_io.hpp"
+#include "support/temp_dir.hpp"
 
 namespace scarab::experiments {
 namespace {
@@ -50,6 +51,31 @@ TEST(ExperimentOfScenarios, RefusesWhatCannotBeASweep) {
   EXPECT_THROW(experiment_of_scenarios(s, {}, 0, 1, "x"), config::ConfigError);
   EXPECT_THROW(experiment_of_scenarios(s, {}, 2, kMaxSeed, "x"), config::ConfigError);
   EXPECT_NO_THROW(experiment_of_scenarios(s, {}, 1, kMaxSeed, "x"));
+}
+
+TEST(CheckTrialSeeds, KeepsEveryTrialsSeedInRange) {
+  EXPECT_NO_THROW(check_trial_seeds(1, kMaxSeed, "x"));
+  EXPECT_NO_THROW(check_trial_seeds(kMaxTrialsPerCondition, 0, "x"));
+  EXPECT_THROW(check_trial_seeds(2, kMaxSeed, "x"), config::ConfigError);
+  EXPECT_THROW(check_trial_seeds(0, 1, "x"), config::ConfigError);
+  EXPECT_THROW(check_trial_seeds(kMaxTrialsPerCondition + 1, 1, "x"), config::ConfigError);
+  EXPECT_THROW(check_trial_seeds(1, -1, "x"), config::ConfigError);
+  const Experiment e = experiment_of_scenarios(two_scenarios(), {}, 1, 1, "x");
+  EXPECT_THROW(scenario_for(e, {0, -1}), config::ConfigError);
+  EXPECT_THROW(scenario_for(e, {0, kMaxSeed + 1}), config::ConfigError);
+}
+
+TEST(RunSweep, AStopBeforeTheFirstTrialRunsNoneAndKeepsThePlan) {
+  const auto dir = scarab::testing::make_temp_dir();
+  const Experiment e = experiment_of_scenarios(two_scenarios(), {}, 2, 1001, "x");
+  const std::atomic<bool> stop{true};
+  SweepOptions options;
+  options.stop = &stop;
+  const SweepReport report = run_sweep(e, dir.string(), options);
+  EXPECT_EQ(report.planned, 4);
+  EXPECT_EQ(report.skipped, 0);
+  EXPECT_EQ(report.ran, 0);
+  EXPECT_TRUE(TrialLog(dir.string() + "/trials.jsonl").read().records.empty());
 }
 
 }  // namespace

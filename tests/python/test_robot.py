@@ -4,6 +4,7 @@ import json
 import os
 import signal
 import subprocess
+import sys
 
 import pytest
 
@@ -39,10 +40,32 @@ def test_bad_robot_input_raises_before_anything_moves(tmp_path):
         wrong_baud.robot.baud = 230400  # within the field's range, not a Dynamixel rate
         with pytest.raises(scarab.ConfigError, match="not a Dynamixel rate"):
             scarab.robot_run(wrong_baud, port=bus.device, task="pose", dry_run=True)
-    assert signal.getsignal(signal.SIGINT) is signal.default_int_handler  # Python's handler is back
-    with pytest.raises(scarab.ConfigError):
-        scarab.robot_run(s, port="/dev/no-such-port", imu="udp:5999", duration_s=1, dry_run=True)
     closed = scarab.BusEmulator(s)
     closed.close()
     with pytest.raises(ValueError, match="closed"):
         closed.device
+
+
+HANDLER_COMES_BACK = """
+import os, signal, time, scarab
+s = scarab.Scenario()
+s.robot.baud = 230400
+with scarab.BusEmulator(s) as bus:
+    try:
+        scarab.robot_run(s, port=bus.device, task="pose", dry_run=True)
+    except scarab.ConfigError:
+        pass
+try:
+    os.kill(os.getpid(), signal.SIGINT)
+    time.sleep(1)  # the signal reaches Python between bytecodes
+except KeyboardInterrupt:
+    print("Python's handler")
+"""
+
+
+def test_pythons_sigint_handler_comes_back_after_a_session():
+    # A fresh interpreter with SIGINT as a terminal gives it (this process
+    # may have been started with it ignored).
+    out = subprocess.run([sys.executable, "-c", HANDLER_COMES_BACK], capture_output=True, text=True, timeout=60,
+                         preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
+    assert "Python's handler" in out.stdout, out.stderr

@@ -196,9 +196,10 @@ def test_the_balls_velocities_are_its_motions_in_the_world_frame():
     moved = np.diff(positions[:, 0]) / dt
     assert np.corrcoef(moved, velocities[1:, 0])[0, 1] > 0.9
     # Rolling on the ground without slipping: v_x = omega_y R, v_y = -omega_x R,
-    # which holds only if the spin is in the world frame as the ball turns.
-    assert np.corrcoef(velocities[:, 0], spins[:, 1] * radius)[0, 1] > 0.9
-    assert np.corrcoef(velocities[:, 1], -spins[:, 0] * radius)[0, 1] > 0.9
+    # which holds only if the spin is in the world frame as the ball turns
+    # (the ball's own frame's spin misses it by 0.02-0.09 m/s rms, seed 1001).
+    rolling_error = np.hstack([velocities[:, 0] - spins[:, 1] * radius, velocities[:, 1] + spins[:, 0] * radius])
+    assert np.sqrt(np.mean(rolling_error ** 2)) < 0.012
 
 
 def test_offsets_and_goals_act_through_the_guard():

@@ -6,6 +6,7 @@ import json
 import os
 import signal
 import subprocess
+import sys
 import time
 
 import numpy as np
@@ -104,19 +105,27 @@ def test_bad_sweeps_raise_named_errors(tmp_path):
         scarab.Experiment.of([s, s], names=["a", "a"])
     with pytest.raises(scarab.ConfigError, match="one name per scenario"):
         scarab.Experiment.of([s, s], names=["a"])
-    with pytest.raises(scarab.ConfigError, match="trials 0"):
+    with pytest.raises(scarab.ConfigError, match=r"trials: 0 \(allowed: 1 to 100000\)"):
         scarab.Experiment.of([s], trials=0)
     with pytest.raises(scarab.ConfigError, match="first_seed"):
         scarab.Experiment.of([s], first_seed=-3)
     with pytest.raises(scarab.ConfigError, match="cannot open"):
         scarab.Experiment(str(tmp_path / "missing.yaml"))
-    with pytest.raises(ValueError, match="jobs"):
+    with pytest.raises(scarab.ConfigError, match=r"jobs: -1 \(allowed: 0 to 1024\)"):
         scarab.sweep(scarab.Experiment.of([s]), out=str(tmp_path / "x"), jobs=-1)
     e = scarab.Experiment.of([s], first_seed=2147483647)
     with pytest.raises(scarab.ConfigError, match="first_seed"):
         e.trials = 5
-    with pytest.raises(scarab.ConfigError, match="seed"):
+    with pytest.raises(scarab.ConfigError, match=r"seed: -5 \(allowed: 0 to 2147483647\)"):
         e.scenario("scenario-1", -5)
+    with pytest.raises(scarab.ConfigError, match="seed: 1180591620717411303424"):
+        e.scenario("scenario-1", 2 ** 70)
+    with pytest.raises(scarab.ConfigError, match="first_seed"):
+        scarab.Experiment.of([s], first_seed=2 ** 70)
+    with pytest.raises(scarab.ConfigError, match="trials"):
+        e.trials = 2 ** 40
+    with pytest.raises(scarab.ConfigError, match="jobs"):
+        scarab.sweep(scarab.Experiment.of([s]), out=str(tmp_path / "y"), jobs=2 ** 70)
     with pytest.raises(scarab.ConfigError, match="experiment.yaml"):
         scarab.load_sweep(str(tmp_path / "nothing"))
     with pytest.raises(scarab.UsageError, match="no experiment.yaml"):
@@ -139,26 +148,36 @@ INTERRUPTED = """
 import sys, scarab
 s = scarab.Scenario()
 s.trial.time_limit_s = 1.0
-e = scarab.Experiment.of([s], trials=40, first_seed=1001)
+e = scarab.Experiment.of([s], trials=200, first_seed=1001)
 try:
     scarab.sweep(e, out=sys.argv[1], jobs=1)
 except KeyboardInterrupt:
     print("interrupted")
 """
+SWEEP_STARTS_WITHIN_S = 120
 
 
 def test_ctrl_c_stops_a_sweep_that_then_resumes(tmp_path):
     out = tmp_path / "sweep"
-    proc = subprocess.Popen(["/usr/bin/python3", "-c", INTERRUPTED, str(out)], stdout=subprocess.PIPE, text=True,
-                            env=dict(os.environ))
+    # SIGINT as a terminal gives it: a parent that ignores it (a background
+    # job, some CI runners) would pass that on.
+    proc = subprocess.Popen([sys.executable, "-c", INTERRUPTED, str(out)], stdout=subprocess.PIPE,
+                            stderr=subprocess.PIPE, text=True, env=dict(os.environ),
+                            preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
     log = out / "trials.jsonl"
+    deadline = time.monotonic() + SWEEP_STARTS_WITHIN_S
     while not (log.exists() and log.read_text().count("\n") >= 2):  # two trials done: it runs
         assert proc.poll() is None, "the sweep ended before it was interrupted"
+        assert time.monotonic() < deadline, "no trial finished"
         time.sleep(0.05)
     proc.send_signal(signal.SIGINT)
-    stdout, _ = proc.communicate(timeout=30)  # the trial under way finishes, no other begins
-    assert "interrupted" in stdout
+    stdout, stderr = proc.communicate(timeout=60)  # the trial under way finishes, no other begins
+    assert "interrupted" in stdout and "stopping once the trials under way are done" in stderr
     done = log.read_text().count("\n")
-    assert 2 <= done < 40
+    assert 2 <= done < 200
     back = scarab.load_sweep(str(out))
     assert len(back.records) == done and not back.damaged_lines
+    s = scarab.Scenario()
+    s.trial.time_limit_s = 1.0
+    resumed = scarab.sweep(scarab.Experiment.of([s], trials=done + 1, first_seed=1001), out=str(out), jobs=1)
+    assert (resumed.skipped, resumed.ran) == (done, 1)
