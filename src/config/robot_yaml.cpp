@@ -1,5 +1,7 @@
 #include "config/robot_yaml.hpp"
 
+#include <algorithm>
+
 #include "config/builtin_files.hpp"
 #include "config/yaml_io.hpp"
 
@@ -25,6 +27,34 @@ void check(const RobotDescription& robot, const std::string& source) {
   }
 }
 
+/// Each leg the document adds (not in `before`) names its three servos:
+/// without them it would run on default servos, and validate() could say
+/// only that their IDs repeat.
+void check_new_legs_have_joints(const YAML::Node& document, const RobotDescription& robot,
+                                const RobotDescription& before, const std::string& source) {
+  const YAML::Node joints = document["robot"] ? document["robot"]["joints"] : YAML::Node();
+  for (const LegSpec& leg : robot.legs) {
+    const bool known = std::any_of(before.legs.begin(), before.legs.end(),
+                                   [&](const LegSpec& b) { return b.name == leg.name; });
+    if (known || leg.name == "body") continue;
+    for (Joint joint : kAllJoints) {
+      if (!joints || !joints[leg.name] || !joints[leg.name][std::string(name(joint))]) {
+        throw ConfigError(source + ": robot.joints." + leg.name + "." + std::string(name(joint)) +
+                          ": missing (each leg in legs: lists its BC, CF and FT servos under joints:)");
+      }
+    }
+  }
+}
+
+void read_whole_or_over(const YAML::Node& document, const std::string& source, RobotDescription& robot) {
+  const RobotDescription before = robot;
+  read_section(document, source, "robot", robot, /*strict_top_level=*/true);
+  // The legs themselves first: a leg's joints are keyed by its valid name.
+  if (const std::string problem = validate_legs(robot); !problem.empty()) throw ConfigError(source + ": robot." + problem);
+  check_new_legs_have_joints(document, robot, before, source);
+  check(robot, source);
+}
+
 }  // namespace
 
 void read_robot_text(const std::string& text, const std::string& source, RobotDescription& robot) {
@@ -35,21 +65,18 @@ void read_robot_text(const std::string& text, const std::string& source, RobotDe
     throw ConfigError(source + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1) +
                       ": malformed YAML: " + e.msg);
   }
-  read_section(document, source, "robot", robot, /*strict_top_level=*/true);
-  check(robot, source);
+  read_whole_or_over(document, source, robot);
 }
 
 RobotDescription load_robot_file(const std::string& path) {
   RobotDescription robot;
-  read_section(load_yaml_file(path), path, "robot", robot, /*strict_top_level=*/true);
-  check(robot, path);
+  read_whole_or_over(load_yaml_file(path), path, robot);
   return robot;
 }
 
 RobotDescription load_robot_description(const std::string& path, const RobotDescription& base) {
   RobotDescription robot = base;
-  read_section(load_yaml_file(path), path, "robot", robot, /*strict_top_level=*/true);
-  check(robot, path);
+  read_whole_or_over(load_yaml_file(path), path, robot);
   return robot;
 }
 

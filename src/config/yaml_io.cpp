@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <set>
 #include <sstream>
 
 namespace scarab::config {
@@ -117,8 +118,12 @@ void YamlReader::text(std::string_view key, std::string& value) {
 
 void YamlReader::check_unknown_keys() const {
   const Frame& frame = frames_.back();
+  std::set<std::string> given;
   for (const auto& entry : frame.node) {
     const std::string key = entry.first.as<std::string>();
+    // YAML forbids a key twice in one mapping; yaml-cpp keeps both and
+    // reads the first, so the second would be lost without a word.
+    if (!given.insert(key).second) throw ConfigError(source_ + ": " + join(key) + ": given twice (each key once)");
     if (!frame.seen.count(key)) {
       std::string known;
       for (const auto& k : frame.seen) known += (known.empty() ? "" : ", ") + k;

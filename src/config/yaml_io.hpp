@@ -80,8 +80,12 @@ class YamlReader {
     YAML::Node child = enter(key);
     if (!child) return;
     if (!child.IsMap()) fail(key, "expected a mapping from names to entries");
+    std::set<std::string> in_this_file;
     for (const auto& entry : child) {
       const std::string name = entry.first.as<std::string>();
+      // YAML forbids a key twice in one mapping; yaml-cpp keeps both, and
+      // the second would silently change the first.
+      if (!in_this_file.insert(name).second) fail(key, "'" + name + "' given twice (each entry once)");
       auto it = std::find_if(items.begin(), items.end(), [&](const T& item) { return item.name == name; });
       if (it == items.end()) {
         items.emplace_back();

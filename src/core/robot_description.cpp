@@ -215,13 +215,15 @@ double clamp_to_limits(const ServoJoint& joint, double joint_rad) {
   return std::clamp(joint_rad, joint.min_rad, joint.max_rad);
 }
 
+std::string validate_legs(const RobotDescription& r) { return check_legs(r); }
+
 std::string validate(const RobotDescription& r) {
   std::map<int, std::string> owner;
   auto claim = [&](int id, const std::string& label) -> std::string {
     auto [it, fresh] = owner.emplace(id, label);
     return fresh ? "" : label + ".id: " + std::to_string(id) + " is also " + it->second + "'s servo";
   };
-  if (auto p = check_legs(r); !p.empty()) return p;
+  if (auto p = validate_legs(r); !p.empty()) return p;
   for (std::size_t k = 0; k < r.leg_joint_count(); ++k) {
     const std::string label = "joints." + leg_joint_label(r, k);
     if (auto p = check_joint(label, r.leg_servos[k]); !p.empty()) return p;

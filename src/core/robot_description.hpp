@@ -179,6 +179,10 @@ LegLayout leg_layout(const RobotDescription& robot);
 /// twice, a zero axis or quaternion, a foot or the missing mass on no body,
 /// a total mass the bodies outweigh.
 std::string validate(const RobotDescription& robot);
+/// The legs' part of validate(), first in it: 1..kMaxLegs legs, names of
+/// letters and digits, once each and not "body", phase groups 0, 1, ..
+/// without a gap, at most kMaxPhaseGroups.
+std::string validate_legs(const RobotDescription& robot);
 
 /// Sum of the bodies' masses, kg.
 double bodies_mass_kg(const RobotDescription& robot);

@@ -170,6 +170,9 @@ void write_trial_outputs(const std::string& dir, const TrialOutcome& o, double w
   write_timeseries_csv(dir + "/timeseries.csv", o);
 }
 
+/// The summary's labels ("result:    ") fill this many characters.
+constexpr std::size_t kSummaryLabelWidth = 11;
+
 std::string trial_summary(const TrialOutcome& o) {
   const TrialResult& r = o.result;
   const TrialCondition c = make_record(o, 0.0).condition;
@@ -187,7 +190,10 @@ std::string trial_summary(const TrialOutcome& o) {
   s << "result:    " << (r.success ? "SUCCESS" : "FAILED (" + name_of(r.failure) + ")");
   if (!r.failure_detail.empty()) s << " " << r.failure_detail;
   s << " after " << r.duration_s << " s\n";
-  s << (walking ? "body:      walked " : "ball:      rolled ") << (walking ? r.body_distance_m : r.ball_distance_m)
+  // The object by its name (a ball or a cylinder), in the labels' column.
+  const std::size_t label = c.object.size() + 1;  // "cylinder:"
+  const std::string rolled = (c.object + ":").append(label < kSummaryLabelWidth ? kSummaryLabelWidth - label : 1, ' ');
+  s << (walking ? "body:      walked " : rolled + "rolled ") << (walking ? r.body_distance_m : r.ball_distance_m)
     << " m at " << 100.0 * r.mean_speed_mps << " cm/s ("
     << r.mean_speed_mps / r.leg_length_m << " leg lengths/s), Froude " << std::setprecision(4) << r.froude
     << std::setprecision(2) << "\n";

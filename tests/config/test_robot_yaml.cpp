@@ -52,6 +52,31 @@ void expect_error(const std::string& text, const std::string& expected) {
   }
 }
 
+void expect_error_over(const RobotDescription& base, const std::string& text, const std::string& expected) {
+  const auto dir = testing::make_temp_dir();
+  testing::write_file(dir / "robot.yaml", text);
+  try {
+    load_robot_description((dir / "robot.yaml").string(), base);
+    FAIL() << "accepted: " << text;
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find(expected), std::string::npos) << e.what();
+  }
+}
+
+TEST(RobotYaml, ALegWithoutItsServosOrListedTwiceIsNamed) {
+  // A middle leg over the quadruped's four with no servos: the missing
+  // entry, not a repeated default ID, is the problem to name.
+  const RobotDescription quadruped = load_robot_file(SCARAB_SOURCE_DIR "/configs/robots/alpha-quadruped.yaml");
+  const std::string l2 = "robot:\n  legs:\n    L2: {side: left, role: middle, phase_group: 1, foot: L3_foot}\n";
+  expect_error_over(quadruped, l2, "robot.joints.L2.BC: missing");
+  expect_error_over(quadruped, l2 + "  joints:\n    L2:\n      BC: {id: 200}\n      CF: {id: 201}\n",
+                    "robot.joints.L2.FT: missing");
+  expect_error("robot:\n  joints:\n    L1:\n      BC: {id: 91}\n    L1:\n      CF: {id: 92}\n",
+               "robot.joints.L1: given twice");
+  expect_error("robot:\n  legs:\n    L1: {phase_group: 0}\n    L1: {phase_group: 1}\n",
+               "robot.legs: 'L1' given twice");
+}
+
 TEST(RobotYaml, BadFilesNameFileAndField) {
   expect_error("robot:\n  joints:\n    R1:\n      BC: {id: 51}\n", "robot.joints.R1.BC.id: 51 is also joints.L1.BC");
   expect_error("robot:\n  baud: 9000000\n", "robot.baud");
