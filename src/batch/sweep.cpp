@@ -105,6 +105,13 @@ Experiment load_experiment(const std::string& path) {
     if (!factor.second.IsMap() || factor.second.size() == 0) {
       throw ConfigError(path + ": factors." + fname + ": expected a mapping of levels");
     }
+    std::set<std::string> levels;
+    for (const auto& level : factor.second) {
+      // YAML forbids a key twice; yaml-cpp keeps both: two conditions of one name.
+      if (!levels.insert(level.first.as<std::string>()).second) {
+        throw ConfigError(path + ": factors." + fname + "." + level.first.as<std::string>() + ": given twice (each level once)");
+      }
+    }
     std::vector<ExperimentCondition> next;
     for (const auto& partial : conditions) {
       for (const auto& level : factor.second) {

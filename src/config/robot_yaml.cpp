@@ -27,35 +27,36 @@ void check(const RobotDescription& robot, const std::string& source) {
   }
 }
 
-/// Each leg the document adds (not in `before`) names its three servos:
-/// without them it would run on default servos, and validate() could say
-/// only that their IDs repeat.
-void check_new_legs_have_joints(const YAML::Node& document, const RobotDescription& robot,
-                                const RobotDescription& before, const std::string& source) {
-  const YAML::Node joints = document["robot"] ? document["robot"]["joints"] : YAML::Node();
-  for (const LegSpec& leg : robot.legs) {
-    const bool known = std::any_of(before.legs.begin(), before.legs.end(),
-                                   [&](const LegSpec& b) { return b.name == leg.name; });
-    if (known || leg.name == "body") continue;
-    for (Joint joint : kAllJoints) {
-      if (!joints || !joints[leg.name] || !joints[leg.name][std::string(name(joint))]) {
-        throw ConfigError(source + ": robot.joints." + leg.name + "." + std::string(name(joint)) +
-                          ": missing (each leg in legs: lists its BC, CF and FT servos under joints:)");
-      }
-    }
-  }
-}
-
 void read_whole_or_over(const YAML::Node& document, const std::string& source, RobotDescription& robot) {
   const RobotDescription before = robot;
   read_section(document, source, "robot", robot, /*strict_top_level=*/true);
   // The legs themselves first: a leg's joints are keyed by its valid name.
-  if (const std::string problem = validate_legs(robot); !problem.empty()) throw ConfigError(source + ": robot." + problem);
-  check_new_legs_have_joints(document, robot, before, source);
+  if (const std::string problem = validate_legs(robot); !problem.empty()) {
+    throw ConfigError(source + ": robot." + problem);
+  }
+  check_new_legs_have_joints(document["robot"], robot, before, source);
   check(robot, source);
 }
 
 }  // namespace
+
+void check_new_legs_have_joints(const YAML::Node& robot_node, const RobotDescription& robot,
+                                const RobotDescription& before, const std::string& source) {
+  const YAML::Node joints = robot_node ? robot_node["joints"] : YAML::Node();
+  for (const LegSpec& leg : robot.legs) {
+    const bool known = std::any_of(before.legs.begin(), before.legs.end(),
+                                   [&](const LegSpec& b) { return b.name == leg.name; });
+    if (known) continue;
+    for (Joint joint : kAllJoints) {
+      const std::string joint_name(name(joint));
+      // Its ID at least: a servo without one would be a default servo.
+      if (!joints || !joints[leg.name] || !joints[leg.name][joint_name] || !joints[leg.name][joint_name]["id"]) {
+        throw ConfigError(source + ": robot.joints." + leg.name + "." + joint_name +
+                          ": missing (each leg in legs: lists its BC, CF and FT servos, with their ids, under joints:)");
+      }
+    }
+  }
+}
 
 void read_robot_text(const std::string& text, const std::string& source, RobotDescription& robot) {
   YAML::Node document;

@@ -170,8 +170,96 @@ void write_trial_outputs(const std::string& dir, const TrialOutcome& o, double w
   write_timeseries_csv(dir + "/timeseries.csv", o);
 }
 
+namespace {
+
 /// The summary's labels ("result:    ") fill this many characters.
 constexpr std::size_t kSummaryLabelWidth = 11;
+
+/// "word:" padded to the labels' column (one space at least).
+std::string label(std::string_view word) {
+  std::string text = std::string(word) + ":";
+  text.append(text.size() < kSummaryLabelWidth ? kSummaryLabelWidth - text.size() : 1, ' ');
+  return text;
+}
+
+/// The condition, the outcome and the distance.
+void summary_outcome(std::ostream& s, const TrialOutcome& o, const TrialCondition& c, bool walking) {
+  const TrialResult& r = o.result;
+  if (walking) {
+    s << label("task") << "walking, terrain " << c.terrain << ", legs " << c.legs << ", controller " << c.controller
+      << ", seed " << o.resolved.seed << "\n";
+  } else {
+    s << label("condition") << c.object << " " << c.ball << ", terrain " << c.terrain << ", legs " << c.legs
+      << ", controller " << c.controller << ", seed " << o.resolved.seed << "\n";
+  }
+  s << label("result") << (r.success ? "SUCCESS" : "FAILED (" + name_of(r.failure) + ")");
+  if (!r.failure_detail.empty()) s << " " << r.failure_detail;
+  s << " after " << r.duration_s << " s\n";
+  // The object by its name (a ball or a cylinder).
+  s << (walking ? label("body") + "walked " : label(c.object) + "rolled ")
+    << (walking ? r.body_distance_m : r.ball_distance_m) << " m at " << 100.0 * r.mean_speed_mps << " cm/s ("
+    << r.mean_speed_mps / r.leg_length_m << " leg lengths/s), Froude " << std::setprecision(4) << r.froude
+    << std::setprecision(2) << "\n";
+}
+
+/// The gait, its energy, ROC, the IMU's holds, the feet's strokes and loads.
+void summary_gait(std::ostream& s, const TrialOutcome& o) {
+  const TrialResult& r = o.result;
+  s.precision(1);
+  // One phase group standing: a tripod on ALPHA, a diagonal pair on a quadruped.
+  s << label("gait") << "one phase group standing (tripod) " << 100.0 * r.support.tripod << " %, atypical tripod "
+    << 100.0 * r.support.atypical_tripod << " %, other " << 100.0 * r.support.other << " %\n";
+  s.precision(2);
+  s << label("energy") << "cost of transport " << r.cost_of_transport << "\n";
+  s.precision(1);
+  s << label("ROC") << "roll control active " << 100.0 * r.roll_activation << " % of steps, pitch "
+    << 100.0 * r.pitch_activation << " %; theta_r = " << r.pitch_reference_deg << " deg\n";
+  if (r.imu_hold_steps > 0) s << label("IMU") << "the gait held for a silent IMU " << r.imu_hold_steps << " control steps\n";
+  if (o.resolved.world.object == sim::ObjectKind::Ball) {  // strokes against the ball's surface
+    s << label("feet") << "stance stroke / slip, cm/s:";
+    for (std::size_t l = 0; l < r.legs.size(); ++l) {
+      s << " " << r.legs[l].name << " " << 100.0 * r.stance_speed_mps[l] << "/" << 100.0 * r.slip_speed_mps[l];
+    }
+    s << "\n";
+  }
+  s << label("loads") << "on own support in commanded swing / stance, N:";
+  for (std::size_t l = 0; l < r.legs.size(); ++l) {
+    s << " " << r.legs[l].name << " " << r.loads.support_load_in_swing_n[l] << "/" << r.loads.support_load_in_stance_n[l];
+  }
+  s << "\n";
+}
+
+void summary_wall(std::ostream& s, const WallResult& w) {
+  s << label("wall") << "final yaw to the wall " << w.final_yaw_to_wall_deg << " deg; ";
+  if (!w.contact_time_s) {
+    s << "the ball never met the wall\n";
+    return;
+  }
+  s << "the ball met it at " << *w.contact_time_s << " s; "
+    << (w.parallel ? "parallel (heading averaged over " : "not parallel (heading averaged over ") << w.window_s
+    << " s within " << w.tolerance_deg << " deg)";
+  if (w.last_window_mean_deg) {
+    s << ", last window " << *w.last_window_mean_deg << " +- " << *w.last_window_spread_deg << " deg";
+  }
+  s << "; the old rule (" << w.hold_s << " s within the tolerance): "
+    << (w.parallel_by_hold ? "parallel" : "not parallel") << "\n";
+}
+
+/// What a failed trial ended on.
+void summary_signals(std::ostream& s, const FailureSignals& f, bool walking) {
+  if (walking) {
+    s << label("signals") << "roll " << f.end_roll_deg << " deg (max " << f.max_abs_roll_deg << "), pitch "
+      << f.pitch_change_deg << " deg from the standing pitch" << (f.body_on_ground ? ", body on the ground" : "")
+      << "\n";
+    return;
+  }
+  s << label("signals") << "ball ahead " << f.ball_ahead_m << " m, aside " << f.ball_aside_m << " m; roll "
+    << f.end_roll_deg << " deg (max " << f.max_abs_roll_deg << "), pitch " << f.pitch_change_deg
+    << " deg from theta_r; " << f.time_off_ball_s << " s off the ball"
+    << (f.body_on_ground ? ", body on the ground" : "") << "\n";
+}
+
+}  // namespace
 
 std::string trial_summary(const TrialOutcome& o) {
   const TrialResult& r = o.result;
@@ -180,71 +268,10 @@ std::string trial_summary(const TrialOutcome& o) {
   s.setf(std::ios::fixed);
   s.precision(2);
   const bool walking = o.resolved.task == TaskKind::Walking;
-  if (walking) {
-    s << "task:      walking, terrain " << c.terrain << ", legs " << c.legs << ", controller " << c.controller
-      << ", seed " << o.resolved.seed << "\n";
-  } else {
-    s << "condition: " << c.object << " " << c.ball << ", terrain " << c.terrain << ", legs " << c.legs << ", controller "
-      << c.controller << ", seed " << o.resolved.seed << "\n";
-  }
-  s << "result:    " << (r.success ? "SUCCESS" : "FAILED (" + name_of(r.failure) + ")");
-  if (!r.failure_detail.empty()) s << " " << r.failure_detail;
-  s << " after " << r.duration_s << " s\n";
-  // The object by its name (a ball or a cylinder), in the labels' column.
-  const std::size_t label = c.object.size() + 1;  // "cylinder:"
-  const std::string rolled = (c.object + ":").append(label < kSummaryLabelWidth ? kSummaryLabelWidth - label : 1, ' ');
-  s << (walking ? "body:      walked " : rolled + "rolled ") << (walking ? r.body_distance_m : r.ball_distance_m)
-    << " m at " << 100.0 * r.mean_speed_mps << " cm/s ("
-    << r.mean_speed_mps / r.leg_length_m << " leg lengths/s), Froude " << std::setprecision(4) << r.froude
-    << std::setprecision(2) << "\n";
-  s.precision(1);
-  // One phase group standing: a tripod on ALPHA, a diagonal pair on a quadruped.
-  s << "gait:      one phase group standing (tripod) " << 100.0 * r.support.tripod << " %, atypical tripod "
-    << 100.0 * r.support.atypical_tripod << " %, other " << 100.0 * r.support.other << " %\n";
-  s.precision(2);
-  s << "energy:    cost of transport " << r.cost_of_transport << "\n";
-  s.precision(1);
-  s << "ROC:       roll control active " << 100.0 * r.roll_activation << " % of steps, pitch "
-    << 100.0 * r.pitch_activation << " %; theta_r = " << r.pitch_reference_deg << " deg\n";
-  if (r.imu_hold_steps > 0) s << "IMU:       the gait held for a silent IMU " << r.imu_hold_steps << " control steps\n";
-  if (o.resolved.world.object == sim::ObjectKind::Ball) {  // strokes against the ball's surface
-    s << "feet:      stance stroke / slip, cm/s:";
-    for (std::size_t l = 0; l < r.legs.size(); ++l) {
-      s << " " << r.legs[l].name << " " << 100.0 * r.stance_speed_mps[l] << "/" << 100.0 * r.slip_speed_mps[l];
-    }
-    s << "\n";
-  }
-  s << "loads:     on own support in commanded swing / stance, N:";
-  for (std::size_t l = 0; l < r.legs.size(); ++l) {
-    s << " " << r.legs[l].name << " " << r.loads.support_load_in_swing_n[l] << "/" << r.loads.support_load_in_stance_n[l];
-  }
-  s << "\n";
-  if (r.wall) {
-    const WallResult& w = *r.wall;
-    s << "wall:      final yaw to the wall " << w.final_yaw_to_wall_deg << " deg; ";
-    if (!w.contact_time_s) {
-      s << "the ball never met the wall\n";
-    } else {
-      s << "the ball met it at " << *w.contact_time_s << " s; "
-        << (w.parallel ? "parallel (heading averaged over " : "not parallel (heading averaged over ") << w.window_s
-        << " s within " << w.tolerance_deg << " deg)";
-      if (w.last_window_mean_deg) {
-        s << ", last window " << *w.last_window_mean_deg << " +- " << *w.last_window_spread_deg << " deg";
-      }
-      s << "; the old rule (" << w.hold_s << " s within the tolerance): "
-        << (w.parallel_by_hold ? "parallel" : "not parallel") << "\n";
-    }
-  }
-  if (!r.success && walking) {
-    const FailureSignals& f = r.failure_signals;
-    s << "signals:   roll " << f.end_roll_deg << " deg (max " << f.max_abs_roll_deg << "), pitch " << f.pitch_change_deg
-      << " deg from the standing pitch" << (f.body_on_ground ? ", body on the ground" : "") << "\n";
-  } else if (!r.success) {
-    const FailureSignals& f = r.failure_signals;
-    s << "signals:   ball ahead " << f.ball_ahead_m << " m, aside " << f.ball_aside_m << " m; roll " << f.end_roll_deg
-      << " deg (max " << f.max_abs_roll_deg << "), pitch " << f.pitch_change_deg << " deg from theta_r; "
-      << f.time_off_ball_s << " s off the ball" << (f.body_on_ground ? ", body on the ground" : "") << "\n";
-  }
+  summary_outcome(s, o, c, walking);
+  summary_gait(s, o);
+  if (r.wall) summary_wall(s, *r.wall);
+  if (!r.success) summary_signals(s, r.failure_signals, walking);
   return s.str();
 }
 

@@ -9,6 +9,7 @@
 #include "core/controller.hpp"
 
 #include "config/controller_yaml.hpp"
+#include "config/robot_yaml.hpp"
 #include "config/yaml_io.hpp"
 #include "sim/model_builder.hpp"
 
@@ -90,7 +91,15 @@ void read_with_presets(const YAML::Node& doc, const std::string& source, Scenari
     reader.choice("ball", probe.ball_kind, sim::kBallKindNames);
     set_ball(s, probe.ball_kind);
   }
+  const RobotDescription robot_before = s.robot;
   config::read_document(doc, source, s);
+  if (doc.IsMap() && doc["robot"]) {
+    // The legs themselves first (their joints are keyed by their names).
+    if (const std::string problem = validate_legs(s.robot); !problem.empty()) {
+      throw config::ConfigError(source + ": robot." + problem);
+    }
+    config::check_new_legs_have_joints(doc["robot"], s.robot, robot_before, source);
+  }
 }
 
 }  // namespace

@@ -53,6 +53,18 @@ TEST(ExperimentOfScenarios, RefusesWhatCannotBeASweep) {
   EXPECT_NO_THROW(experiment_of_scenarios(s, {}, 1, kMaxSeed, "x"));
 }
 
+TEST(LoadExperiment, RefusesALevelGivenTwice) {
+  const auto dir = scarab::testing::make_temp_dir();
+  scarab::testing::write_file(dir / "e.yaml",
+                              "name: twice\nfactors:\n  legs:\n    FL: {world.legs: FL}\n    FL: {world.legs: NL}\n");
+  try {
+    load_experiment((dir / "e.yaml").string());
+    FAIL() << "accepted a level given twice";
+  } catch (const config::ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("factors.legs.FL: given twice"), std::string::npos) << e.what();
+  }
+}
+
 TEST(CheckTrialSeeds, KeepsEveryTrialsSeedInRange) {
   EXPECT_NO_THROW(check_trial_seeds(1, kMaxSeed, "x"));
   EXPECT_NO_THROW(check_trial_seeds(kMaxTrialsPerCondition, 0, "x"));

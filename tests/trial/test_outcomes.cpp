@@ -83,5 +83,17 @@ TEST(Outcomes, TheLabsAlphaCarriesItsWeightOnItsFrontFeetAndTouchesTheBallOnItsF
   }
 }
 
+TEST(Outcomes, TheSummaryNamesTheRolledObjectInTheLabelsColumn) {
+  Scenario s = default_scenario();
+  apply_override(s, "trial.time_limit_s=0.3");
+  EXPECT_NE(trial_summary(run_trial(s)).find("\nball:      rolled "), std::string::npos);
+  set_robot_file(s, SCARAB_SOURCE_DIR "/configs/robots/alpha-quadruped.yaml");
+  apply_override(s, "world.object=cylinder");
+  const std::string summary = trial_summary(run_trial(s));
+  EXPECT_NE(summary.find("\ncylinder:  rolled "), std::string::npos) << summary;
+  EXPECT_EQ(summary.find("feet:"), std::string::npos) << summary;  // strokes only against a ball
+  EXPECT_EQ(summary.rfind("condition: cylinder", 0), 0u) << summary;
+}
+
 }  // namespace
 }  // namespace scarab::experiments
