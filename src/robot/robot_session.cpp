@@ -354,7 +354,8 @@ RobotPortResult run_robot_on_port(const RobotPortSession& session, const std::at
   const RobotDescription& robot = session.scenario.robot;
   check_baud(robot.baud);
   if (!(session.duration_s >= 0.0 && session.duration_s <= kMaxRobotRunS)) {
-    throw config::ConfigError("duration " + std::to_string(session.duration_s) + " s (allowed: 0, until a stop request, to " +
+    throw config::ConfigError("duration " + std::to_string(session.duration_s) +
+                              " s (allowed: 0, until a stop request, to " +
                               std::to_string(static_cast<long>(kMaxRobotRunS)) + ")");
   }
   if (const std::string problem = posture_problem(session.scenario.controller, leg_layout(robot)); !problem.empty()) {
