@@ -5,7 +5,7 @@ beside its other trials: each one rerun through the Python package (the same tri
 
     PYTHONPATH=build/python /usr/bin/python3 scripts/sideways_falls.py \
         --ball rigid --legs FL+SM --terrain flat --controller lcpg+roc \
-        --seeds 1001-1020 [--swap-start]
+        --seeds 1001-1020 [--robot FILE] [--set KEY=VALUE ...] [--swap-start]
 
 Per trial it prints:
 - how it ended: for a sideways fall "tipped" (the end roll beyond trial.sideways_roll_deg, the first
@@ -50,11 +50,16 @@ def seed_range(text):
 
 
 def scenario_of(args):
-    s = scarab.Scenario()
+    s = scarab.Scenario(robot=args.robot) if args.robot else scarab.Scenario()
     s.world.ball = args.ball
     s.world.legs = args.legs
     s.world.terrain = args.terrain
     s.controller.variant = args.controller
+    for assignment in args.set:
+        key, equals, value = assignment.partition("=")
+        if not equals:
+            raise scarab.ConfigError(f"--set {assignment}: expected KEY=VALUE")
+        s.set(key, value)
     if args.swap_start:
         for leg in s.leg_specs:
             group = getattr(s.robot.legs, leg["name"])
@@ -156,6 +161,9 @@ def main(argv=None):
     parser.add_argument("--terrain", default="flat")
     parser.add_argument("--controller", default="lcpg+roc")
     parser.add_argument("--seeds", type=seed_range, default=seed_range("1001-1020"))
+    parser.add_argument("--robot", help="a robot file instead of ALPHA's (configs/robots/alpha.yaml)")
+    parser.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
+                        help="any scenario field, as `scarab run --set` takes it (repeatable)")
     parser.add_argument("--swap-start", action="store_true", help="the other tripod starts first (diagnostic)")
     args = parser.parse_args(argv)
     try:

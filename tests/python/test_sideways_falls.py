@@ -16,8 +16,10 @@ TIPPING = ["--ball", "rigid", "--legs", "FL+SM", "--terrain", "flat", "--control
 
 
 def row_of(extra, seed=1001):
+    """The script's row of one trial of the tipping condition."""
     parsed = argparse.Namespace(
-        ball="rigid", legs="FL+SM", terrain="flat", controller="lcpg+roc", swap_start="--swap-start" in extra)
+        ball="rigid", legs="FL+SM", terrain="flat", controller="lcpg+roc", robot=None, set=[],
+        swap_start="--swap-start" in extra)
     scenario = sideways_falls.scenario_of(parsed)
     trial = scarab.run(scenario, seed=seed)
     return trial, sideways_falls.measure(trial, scenario)
@@ -58,3 +60,13 @@ def test_bad_input_is_refused_with_exit_2(capsys):
     assert exit_.value.code == 2
     assert sideways_falls.main(["--legs", "XX", "--seeds", "1"]) == 2
     assert "world.legs" in capsys.readouterr().err
+    assert sideways_falls.main(["--set", "world.ball", "--seeds", "1"]) == 2
+    assert "expected KEY=VALUE" in capsys.readouterr().err
+    assert sideways_falls.main(["--robot", "/nonexistent.yaml", "--seeds", "1"]) == 2
+    assert "cannot open" in capsys.readouterr().err
+
+
+def test_a_set_reaches_the_trial(capsys):
+    assert sideways_falls.main(TIPPING + ["--seeds", "1001", "--set", "trial.time_limit_s=0.5"]) == 0
+    row = capsys.readouterr().out.splitlines()[1].split()
+    assert row[:2] == ["1001", "timeout"] and float(row[3]) == pytest.approx(0.5, abs=0.02)
