@@ -11,17 +11,19 @@ Per trial it prints:
 - how it ended: for a sideways fall "tipped" (the end roll beyond trial.sideways_roll_deg, the first
   rule of classify_failure, src/trial/failure.cpp) or "ball aside" (the
   ball left the robot sideways with the roll within it), else its failure;
-- the low side (roll > 0: the right side down) and when the trial ended,
-  from the gait's start;
+- for a tip, its low side (roll > 0: the right side down), and when the
+  trial ended, from the gait's start;
 - the roll's peak-to-peak swing over the gait's first second;
 - the share of the robot's weight the front legs carry on the ground, and
   the middle and hind legs' load on the ball (means over the trial);
-- how much of the last 0.3 s the low side's front CF goal sits at its upper
-  limit (ROC's stretch of that leg, Eq. 5-6, saturated), and the share of
-  control steps with the middle and hind legs held (the roll inhibition);
-- how far the body and the ball moved across the rolling direction (from
-  the body to the ball at the gait's start, as failure.cpp measures it);
-- the high side's front foot above the ground at the end.
+- on the side the robot leans to at the end: how much of the last 0.3 s
+  that side's front CF goal sits at its upper limit (ROC's stretch of that
+  leg, Eq. 5-6, used up), and the share of control steps with the middle
+  and hind legs held (the roll inhibition);
+- how far the body and the ball moved across the rolling direction (the
+  direction from the body to the ball at the gait's start, as failure.cpp
+  measures it; positive to the robot's right);
+- the height (world z) of the other front foot's centre at the end.
 
 --swap-start swaps every leg's phase group (0 <-> 1), so the other tripod
 starts first: a diagnostic of which side the robot falls to, not a
@@ -39,6 +41,13 @@ import scarab
 STRETCH_TAIL_S = 0.3  # s: the end of the trial over which the stretch's saturation is measured
 FIRST_GAIT_S = 1.0  # s: the start of the gait over which the roll's swing is measured
 AT_LIMIT_RAD = 1e-3  # rad: a goal this close to the limit counts as at the limit
+
+
+class Parser(argparse.ArgumentParser):
+    def error(self, message):
+        """Bad input: one line and exit 2."""
+        print(f"sideways_falls: {message}", file=sys.stderr)
+        sys.exit(2)
 
 
 def seed_range(text):
@@ -76,8 +85,10 @@ def across_travel(series):
     from the body to the ball at the gait's start, as failure.cpp takes it."""
     dx = series("ball_x")[0] - series("body_x")[0]
     dy = series("ball_y")[0] - series("body_y")[0]
-    length = math.hypot(dx, dy) or 1.0
-    nx, ny = -dy / length, dx / length
+    length = math.hypot(dx, dy)
+    # failure.cpp's direction where the two coincide: the robot faces +x and rolls towards -x.
+    ux, uy = (dx / length, dy / length) if length > 0 else (-1.0, 0.0)
+    nx, ny = -uy, ux
 
     def travel(prefix):
         return float((series(prefix + "_x")[-1] - series(prefix + "_x")[0]) * nx
@@ -100,21 +111,22 @@ def measure(trial, scenario):
     signals = record["failure_signals"]
     time_s = series("time_s")
     roll = series("roll_deg")
-    low = "right" if signals["end_roll_deg"] > 0 else "left"
+    leaning = "right" if signals["end_roll_deg"] > 0 else "left"
     fronts = front_legs(record)
-    low_front = fronts[low]
-    high_front = fronts["left" if low == "right" else "right"]
+    low_front = fronts[leaning]
+    high_front = fronts["left" if leaning == "right" else "right"]
+    how = how_it_ended(record, scenario)
     first = time_s < time_s[0] + FIRST_GAIT_S
     tail = time_s > time_s[-1] - STRETCH_TAIL_S
     stretch_limit = getattr(scenario.robot.joints, low_front).CF.max_rad
-    weight_n = record["robot_mass_kg"] * 9.81
+    weight_n = record["robot_mass_kg"] * scenario.world.gravity_mps2
     front_ground = sum(series(f"ground_load_n.{name}") for name in fronts.values())
     on_ball = [leg["name"] for leg in record["legs"] if leg["role"] != "front"]
     body_across, ball_across = across_travel(series)
     return {
         "seed": record["seed"],
-        "how": how_it_ended(record, scenario),
-        "low": low,
+        "how": how,
+        "low": leaning if how == "tipped" else "-",
         "end_s": record["duration_s"],
         "roll_swing_deg": float(roll[first].max() - roll[first].min()),
         "front_weight_share": float(front_ground.mean() / weight_n),
@@ -123,14 +135,15 @@ def measure(trial, scenario):
         "held": float(series("roll_inhibition").mean()),
         "body_across_m": body_across,
         "ball_across_m": ball_across,
-        "high_foot_z_m": float(series(f"foot_z.{high_front}")[-1]),
+        "high_foot_centre_z_m": float(series(f"foot_z.{high_front}")[-1]),
     }
 
 
 COLUMNS = [("seed", "{:d}"), ("how", "{}"), ("low", "{}"), ("end_s", "{:.2f}"), ("roll_swing_deg", "{:.1f}"),
            ("front_weight_share", "{:.2f}"), ("on_ball_n", "{:.1f}"), ("stretch_at_limit", "{:.2f}"),
            ("held", "{:.2f}"), ("body_across_m", "{:+.2f}"), ("ball_across_m", "{:+.2f}"),
-           ("high_foot_z_m", "{:.3f}")]
+           ("high_foot_centre_z_m", "{:.3f}")]
+MEASURED = COLUMNS[3:]  # the columns of numbers, whose medians the summary gives
 
 
 def print_table(rows, out):
@@ -145,17 +158,19 @@ SIDEWAYS = ("tipped", "ball aside")
 def print_summary(rows, out):
     sideways = [r for r in rows if r["how"] in SIDEWAYS]
     tipped = [r for r in sideways if r["how"] == "tipped"]
-    sides = {side: sum(r["low"] == side for r in sideways) for side in ("left", "right")}
-    print(f"{len(sideways)} of {len(rows)} trials fell sideways: {len(tipped)} tipped,"
-          f" {len(sideways) - len(tipped)} ball aside; low side left {sides['left']}, right {sides['right']}", file=out)
-    for label, group in (("sideways", sideways), ("the others", [r for r in rows if r["how"] not in SIDEWAYS])):
+    sides = {side: sum(r["low"] == side for r in tipped) for side in ("left", "right")}
+    print(f"{len(sideways)} of {len(rows)} trials fell sideways: {len(tipped)} tipped"
+          f" (low side left {sides['left']}, right {sides['right']}), {len(sideways) - len(tipped)} ball aside", file=out)
+    groups = (("tipped", tipped), ("ball aside", [r for r in sideways if r["how"] == "ball aside"]),
+              ("the others", [r for r in rows if r["how"] not in SIDEWAYS]))
+    for label, group in groups:
         if group:
-            medians = ", ".join(f"{name} {np.median([r[name] for r in group]):.2f}" for name, _ in COLUMNS[3:])
+            medians = ", ".join(f"{name} {np.median([r[name] for r in group]):.2f}" for name, _ in MEASURED)
             print(f"medians, {label} ({len(group)}): {medians}", file=out)
 
 
-def main(argv=None):
-    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+def parse(argv=None):
+    parser = Parser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--ball", default="rigid")
     parser.add_argument("--legs", default="FL+SM")
     parser.add_argument("--terrain", default="flat")
@@ -165,10 +180,14 @@ def main(argv=None):
     parser.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
                         help="any scenario field, as `scarab run --set` takes it (repeatable)")
     parser.add_argument("--swap-start", action="store_true", help="the other tripod starts first (diagnostic)")
-    args = parser.parse_args(argv)
+    return parser.parse_args(argv)
+
+
+def main(argv=None):
+    args = parse(argv)
     try:
         scenario = scenario_of(args)
-    except (scarab.ConfigError, AttributeError) as error:
+    except ValueError as error:  # scarab.ConfigError is one
         print(f"sideways_falls: {error}", file=sys.stderr)
         return 2
     rows = [measure(scarab.run(scenario, seed=seed), scenario) for seed in args.seeds]

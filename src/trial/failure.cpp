@@ -1,6 +1,7 @@
 #include "trial/failure.hpp"
 
 #include <cmath>
+#include <cstdio>
 
 namespace scarab::experiments {
 
@@ -37,7 +38,22 @@ FailureSignals failure_signals(const std::vector<FailureSample>& steps, double p
   return s;
 }
 
-Failure classify_failure(TrialEnd end, const FailureSignals& s, const FailureThresholds& t) {
+namespace {
+
+/// One line of a rule with its numbers (a format of one or two doubles;
+/// printf ignores an argument the format does not use).
+std::string rule_text(const char* format, double a, double b = 0.0) {
+  char line[128];
+  std::snprintf(line, sizeof line, format, a, b);
+  return line;
+}
+
+}  // namespace
+
+Failure classify_failure(TrialEnd end, const FailureSignals& s, const FailureThresholds& t, std::string* rule) {
+  std::string unused;
+  std::string& why = rule ? *rule : unused;
+  why.clear();
   switch (end) {
     case TrialEnd::Running:
     case TrialEnd::Success:
@@ -57,15 +73,31 @@ Failure classify_failure(TrialEnd end, const FailureSignals& s, const FailureThr
     case TrialEnd::BodyOnGround:
       break;
   }
-  if (std::abs(s.end_roll_deg) > t.sideways_roll_deg) return Failure::FellSideways;
+  if (std::abs(s.end_roll_deg) > t.sideways_roll_deg) {
+    why = rule_text("roll %.1f deg (limit %.1f)", std::abs(s.end_roll_deg), t.sideways_roll_deg);
+    return Failure::FellSideways;
+  }
   // Each gap as a share of the offset that means the robot left the ball;
   // where both grew past it, the larger decides.
   const double offset_m = t.fall_offset_ball_radii * t.ball_radius_m;
   const double aside = s.ball_aside_m / offset_m;
   const double ahead = s.ball_ahead_m / offset_m;
-  if (aside >= 1.0 && aside >= ahead) return Failure::FellSideways;
-  if (ahead >= 1.0) return Failure::FellOffPitch;
-  if (std::abs(s.pitch_change_deg) >= t.pitch_off_deg) return Failure::FellOffPitch;
+  if (aside >= 1.0 && aside >= ahead) {
+    why = rule_text("ball %.2f m aside (limit %.2f, >= ahead)", s.ball_aside_m, offset_m);
+    return Failure::FellSideways;
+  }
+  if (ahead >= 1.0) {
+    why = rule_text("ball %.2f m ahead (limit %.2f)", s.ball_ahead_m, offset_m);
+    return Failure::FellOffPitch;
+  }
+  if (std::abs(s.pitch_change_deg) >= t.pitch_off_deg) {
+    why = rule_text("pitch %.1f deg off its reference (limit %.1f)", std::abs(s.pitch_change_deg),
+                    t.pitch_off_deg);
+    return Failure::FellOffPitch;
+  }
+  why = std::isnan(s.time_off_ball_s)
+            ? std::string("off the ball; roll, ball offsets and pitch within their limits")
+            : rule_text("off the ball %.1f s; roll, ball offsets and pitch within their limits", s.time_off_ball_s);
   return Failure::LostBall;
 }
 

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
 #include <vector>
 
 #include "trial/failure.hpp"
@@ -55,7 +56,9 @@ TEST(Failure, TheBallRunningAheadIsAFallOffInPitch) {
   EXPECT_NEAR(s.ball_ahead_m, 0.6, 1e-9);
   EXPECT_NEAR(s.ball_aside_m, 0.0, 1e-12);
   EXPECT_NEAR(s.time_off_ball_s, 3.0 - 1.4, kStepS + 1e-9);
-  EXPECT_EQ(classify_failure(TrialEnd::LostBall, s, kThresholds), Failure::FellOffPitch);
+  std::string rule;
+  EXPECT_EQ(classify_failure(TrialEnd::LostBall, s, kThresholds, &rule), Failure::FellOffPitch);
+  EXPECT_EQ(rule, "ball 0.60 m ahead (limit 0.30)");
 }
 
 TEST(Failure, TheRobotLeavingTheBallToTheSideIsASidewaysFallEvenWithALevelRoll) {
@@ -65,7 +68,9 @@ TEST(Failure, TheRobotLeavingTheBallToTheSideIsASidewaysFallEvenWithALevelRoll) 
   const FailureSignals s = failure_signals(steps, kReferencePitchDeg);
   EXPECT_NEAR(s.ball_aside_m, 0.4, 1e-9);
   EXPECT_LT(s.max_abs_roll_deg, 1e-12);
-  EXPECT_EQ(classify_failure(TrialEnd::LostBall, s, kThresholds), Failure::FellSideways);
+  std::string rule;
+  EXPECT_EQ(classify_failure(TrialEnd::LostBall, s, kThresholds, &rule), Failure::FellSideways);
+  EXPECT_EQ(rule, "ball 0.40 m aside (limit 0.30, >= ahead)");
   // Where both gaps grew past the offset, the larger decides.
   const auto both = trial(2.0, [](double t) { return XY{-0.18 * t, 0.0}; }, [](double t) { return XY{0.0, 0.2 * t}; },
                           level, 0.4);
@@ -79,7 +84,9 @@ TEST(Failure, ARollBeyondTheLimitIsASidewaysFall) {
   const auto steps = trial(1.0, still, still, [](double t) { return XY{60.0 * t, kReferencePitchDeg}; });
   const FailureSignals s = failure_signals(steps, kReferencePitchDeg);
   EXPECT_NEAR(s.max_abs_roll_deg, 60.0, 1.0);
-  EXPECT_EQ(classify_failure(TrialEnd::RollBeyondLimit, s, kThresholds), Failure::FellSideways);
+  std::string rule;
+  EXPECT_EQ(classify_failure(TrialEnd::RollBeyondLimit, s, kThresholds, &rule), Failure::FellSideways);
+  EXPECT_EQ(rule, "roll 60.0 deg (limit 50.0)");
 }
 
 TEST(Failure, TheBodyPitchingOffIsAFallOffInPitch) {
@@ -90,7 +97,9 @@ TEST(Failure, TheBodyPitchingOffIsAFallOffInPitch) {
   const FailureSignals s = failure_signals(steps, kReferencePitchDeg);
   EXPECT_NEAR(s.pitch_change_deg, 35.0, 1e-9);
   EXPECT_TRUE(s.body_on_ground);
-  EXPECT_EQ(classify_failure(TrialEnd::BodyOnGround, s, kThresholds), Failure::FellOffPitch);
+  std::string rule;
+  EXPECT_EQ(classify_failure(TrialEnd::BodyOnGround, s, kThresholds, &rule), Failure::FellOffPitch);
+  EXPECT_EQ(rule, "pitch 35.0 deg off its reference (limit 30.0)");
 }
 
 TEST(Failure, ALossNoSignalExplainsIsReportedAsSuch) {
@@ -99,7 +108,9 @@ TEST(Failure, ALossNoSignalExplainsIsReportedAsSuch) {
   const auto steps = trial(2.0, [](double t) { return XY{-0.1 * t, 0.0}; }, [](double t) { return XY{-0.1 * t, 0.0}; },
                            level, 0.3);
   const FailureSignals s = failure_signals(steps, kReferencePitchDeg);
-  EXPECT_EQ(classify_failure(TrialEnd::LostBall, s, kThresholds), Failure::LostBall);
+  std::string rule;
+  EXPECT_EQ(classify_failure(TrialEnd::LostBall, s, kThresholds, &rule), Failure::LostBall);
+  EXPECT_EQ(rule, "off the ball 1.7 s; roll, ball offsets and pitch within their limits");
 }
 
 TEST(Failure, TheOtherEndsAreWhatTheirMonitorsSay) {
@@ -108,6 +119,10 @@ TEST(Failure, TheOtherEndsAreWhatTheirMonitorsSay) {
   EXPECT_EQ(classify_failure(TrialEnd::TimeLimit, s, kThresholds), Failure::Timeout);
   EXPECT_EQ(classify_failure(TrialEnd::Unstable, s, kThresholds), Failure::SimUnstable);
   EXPECT_EQ(classify_failure(TrialEnd::Success, s, kThresholds), Failure::None);
+  // Their monitors say why; no rule of the signals does.
+  std::string rule = "left from before";
+  EXPECT_EQ(classify_failure(TrialEnd::Stalled, s, kThresholds, &rule), Failure::PushedInPlace);
+  EXPECT_TRUE(rule.empty());
 }
 
 TEST(Failure, TheRollingDirectionIsFromTheBodyToTheBallAtTheStart) {
