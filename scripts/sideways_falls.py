@@ -19,7 +19,8 @@ Per trial it prints:
 - on the side the robot leans to at the end: how much of the last 0.3 s
   that side's front CF goal sits at its upper limit (ROC's stretch of that
   leg, Eq. 5-6, used up), and the share of control steps with the middle
-  and hind legs held (the roll inhibition);
+  and hind legs held (the roll inhibition); for a trial that ends level
+  that side is arbitrary;
 - how far the body and the ball moved across the rolling direction (the
   direction from the body to the ball at the gait's start, as failure.cpp
   measures it; positive to the robot's right);
@@ -38,6 +39,9 @@ import numpy as np
 
 import scarab
 
+# Keys the script sets itself (the seed per trial; a task or robot file
+# would reset the condition): --seeds and --robot take them.
+PRESET_KEYS = ("seed", "task", "robot_file")
 STRETCH_TAIL_S = 0.3  # s: the end of the trial over which the stretch's saturation is measured
 FIRST_GAIT_S = 1.0  # s: the start of the gait over which the roll's swing is measured
 AT_LIMIT_RAD = 1e-3  # rad: a goal this close to the limit counts as at the limit
@@ -68,6 +72,8 @@ def scenario_of(args):
         key, equals, value = assignment.partition("=")
         if not equals:
             raise scarab.ConfigError(f"--set {assignment}: expected KEY=VALUE")
+        if key in PRESET_KEYS:
+            raise scarab.ConfigError(f"--set {assignment}: {key} is this script's own (allowed: any other field)")
         s.set(key, value)
     if args.swap_start:
         for leg in s.leg_specs:
@@ -98,6 +104,9 @@ def across_travel(series):
 
 
 def how_it_ended(record, scenario):
+    """A sideways fall's kind by the classifier's first rule (failure.cpp:
+    the end roll beyond trial.sideways_roll_deg; the record's failure_detail
+    states the rule that fired, and the test checks the two agree)."""
     if record["failure"] != "fell_sideways":
         return record["failure"] or "success"
     tipped = abs(record["failure_signals"]["end_roll_deg"]) > scenario.trial.sideways_roll_deg
@@ -144,6 +153,8 @@ COLUMNS = [("seed", "{:d}"), ("how", "{}"), ("low", "{}"), ("end_s", "{:.2f}"), 
            ("held", "{:.2f}"), ("body_across_m", "{:+.2f}"), ("ball_across_m", "{:+.2f}"),
            ("high_foot_centre_z_m", "{:.3f}")]
 MEASURED = COLUMNS[3:]  # the columns of numbers, whose medians the summary gives
+# Travels whose size the summary's median takes: a group's sides differ.
+BY_SIZE = ("body_across_m", "ball_across_m")
 
 
 def print_table(rows, out):
@@ -153,6 +164,12 @@ def print_table(rows, out):
 
 
 SIDEWAYS = ("tipped", "ball aside")
+
+
+def median_text(group, name):
+    if name in BY_SIZE:
+        return f"|{name}| {np.median([abs(r[name]) for r in group]):.2f}"
+    return f"{name} {np.median([r[name] for r in group]):.2f}"
 
 
 def print_summary(rows, out):
@@ -165,7 +182,7 @@ def print_summary(rows, out):
               ("the others", [r for r in rows if r["how"] not in SIDEWAYS]))
     for label, group in groups:
         if group:
-            medians = ", ".join(f"{name} {np.median([r[name] for r in group]):.2f}" for name, _ in MEASURED)
+            medians = ", ".join(median_text(group, name) for name, _ in MEASURED)
             print(f"medians, {label} ({len(group)}): {medians}", file=out)
 
 
@@ -187,7 +204,7 @@ def main(argv=None):
     args = parse(argv)
     try:
         scenario = scenario_of(args)
-    except ValueError as error:  # scarab.ConfigError is one
+    except (ValueError, TypeError) as error:  # scarab.ConfigError is a ValueError
         print(f"sideways_falls: {error}", file=sys.stderr)
         return 2
     rows = [measure(scarab.run(scenario, seed=seed), scenario) for seed in args.seeds]

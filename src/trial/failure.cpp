@@ -40,8 +40,9 @@ FailureSignals failure_signals(const std::vector<FailureSample>& steps, double p
 
 namespace {
 
-/// One line of a rule with its numbers (a format of one or two doubles;
-/// printf ignores an argument the format does not use).
+/// One line of a rule with its numbers: a format of one or two doubles
+/// (the C standard, 7.21.6.1: an argument the format does not use is
+/// evaluated and ignored); the longest rule is under 80 characters.
 std::string rule_text(const char* format, double a, double b = 0.0) {
   char line[128];
   std::snprintf(line, sizeof line, format, a, b);
@@ -74,7 +75,7 @@ Failure classify_failure(TrialEnd end, const FailureSignals& s, const FailureThr
       break;
   }
   if (std::abs(s.end_roll_deg) > t.sideways_roll_deg) {
-    why = rule_text("roll %.1f deg (limit %.1f)", std::abs(s.end_roll_deg), t.sideways_roll_deg);
+    why = rule_text("roll %.2f deg (limit %.2f)", std::abs(s.end_roll_deg), t.sideways_roll_deg);
     return Failure::FellSideways;
   }
   // Each gap as a share of the offset that means the robot left the ball;
@@ -91,13 +92,15 @@ Failure classify_failure(TrialEnd end, const FailureSignals& s, const FailureThr
     return Failure::FellOffPitch;
   }
   if (std::abs(s.pitch_change_deg) >= t.pitch_off_deg) {
-    why = rule_text("pitch %.1f deg off its reference (limit %.1f)", std::abs(s.pitch_change_deg),
+    why = rule_text("pitch %.2f deg off its reference (limit %.2f)", std::abs(s.pitch_change_deg),
                     t.pitch_off_deg);
     return Failure::FellOffPitch;
   }
-  why = std::isnan(s.time_off_ball_s)
-            ? std::string("off the ball; roll, ball offsets and pitch within their limits")
-            : rule_text("off the ball %.1f s; roll, ball offsets and pitch within their limits", s.time_off_ball_s);
+  // Lost, and no signal says how: the end that the monitor saw, with what
+  // is known of it (walking never gets here: its ends return above).
+  why = end == TrialEnd::BodyOnGround
+            ? std::string("body on the ground; roll, ball offsets and pitch within their limits")
+            : rule_text("off the ball %.2f s; roll, ball offsets and pitch within their limits", s.time_off_ball_s);
   return Failure::LostBall;
 }
 

@@ -81,7 +81,7 @@ struct FailureThresholds {
 /// The failure of a trial that ended as `end`, from its signals; None for
 /// a success or a trial still running. Where the signals decide the kind,
 /// `rule` (if given) receives the rule that did, in one line with its
-/// numbers (e.g. "roll 50.2 deg (limit 50.0)"); else it is left empty.
+/// numbers (e.g. "roll 50.21 deg (limit 50.00)"); else it is left empty.
 Failure classify_failure(TrialEnd end, const FailureSignals& signals, const FailureThresholds& thresholds,
                          std::string* rule = nullptr);
 

@@ -321,10 +321,10 @@ void TrialRunner::end(TrialEnd how) {
   result_.failure_signals = task_signals();
   const FailureThresholds thresholds{s.trial.sideways_roll_deg, 0.5 * s.world.ball.diameter_m,
                                      s.trial.fall_offset_ball_radii, s.trial.pitch_off_deg};
-  std::string rule;
-  result_.failure = classify_failure(how, result_.failure_signals, thresholds, &rule);
-  // The rule that named the kind, unless the end already says why.
-  if (result_.failure_detail.empty()) result_.failure_detail = rule;
+  // The rule of the signals that named the kind (none for an end its
+  // monitor names); an end on a MuJoCo warning or a silent IMU writes its
+  // own detail after this.
+  result_.failure = classify_failure(how, result_.failure_signals, thresholds, &result_.failure_detail);
   // Walking has no ball to push in place: no progress is a stall.
   if (s.task == TaskKind::Walking && result_.failure == Failure::PushedInPlace) result_.failure = Failure::Stalled;
 }

@@ -67,3 +67,5 @@ def test_bad_input_is_refused_in_one_line_with_exit_2(capsys):
     assert "expected KEY=VALUE" in capsys.readouterr().err
     assert sideways_falls.main(["--robot", "/nonexistent.yaml", "--seeds", "1"]) == 2
     assert "cannot open" in capsys.readouterr().err
+    assert sideways_falls.main(["--set", "seed=3", "--seeds", "1"]) == 2
+    assert "seed is this script's own" in capsys.readouterr().err

@@ -86,7 +86,7 @@ TEST(Failure, ARollBeyondTheLimitIsASidewaysFall) {
   EXPECT_NEAR(s.max_abs_roll_deg, 60.0, 1.0);
   std::string rule;
   EXPECT_EQ(classify_failure(TrialEnd::RollBeyondLimit, s, kThresholds, &rule), Failure::FellSideways);
-  EXPECT_EQ(rule, "roll 60.0 deg (limit 50.0)");
+  EXPECT_EQ(rule, "roll 60.00 deg (limit 50.00)");
 }
 
 TEST(Failure, TheBodyPitchingOffIsAFallOffInPitch) {
@@ -99,7 +99,7 @@ TEST(Failure, TheBodyPitchingOffIsAFallOffInPitch) {
   EXPECT_TRUE(s.body_on_ground);
   std::string rule;
   EXPECT_EQ(classify_failure(TrialEnd::BodyOnGround, s, kThresholds, &rule), Failure::FellOffPitch);
-  EXPECT_EQ(rule, "pitch 35.0 deg off its reference (limit 30.0)");
+  EXPECT_EQ(rule, "pitch 35.00 deg off its reference (limit 30.00)");
 }
 
 TEST(Failure, ALossNoSignalExplainsIsReportedAsSuch) {
@@ -110,7 +110,11 @@ TEST(Failure, ALossNoSignalExplainsIsReportedAsSuch) {
   const FailureSignals s = failure_signals(steps, kReferencePitchDeg);
   std::string rule;
   EXPECT_EQ(classify_failure(TrialEnd::LostBall, s, kThresholds, &rule), Failure::LostBall);
-  EXPECT_EQ(rule, "off the ball 1.7 s; roll, ball offsets and pitch within their limits");
+  // The last sample on the ball is at 17 / 60 s, the last of all at 2 s.
+  EXPECT_EQ(rule, "off the ball 1.72 s; roll, ball offsets and pitch within their limits");
+  // The body on the ground that no signal explains says so.
+  EXPECT_EQ(classify_failure(TrialEnd::BodyOnGround, s, kThresholds, &rule), Failure::LostBall);
+  EXPECT_EQ(rule, "body on the ground; roll, ball offsets and pitch within their limits");
 }
 
 TEST(Failure, TheOtherEndsAreWhatTheirMonitorsSay) {
