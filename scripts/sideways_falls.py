@@ -1,16 +1,18 @@
 #!/usr/bin/python3
 """What happens in the trials of one condition that end `fell_sideways`,
-beside its other trials: each one rerun through the Python package (the same trial, bit for bit, as
-`scarab run --seed N` and `scarab paper`), measured from its time series.
+beside its other trials: each one rerun through the Python package (the
+same trial, bit for bit, as `scarab run --seed N` and `scarab paper`),
+measured from its time series.
 
     PYTHONPATH=build/python /usr/bin/python3 scripts/sideways_falls.py \
         --ball rigid --legs FL+SM --terrain flat --controller lcpg+roc \
         --seeds 1001-1020 [--robot FILE] [--set KEY=VALUE ...] [--swap-start]
 
 Per trial it prints:
-- how it ended: for a sideways fall "tipped" (the end roll beyond trial.sideways_roll_deg, the first
-  rule of classify_failure, src/trial/failure.cpp) or "ball aside" (the
-  ball left the robot sideways with the roll within it), else its failure;
+- how it ended: for a sideways fall "tipped" (the end roll beyond
+  trial.sideways_roll_deg, the first rule of classify_failure,
+  src/trial/failure.cpp) or "ball aside" (the ball left the robot
+  sideways with the roll within it), else its failure;
 - for a tip, its low side (roll > 0: the right side down), and when the
   trial ended, from the gait's start;
 - the roll's peak-to-peak swing over the gait's first second;
@@ -204,10 +206,10 @@ def main(argv=None):
     args = parse(argv)
     try:
         scenario = scenario_of(args)
-    except (ValueError, TypeError) as error:  # scarab.ConfigError is a ValueError
+        rows = [measure(scarab.run(scenario, seed=seed), scenario) for seed in args.seeds]
+    except (ValueError, TypeError) as error:  # scarab.ConfigError is a ValueError; a seed out of range too
         print(f"sideways_falls: {error}", file=sys.stderr)
         return 2
-    rows = [measure(scarab.run(scenario, seed=seed), scenario) for seed in args.seeds]
     print_table(rows, sys.stdout)
     print_summary(rows, sys.stdout)
     return 0
