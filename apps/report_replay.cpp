@@ -1,11 +1,11 @@
 #include "apps/report_replay.hpp"
 
-#include <fstream>
+#include <filesystem>
 #include <set>
-#include <sstream>
 
 #include "apps/commands.hpp"
 #include "apps/python_scripts.hpp"
+#include "config/yaml_io.hpp"
 #include "trial/results.hpp"
 
 namespace scarab::app {
@@ -39,11 +39,11 @@ void replay_trial(const experiments::Experiment& e, const std::string& id, const
 
 std::string write_report(const std::string& dir, const std::string& trial) {
   const std::string exp_path = dir + "/experiment.yaml";
-  std::ifstream in(exp_path);
-  if (!in) throw UsageError(dir + ": no experiment.yaml here (a directory written by `scarab sweep`)");
-  std::stringstream text;
-  text << in.rdbuf();
-  const experiments::Experiment e = experiments::experiment_from_yaml(text.str(), exp_path);
+  if (!std::filesystem::is_regular_file(exp_path)) {
+    throw UsageError(dir + ": no experiment.yaml here (a directory written by `scarab sweep`)");
+  }
+  const experiments::Experiment e =
+      experiments::experiment_from_yaml(config::read_text_file(exp_path, "the sweep's experiment.yaml"), exp_path);
   experiments::write_summary(e, dir);
 
   // The trial to replay: the one asked for, else the first success.

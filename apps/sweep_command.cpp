@@ -8,7 +8,6 @@
 #include <map>
 #include <memory>
 #include <set>
-#include <sstream>
 #include <string>
 #include <thread>
 #include <vector>
@@ -16,6 +15,7 @@
 #include "apps/commands.hpp"
 #include "apps/parallel_sweep.hpp"
 #include "batch/sweep.hpp"
+#include "config/yaml_io.hpp"
 
 namespace scarab::app {
 namespace {
@@ -66,21 +66,13 @@ struct MergeOptions {
   std::vector<std::string> inputs;
 };
 
-std::string read_text(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw UsageError(path + ": cannot read");
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 int run_merge(const MergeOptions& o) {
-  const std::string exp_text = read_text(o.inputs.front() + "/experiment.yaml");
+  const std::string exp_text = config::read_text_file(o.inputs.front() + "/experiment.yaml", "a shard's experiment.yaml");
   const experiments::Experiment e = experiments::experiment_from_yaml(exp_text, o.inputs.front() + "/experiment.yaml");
   std::map<std::string, experiments::TrialRecord> records;
   int damaged = 0;
   for (const std::string& dir : o.inputs) {
-    if (read_text(dir + "/experiment.yaml") != exp_text) {
+    if (config::read_text_file(dir + "/experiment.yaml", "a shard's experiment.yaml") != exp_text) {
       throw UsageError(dir + ": holds a different experiment than " + o.inputs.front());
     }
     const auto contents = experiments::TrialLog(dir + "/trials.jsonl").read();

@@ -37,8 +37,5 @@ nlohmann::json to_json(const py::handle& value, const std::string& key);
 /// an int, config::ConfigError naming `name` and the range otherwise.
 long long int_argument(const py::handle& value, const std::string& name, long long min, long long max);
 
-/// A text file's content; config::ConfigError naming it and `what` if it
-/// cannot be read.
-std::string read_text_file(const std::string& path, const std::string& what);
 
 }  // namespace scarab::python

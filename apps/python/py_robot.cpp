@@ -106,7 +106,7 @@ py::dict robot_run(const ex::Scenario& scenario, const std::string& port, const 
   d["bus_errors"] = bus_errors;
   d["summary"] = r.summary();
   if (!log_dir.empty()) {
-    d["record"] = py::module_::import("json").attr("loads")(read_text_file(log_dir + "/result.json", "the run's log"));
+    d["record"] = py::module_::import("json").attr("loads")(scarab::config::read_text_file(log_dir + "/result.json", "the run's log"));
   }
   return d;
 }

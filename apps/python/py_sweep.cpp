@@ -199,7 +199,7 @@ Sweep run_sweep(const ex::Experiment& e, const std::string& out, const py::handl
 /// A sweep's directory read back (nothing runs, nothing is written).
 Sweep load_sweep(const std::string& out) {
   const std::string path = out + "/experiment.yaml";
-  const ex::Experiment e = ex::experiment_from_yaml(read_text_file(path, "a sweep's experiment.yaml"), path);
+  const ex::Experiment e = ex::experiment_from_yaml(scarab::config::read_text_file(path, "a sweep's experiment.yaml"), path);
   const ex::TrialLog::Contents contents = ex::TrialLog(out + "/trials.jsonl").read();
   return sweep_of(out, contents, ex::summarize(e, contents.records));
 }

@@ -14,8 +14,6 @@
 // attributes (scarab/_params.py) and gymnasium's registration (_gym.py);
 // both only present what this module computes.
 #include <cmath>
-#include <fstream>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -74,14 +72,6 @@ long long int_argument(const py::handle& value, const std::string& name, long lo
                                       std::to_string(min) + " to " + std::to_string(max) + ")");
   }
   return number.cast<long long>();
-}
-
-std::string read_text_file(const std::string& path, const std::string& what) {
-  std::ifstream in(path);
-  if (!in) throw scarab::config::ConfigError(path + ": cannot read " + what);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
 }
 
 }  // namespace scarab::python

@@ -17,7 +17,6 @@
 #include <map>
 #include <mutex>
 #include <set>
-#include <sstream>
 
 #include "analysis/claims.hpp"
 #include "analysis/statistics.hpp"
@@ -52,13 +51,6 @@ std::vector<std::string> overrides_of(const YAML::Node& map, const std::string& 
     out.push_back(key + "=" + value);
   }
   return out;
-}
-
-std::string read_text(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
 }
 
 /// The summary's mean: 0 for a condition without values (e.g. no success).
@@ -434,7 +426,7 @@ SweepReport run_sweep(const Experiment& e, const std::string& out_dir, const Swe
   if (fs::exists(exp_path)) {
     // Resuming: the directory must hold the same conditions (more trials
     // per condition may be added).
-    Experiment old = experiment_from_yaml(read_text(exp_path), exp_path);
+    Experiment old = experiment_from_yaml(config::read_text_file(exp_path, "the sweep's experiment.yaml"), exp_path);
     bool same = old.base == e.base && old.conditions.size() == e.conditions.size() &&
                 old.first_seed == e.first_seed;
     for (std::size_t c = 0; same && c < e.conditions.size(); ++c) {

@@ -150,6 +150,14 @@ void YamlWriter::text(std::string_view key, std::string& value) {
   out_ << YAML::Key << std::string(key) << YAML::Value << YAML::DoubleQuoted << value;
 }
 
+std::string read_text_file(const std::string& path, const std::string& what) {
+  std::ifstream in(path);
+  if (!in) throw ConfigError(path + ": cannot read " + what);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
 YAML::Node load_yaml_file(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw ConfigError(path + ": cannot open the file");

@@ -168,6 +168,10 @@ class YamlWriter {
 /// Parses a YAML file; a missing file or a syntax error becomes a ConfigError.
 YAML::Node load_yaml_file(const std::string& path);
 
+/// The whole text of a file; a file that cannot be read is a ConfigError
+/// "PATH: cannot read WHAT".
+std::string read_text_file(const std::string& path, const std::string& what);
+
 /// Reads the mapping under root_key of document into value (fields not given
 /// keep value's current contents). Unknown keys at any level are errors,
 /// including unknown keys beside root_key when strict_top_level is true.
