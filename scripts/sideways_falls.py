@@ -40,20 +40,11 @@ import sys
 import numpy as np
 
 import scarab
+from scenario_args import OneLineParser, apply_settings, robot_scenario
 
-# Keys the script sets itself (the seed per trial; a task or robot file
-# would reset the condition): --seeds and --robot take them.
-PRESET_KEYS = ("seed", "task", "robot_file")
 STRETCH_TAIL_S = 0.3  # s: the end of the trial over which the stretch's saturation is measured
 FIRST_GAIT_S = 1.0  # s: the start of the gait over which the roll's swing is measured
 AT_LIMIT_RAD = 1e-3  # rad: a goal this close to the limit counts as at the limit
-
-
-class Parser(argparse.ArgumentParser):
-    def error(self, message):
-        """Bad input: one line and exit 2."""
-        print(f"sideways_falls: {message}", file=sys.stderr)
-        sys.exit(2)
 
 
 def seed_range(text):
@@ -65,18 +56,12 @@ def seed_range(text):
 
 
 def scenario_of(args):
-    s = scarab.Scenario(robot=args.robot) if args.robot else scarab.Scenario()
+    s = robot_scenario(args.robot)
     s.world.ball = args.ball
     s.world.legs = args.legs
     s.world.terrain = args.terrain
     s.controller.variant = args.controller
-    for assignment in args.set:
-        key, equals, value = assignment.partition("=")
-        if not equals:
-            raise scarab.ConfigError(f"--set {assignment}: expected KEY=VALUE")
-        if key in PRESET_KEYS:
-            raise scarab.ConfigError(f"--set {assignment}: {key} is this script's own (allowed: any other field)")
-        s.set(key, value)
+    apply_settings(s, args.set)
     if args.swap_start:
         for leg in s.leg_specs:
             group = getattr(s.robot.legs, leg["name"])
@@ -189,7 +174,7 @@ def print_summary(rows, out):
 
 
 def parse(argv=None):
-    parser = Parser(description=__doc__.split("\n\n")[0])
+    parser = OneLineParser("sideways_falls", description=__doc__.split("\n\n")[0])
     parser.add_argument("--ball", default="rigid")
     parser.add_argument("--legs", default="FL+SM")
     parser.add_argument("--terrain", default="flat")

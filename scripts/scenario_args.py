@@ -1,0 +1,39 @@
+"""What the analysis scripts (sideways_falls.py, joint_convention.py) share
+on their command lines: a parser that refuses bad input in one line with
+exit 2, and the scenario they start from with its `--set KEY=VALUE`s."""
+import argparse
+import sys
+
+import scarab
+
+# Keys a script sets itself (the seed per trial; a task or robot file would
+# reset the condition): its --seeds or --first-seed and --robot take them.
+PRESET_KEYS = ("seed", "task", "robot_file")
+
+
+class OneLineParser(argparse.ArgumentParser):
+    """argparse, with bad input as one line `NAME: message` and exit 2."""
+
+    def __init__(self, name, **kwargs):
+        super().__init__(**kwargs)
+        self.script_name = name
+
+    def error(self, message):
+        print(f"{self.script_name}: {message}", file=sys.stderr)
+        sys.exit(2)
+
+
+def robot_scenario(robot):
+    """The default scenario, on the robot file `robot` (None: ALPHA's)."""
+    return scarab.Scenario(robot=robot) if robot else scarab.Scenario()
+
+
+def apply_settings(scenario, assignments):
+    """Each KEY=VALUE of --set on the scenario; a preset key or a malformed one is a ConfigError."""
+    for assignment in assignments:
+        key, equals, value = assignment.partition("=")
+        if not equals:
+            raise scarab.ConfigError(f"--set {assignment}: expected KEY=VALUE")
+        if key in PRESET_KEYS:
+            raise scarab.ConfigError(f"--set {assignment}: {key} is this script's own (allowed: any other field)")
+        scenario.set(key, value)
