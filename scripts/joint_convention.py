@@ -18,12 +18,15 @@ poses and the real robot's limits are unchanged; a drawn angle outside a
 joint's limits is listed as such and not run. `--also` adds another axis
 to the grid: any scenario field and its values, e.g. the placement's
 `trial.initial_pitch_deg`, which was calibrated with H1 and may need
-another value with another convention. No variant is a calibration of
+another value with another convention (values holding commas, such as
+`robot.missing_mass.pos_m=[x, y, z];[x, y, z]`, are separated by
+semicolons). No variant is a calibration of
 anything; the trials run through `scarab.sweep` (resumable in --out).
 
 Per variant it prints the successes, the median ball distance, end of the
-trial and mean load of the feet on the object (the sum over the legs), and
-the failures; then the variant with the most successes. The figures and their reading: docs/results/figure2-fresh-seeds.md.
+trial, mean load of the feet on the object (the sum over the legs) and on
+the ground (per role), and the failures; then the variant with the most
+successes. The figures and their reading: docs/results/figure2-fresh-seeds.md.
 """
 import argparse
 import itertools
@@ -54,13 +57,14 @@ def grid(text):
 
 
 def also(text):
-    """KEY=VALUE,VALUE,...: another axis of the grid, any scenario field."""
+    """KEY=VALUE,VALUE,...: another axis of the grid, any scenario field;
+    values holding commas (a vector, [x, y, z]) are separated by semicolons."""
     key, equals, values = text.partition("=")
     if not equals or not key or not values:
-        raise argparse.ArgumentTypeError(f"{text}: expected KEY=VALUE,...")
+        raise argparse.ArgumentTypeError(f"{text}: expected KEY=VALUE,... (or KEY=VALUE;VALUE;... for vectors)")
     if key in PRESET_KEYS:
         raise argparse.ArgumentTypeError(f"{text}: {key} is this script's own (allowed: any other field)")
-    return key, values.split(",")
+    return key, values.split(";" if ";" in values else ",")
 
 
 def parse(argv=None):
@@ -124,7 +128,8 @@ def variants(base, args):
         yield name, s
 
 
-def summary_line(name, records):
+def summary_line(name, records, roles):
+    """One variant's row; `roles`: each role's legs, whose ground loads it sums."""
     n = len(records)
     failures = {}
     for r in records:
@@ -132,8 +137,11 @@ def summary_line(name, records):
             failures[r["failure"]] = failures.get(r["failure"], 0) + 1
     failed = ", ".join(f"{count} {failure}" for failure, count in sorted(failures.items(), key=lambda kv: -kv[1]))
     load = np.median([sum(r["ball_load_n"].values()) for r in records])
+    ground = ", ".join(f"{role} {np.median([sum(r['ground_load_n'][leg] for leg in legs) for r in records]):.1f}"
+                       for role, legs in roles.items())
     return (f"{name}  {sum(r['success'] for r in records)}/{n}  ball {np.median([r['ball_distance_m'] for r in records]):.2f} m"
-            f"  end {np.median([r['duration_s'] for r in records]):.1f} s  on the object {load:.1f} N  {failed or '-'}")
+            f"  end {np.median([r['duration_s'] for r in records]):.1f} s  on the object {load:.1f} N"
+            f"  on the ground {ground} N  {failed or '-'}")
 
 
 def main(argv=None):
@@ -151,12 +159,14 @@ def main(argv=None):
     by_condition = {}
     for record in done.records:
         by_condition.setdefault(record["condition_name"], []).append(record)
-    roles = "+".join(args.roles)
-    print(f"{roles} legs, offsets from H1's drawn angles (rad); seeds {args.first_seed}-{args.first_seed + args.trials - 1}; "
+    roles = {}
+    for leg in base.leg_specs:
+        roles.setdefault(leg["role"], []).append(leg["name"])
+    print(f"{'+'.join(args.roles)} legs, offsets from H1's drawn angles (rad); seeds {args.first_seed}-{args.first_seed + args.trials - 1}; "
           f"trials in {os.path.abspath(args.out)}")
-    print("variant  successes  median ball distance, end, load on the object  failures")
+    print("variant  successes  medians: ball distance, end, load on the object, on the ground by role  failures")
     for name, result in grid_points:
-        print(f"{name}  {result}" if isinstance(result, str) else summary_line(name, by_condition[name]))
+        print(f"{name}  {result}" if isinstance(result, str) else summary_line(name, by_condition[name], roles))
     successes = {name: sum(r["success"] for r in by_condition[name]) for name, _ in runnable}
     best = max(successes, key=successes.get, default=None)
     if best is not None:

@@ -43,6 +43,13 @@ def test_a_drawn_angle_outside_the_limits_is_listed_and_not_run():
     assert all(isinstance(reason, str) and reason.startswith("outside the joint's limits") for _, reason in points)
 
 
+def test_a_vector_axis_takes_its_values_by_semicolons():
+    args, points = grid_of(["--grid", "CF=0", "--also", "robot.missing_mass.pos_m=[-0.1, 0, 0.3];[0.1, 0, 0.3]"])
+    assert [name for name, _ in points] == ["CF+0.00 robot.missing_mass.pos_m=[-0.1, 0, 0.3]",
+                                            "CF+0.00 robot.missing_mass.pos_m=[0.1, 0, 0.3]"]
+    assert [list(s.robot.missing_mass.pos_m) for _, s in points] == [[-0.1, 0, 0.3], [0.1, 0, 0.3]]
+
+
 def test_the_command_prints_a_row_per_variant_and_the_best(tmp_path, capsys):
     argv = ["--roles", "middle", "--grid", "FT=0,0.5", "--trials", "1", "--out", str(tmp_path / "sweep"),
             "--jobs", "1", "--set", "trial.time_limit_s=0.5"]
@@ -50,6 +57,7 @@ def test_the_command_prints_a_row_per_variant_and_the_best(tmp_path, capsys):
     out = capsys.readouterr().out.splitlines()
     assert out[0].startswith("middle legs, offsets from H1's drawn angles (rad); seeds 1001-1001")
     assert out[2].startswith("FT+0.00  0/1  ball ") and out[2].endswith("1 timeout")
+    assert "on the ground front " in out[2] and ", middle " in out[2] and ", hind " in out[2]
     assert out[3].startswith("FT+0.50  0/1  ball ")
     assert out[4].startswith("most successes: 0/1 (FT+0.00) of 2 variants run")
 
