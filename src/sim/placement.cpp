@@ -75,6 +75,9 @@ double first_touching_x(World& world, double gap_m, std::size_t stride) {
 
 void place_robot(World& world, const JointArray& posture, const Placement& placement, const PerLeg<bool>& ground_feet) {
   if (!world.has_ball()) throw SimError("the rolling placement needs an object (world.object: ball or cylinder)");
+  if (!std::isfinite(placement.initial_pitch_deg) || !std::isfinite(placement.gap_m)) {
+    throw SimError("the rolling placement needs its initial pitch and gap (trial.initial_pitch_deg, trial.placement_gap_m)");
+  }
   mjModel* m = world.model();
   mjData* d = world.data();
   mj_resetData(m, d);
@@ -118,14 +121,7 @@ void place_robot(World& world, const JointArray& posture, const Placement& place
   const auto stride = static_cast<std::size_t>(std::max(1, placement.approach_stride));
   torso[0] = first_touching_x(world, placement.gap_m, stride) + kApproachStepM;
   // Nothing may start inside the ground either: raise until clear.
-  for (int iter = 0; iter < 200; ++iter) {
-    mj_forward(m, d);
-    double deepest = 0.0;
-    for (int c = 0; c < d->ncon; ++c) deepest = std::min(deepest, d->contact[c].dist);
-    if (deepest > -1e-4) break;
-    torso[2] += 0.002;
-  }
-  mj_forward(m, d);
+  world.raise_until_clear(World::ClearOf::Everything);
 }
 
 }  // namespace scarab::sim

@@ -3,14 +3,18 @@
 // trial settles it: the ball on the ground at the origin, the torso pitched
 // head down, the front feet on the ground, the robot moved towards the ball
 // until a part of it comes within the gap, then raised clear of the ground.
+#include <limits>
+
 #include "core/legs.hpp"
 #include "sim/world.hpp"
 
 namespace scarab::sim {
 
+/// The scenario gives both numbers (trial.initial_pitch_deg, calibrated,
+/// and trial.placement_gap_m): no default here to drift from them.
 struct Placement {
-  double initial_pitch_deg = 75.0;  // head-down pitch of the torso about y, degrees
-  double gap_m = 0.003;             // clearance kept to the ground and the ball, m
+  double initial_pitch_deg = std::numeric_limits<double>::quiet_NaN();  ///< head-down pitch of the torso about y, degrees
+  double gap_m = std::numeric_limits<double>::quiet_NaN();              ///< clearance kept to the ground and the ball, m
   /// The robot approaches the ball in 2 mm steps, tested this many at a time
   /// and then one by one within the stride where it first touches (1: every
   /// step; the result is the same, a test compares them).

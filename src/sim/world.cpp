@@ -273,14 +273,19 @@ void World::stand_on_ground(const JointArray& angles, double x_m) {
     if (model_->body_rootid[model_->geom_bodyid[g]] == torso_body_) lowest = std::min(lowest, lowest_point_z(model_, data_, g));
   }
   torso[2] += kStandGapM - lowest;
-  // On uneven ground the mean surface is z = 0 and bumps stand above it:
-  // raise until nothing starts inside the ground (as the rolling placement).
+  // On uneven ground the mean surface is z = 0 and bumps stand above it.
+  raise_until_clear(ClearOf::Ground);
+}
+
+void World::raise_until_clear(ClearOf what) {
+  mjtNum* torso = data_->qpos + torso_qpos_;
   for (int iter = 0; iter < kMaxRaiseSteps; ++iter) {
     mj_forward(model_, data_);
     double deepest = 0.0;
     for (int c = 0; c < data_->ncon; ++c) {
       const mjContact& con = data_->contact[c];
-      if (con.geom1 == floor_geom_ || con.geom2 == floor_geom_) deepest = std::min(deepest, con.dist);
+      const bool counts = what == ClearOf::Everything || con.geom1 == floor_geom_ || con.geom2 == floor_geom_;
+      if (counts) deepest = std::min(deepest, con.dist);
     }
     if (deepest > -kStartPenetrationM) break;
     torso[2] += kRaiseStepM;

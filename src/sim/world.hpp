@@ -95,8 +95,14 @@ class World {
   /// forward pass (step() lets it settle).
   void stand_on_ground(const JointArray& angles, double x_m);
   static constexpr double kStandGapM = 0.002;
-  /// Then raised in steps of kRaiseStepM (at most kMaxRaiseSteps) until no
-  /// contact is deeper than kStartPenetrationM (uneven ground), m.
+
+  /// Which contacts must start clear: the ground's (standing) or all of them
+  /// (the rolling placement, against the ball too).
+  enum class ClearOf { Ground, Everything };
+  /// Raises the robot in steps of kRaiseStepM (at most kMaxRaiseSteps) until
+  /// no contact of `what` is deeper than kStartPenetrationM, so that nothing
+  /// starts inside the uneven ground's bumps; then MuJoCo's forward pass.
+  void raise_until_clear(ClearOf what);
   static constexpr double kRaiseStepM = 0.002;
   static constexpr int kMaxRaiseSteps = 200;
   static constexpr double kStartPenetrationM = 1e-4;

@@ -468,6 +468,19 @@ TEST(Placement, StridesFindTheSameStartAsAStepByStepApproach) {
   }
 }
 
+TEST(Placement, NeedsTheScenariosPitchAndGap) {
+  const experiments::Scenario s = experiments::default_scenario();
+  const JointArray posture = rolling_posture(s.controller, leg_layout(s.robot));
+  PerLeg<bool> front{};
+  for (std::size_t l = 0; l < s.robot.leg_count(); ++l) front[l] = s.robot.legs[l].role == LegGroup::Front;
+  World world(s.world, s.robot, 3);
+  EXPECT_THROW(place_robot(world, posture, Placement{}, front), SimError);
+  Placement no_gap;
+  no_gap.initial_pitch_deg = s.trial.initial_pitch_deg;
+  EXPECT_THROW(place_robot(world, posture, no_gap, front), SimError);
+  EXPECT_NO_THROW(place_robot(world, posture, {s.trial.initial_pitch_deg, s.trial.placement_gap_m}, front));
+}
+
 TEST(WorldModel, CompiledModelsAreReusedAsExactCopies) {
   const experiments::Scenario s = experiments::default_scenario();
   World first(s.world, s.robot, 1);
