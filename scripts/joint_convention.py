@@ -24,9 +24,10 @@ semicolons). No variant is a calibration of
 anything; the trials run through `scarab.sweep` (resumable in --out).
 
 Per variant it prints the successes, the median ball distance, end of the
-trial, mean load of the feet on the object (the sum over the legs) and on
-the ground (per role), and the failures; then the variant with the most
-successes. The figures and their reading: docs/results/figure2-fresh-seeds.md.
+trial (from the gait's start), and of each trial's mean loads the feet's
+on the object (summed over the legs) and on the ground (per role), medians
+over the trials; and the failures. Then the variants with the most
+successes, and each successful trial. The figures and their reading: docs/results/figure2-fresh-seeds.md.
 """
 import argparse
 import itertools
@@ -36,9 +37,11 @@ import sys
 import numpy as np
 
 import scarab
-from scenario_args import PRESET_KEYS, OneLineParser, apply_settings, robot_scenario
+from scenario_args import OneLineParser, apply_settings, check_key, refuse, robot_scenario
 
 JOINTS = ("BC", "CF", "FT")
+# The middle and hind CF grid stops at +0.35: the middle CF's upper limit,
+# -0.0153 rad, leaves +0.3847 above H1's -0.4.
 DEFAULT_GRIDS = ("CF=-0.4,-0.2,0,0.2,0.35", "FT=-0.8,-0.4,0,0.4,0.8")
 
 
@@ -53,18 +56,28 @@ def grid(text):
         raise argparse.ArgumentTypeError(f"{text}: the offsets must be numbers (rad)") from None
     if not all(np.isfinite(offsets)):
         raise argparse.ArgumentTypeError(f"{text}: the offsets must be finite (rad)")
+    if len(set(offsets)) != len(offsets):
+        raise argparse.ArgumentTypeError(f"{text}: an offset is given twice")
     return joint, offsets
 
 
 def also(text):
     """KEY=VALUE,VALUE,...: another axis of the grid, any scenario field;
-    values holding commas (a vector, [x, y, z]) are separated by semicolons."""
+    vectors ([x, y, z], which hold commas) are separated by semicolons."""
     key, equals, values = text.partition("=")
     if not equals or not key or not values:
-        raise argparse.ArgumentTypeError(f"{text}: expected KEY=VALUE,... (or KEY=VALUE;VALUE;... for vectors)")
-    if key in PRESET_KEYS:
-        raise argparse.ArgumentTypeError(f"{text}: {key} is this script's own (allowed: any other field)")
-    return key, values.split(";" if ";" in values else ",")
+        raise argparse.ArgumentTypeError(f"{text}: expected KEY=VALUE,... (or KEY=[x, y, z];[x, y, z] for vectors)")
+    try:
+        check_key(key)
+    except scarab.ConfigError as error:
+        raise argparse.ArgumentTypeError(f"{text}: {error}") from None
+    if key.endswith(".drawn_rad"):
+        raise argparse.ArgumentTypeError(f"{text}: the drawn angles are the grid's (--grid)")
+    vector = ";" in values or values.lstrip().startswith("[")
+    items = [v.strip() for v in values.split(";" if vector else ",")]
+    if "" in items or len(set(items)) != len(items):
+        raise argparse.ArgumentTypeError(f"{text}: a value is empty or given twice")
+    return key, items
 
 
 def parse(argv=None):
@@ -86,16 +99,28 @@ def parse(argv=None):
     args.grid = args.grid or [grid(text) for text in DEFAULT_GRIDS]
     if len(args.grid) > 2 or len({joint for joint, _ in args.grid}) != len(args.grid):
         parser.error("--grid: one or two different joints")
-    if args.trials < 1 or args.jobs < 0:
-        parser.error("--trials must be at least 1 and --jobs at least 0")
+    if len({key for key, _ in args.also}) != len(args.also):
+        parser.error("--also: each field once")
+    if args.trials < 1:
+        parser.error(f"--trials {args.trials}: at least 1")
+    if args.jobs < 0:
+        parser.error(f"--jobs {args.jobs}: at least 0 (0: every core)")
     args.roles = args.roles.split(",")
     return args
+
+
+def legs_by_role(scenario):
+    """{role: [leg names]} in the robot file's order."""
+    roles = {}
+    for leg in scenario.leg_specs:
+        roles.setdefault(leg["role"], []).append(leg["name"])
+    return roles
 
 
 def base_scenario(args):
     s = robot_scenario(args.robot)
     apply_settings(s, args.set)
-    roles = {leg["role"] for leg in s.leg_specs}
+    roles = legs_by_role(s)
     unknown = [role for role in args.roles if role not in roles]
     if unknown:
         raise scarab.ConfigError(f"--roles {','.join(args.roles)}: no leg of role {unknown[0]} (allowed: {', '.join(sorted(roles))})")
@@ -103,74 +128,121 @@ def base_scenario(args):
 
 
 def variant_name(offsets, settings):
-    return " ".join([f"{joint}{offset:+.2f}" for joint, offset in offsets] + [f"{key}={value}" for key, value in settings])
+    return " ".join([f"{joint}{offset:+g}" for joint, offset in offsets] + [f"{key}={value}" for key, value in settings])
+
+
+def drawn_outside_limits(base, legs, offsets):
+    """Why a point's drawn angles cannot be, or None: the first one outside its joint's limits."""
+    for joint, offset in offsets:
+        for leg in legs:
+            spec = getattr(getattr(base.robot.joints, leg), joint)
+            drawn = spec.drawn_rad + offset
+            if not spec.min_rad <= drawn <= spec.max_rad:
+                return f"outside the joint's limits ({leg}.{joint} drawn at {drawn:.4f} rad, limits {spec.min_rad:.4f}..{spec.max_rad:.4f})"
+    return None
 
 
 def variants(base, args):
     """(name, scenario or the reason it cannot run) for every point of the grid."""
-    legs = [leg["name"] for leg in base.leg_specs if leg["role"] in args.roles]
+    roles = legs_by_role(base)
+    legs = [leg for role in args.roles for leg in roles[role]]
     offset_axes = [[(joint, offset) for offset in offsets] for joint, offsets in args.grid]
     setting_axes = [[(key, value) for value in values] for key, values in args.also]
     for point in itertools.product(*offset_axes, *setting_axes):
         offsets, settings = point[:len(offset_axes)], point[len(offset_axes):]
         name = variant_name(offsets, settings)
+        reason = drawn_outside_limits(base, legs, offsets)
+        if reason:
+            yield name, reason
+            continue
         s = base.copy()
         for key, value in settings:
             s.set(key, value)  # a bad key or value is bad input, refused as such
-        try:
-            for joint, offset in offsets:
-                for leg in legs:
-                    key = f"robot.joints.{leg}.{joint}.drawn_rad"
-                    s.set(key, repr(getattr(getattr(base.robot.joints, leg), joint).drawn_rad + offset))
-        except scarab.ConfigError as error:
-            yield name, f"outside the joint's limits ({str(error).split(': ', 1)[-1]})"
-            continue
+        for joint, offset in offsets:
+            for leg in legs:
+                s.set(f"robot.joints.{leg}.{joint}.drawn_rad", repr(getattr(getattr(base.robot.joints, leg), joint).drawn_rad + offset))
         yield name, s
 
 
-def summary_line(name, records, roles):
-    """One variant's row; `roles`: each role's legs, whose ground loads it sums."""
-    n = len(records)
+def failures_text(records):
+    """The failures, most frequent first (ties by name: the same text whatever the threads' order)."""
     failures = {}
     for r in records:
         if not r["success"]:
             failures[r["failure"]] = failures.get(r["failure"], 0) + 1
-    failed = ", ".join(f"{count} {failure}" for failure, count in sorted(failures.items(), key=lambda kv: -kv[1]))
-    load = np.median([sum(r["ball_load_n"].values()) for r in records])
-    ground = ", ".join(f"{role} {np.median([sum(r['ground_load_n'][leg] for leg in legs) for r in records]):.1f}"
-                       for role, legs in roles.items())
-    return (f"{name}  {sum(r['success'] for r in records)}/{n}  ball {np.median([r['ball_distance_m'] for r in records]):.2f} m"
-            f"  end {np.median([r['duration_s'] for r in records]):.1f} s  on the object {load:.1f} N"
-            f"  on the ground {ground} N  {failed or '-'}")
+    return ", ".join(f"{count} {failure}" for failure, count in sorted(failures.items(), key=lambda kv: (-kv[1], kv[0]))) or "-"
+
+
+def medians(records, roles):
+    """Over the trials: the ball's distance, m, the end (from the gait's start), s, and of each trial's
+    mean loads, N, the sum on the object and the ground's per role."""
+    return {
+        "ball_distance_m": np.median([r["ball_distance_m"] for r in records]),
+        "end_s": np.median([r["duration_s"] for r in records]),
+        "on_object_n": np.median([sum(r["ball_load_n"].values()) for r in records]),
+        "on_ground_n": {role: np.median([sum(r["ground_load_n"][leg] for leg in legs) for r in records])
+                        for role, legs in roles.items()},
+    }
+
+
+def summary_line(name, records, roles):
+    """One variant's row; `roles`: each role's legs, whose ground loads it sums."""
+    m = medians(records, roles)
+    ground = ", ".join(f"{role} {load:.1f}" for role, load in m["on_ground_n"].items())
+    return (f"{name}  {sum(r['success'] for r in records)}/{len(records)}  ball {m['ball_distance_m']:.2f} m"
+            f"  end {m['end_s']:.1f} s  on the object {m['on_object_n']:.1f} N  on the ground {ground} N"
+            f"  {failures_text(records)}")
+
+
+def best_text(by_variant):
+    """The variants with the most successes, or that none succeeded."""
+    successes = {name: sum(r["success"] for r in records) for name, records in by_variant.items()}
+    most = max(successes.values())
+    if most == 0:
+        return f"no variant succeeded ({len(successes)} run)"
+    best = [name for name, count in successes.items() if count == most]
+    return f"most successes: {most} of {len(by_variant[best[0]])} in {'; '.join(best)} ({len(successes)} variants run)"
+
+
+def successes_text(by_variant):
+    """Each successful trial: its variant, seed and mean ball speed."""
+    return [f"success: {name} seed {r['seed']} at {100 * r['mean_speed_mps']:.0f} cm/s"
+            for name, records in by_variant.items() for r in records if r["success"]]
+
+
+def run_grid(args):
+    """Builds the grid and runs it; the points, and the records of the runnable ones by variant (this run's seeds)."""
+    base = base_scenario(args)
+    points = list(variants(base, args))
+    runnable = [(name, s) for name, s in points if not isinstance(s, str)]
+    if not runnable:
+        raise scarab.ConfigError("every variant of the grid is outside the joints' limits")
+    experiment = scarab.Experiment.of([s for _, s in runnable], names=[name for name, _ in runnable],
+                                      trials=args.trials, first_seed=args.first_seed, name="joint_convention")
+    done = scarab.sweep(experiment, out=args.out, jobs=args.jobs)
+    seeds = range(args.first_seed, args.first_seed + args.trials)  # --out may hold more from an earlier run
+    by_variant = {name: [] for name, _ in runnable}
+    for record in done.records:
+        if record["seed"] in seeds and record["condition_name"] in by_variant:
+            by_variant[record["condition_name"]].append(record)
+    return base, points, by_variant
 
 
 def main(argv=None):
     args = parse(argv)
     try:
-        base = base_scenario(args)
-        grid_points = list(variants(base, args))
-        runnable = [(name, s) for name, s in grid_points if not isinstance(s, str)]
-        experiment = scarab.Experiment.of([s for _, s in runnable], names=[name for name, _ in runnable],
-                                          trials=args.trials, first_seed=args.first_seed, name="joint_convention")
-        done = scarab.sweep(experiment, out=args.out, jobs=args.jobs)
-    except (ValueError, TypeError) as error:  # scarab.ConfigError is a ValueError
-        print(f"joint_convention: {error}", file=sys.stderr)
-        return 2
-    by_condition = {}
-    for record in done.records:
-        by_condition.setdefault(record["condition_name"], []).append(record)
-    roles = {}
-    for leg in base.leg_specs:
-        roles.setdefault(leg["role"], []).append(leg["name"])
+        base, points, by_variant = run_grid(args)
+    except (ValueError, TypeError, RuntimeError, OSError) as error:  # ConfigError is a ValueError; an unwritable --out a RuntimeError
+        return refuse("joint_convention", error)
+    roles = legs_by_role(base)
     print(f"{'+'.join(args.roles)} legs, offsets from H1's drawn angles (rad); seeds {args.first_seed}-{args.first_seed + args.trials - 1}; "
           f"trials in {os.path.abspath(args.out)}")
     print("variant  successes  medians: ball distance, end, load on the object, on the ground by role  failures")
-    for name, result in grid_points:
-        print(f"{name}  {result}" if isinstance(result, str) else summary_line(name, by_condition[name], roles))
-    successes = {name: sum(r["success"] for r in by_condition[name]) for name, _ in runnable}
-    best = max(successes, key=successes.get, default=None)
-    if best is not None:
-        print(f"most successes: {successes[best]}/{args.trials} ({best}) of {len(runnable)} variants run")
+    for name, result in points:
+        print(f"{name}  {result}" if isinstance(result, str) else summary_line(name, by_variant[name], roles))
+    print(best_text(by_variant))
+    for line in successes_text(by_variant):
+        print(line)
     return 0
 
 

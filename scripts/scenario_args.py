@@ -28,12 +28,26 @@ def robot_scenario(robot):
     return scarab.Scenario(robot=robot) if robot else scarab.Scenario()
 
 
+def check_key(key):
+    """A ConfigError for a key the script sets itself."""
+    if key in PRESET_KEYS:
+        raise scarab.ConfigError(f"{key} is this script's own (allowed: any other field)")
+
+
 def apply_settings(scenario, assignments):
     """Each KEY=VALUE of --set on the scenario; a preset key or a malformed one is a ConfigError."""
     for assignment in assignments:
         key, equals, value = assignment.partition("=")
         if not equals:
             raise scarab.ConfigError(f"--set {assignment}: expected KEY=VALUE")
-        if key in PRESET_KEYS:
-            raise scarab.ConfigError(f"--set {assignment}: {key} is this script's own (allowed: any other field)")
+        try:
+            check_key(key)
+        except scarab.ConfigError as error:
+            raise scarab.ConfigError(f"--set {assignment}: {error}") from None
         scenario.set(key, value)
+
+
+def refuse(name, error):
+    """Bad input found while running: one line `NAME: error` on stderr, and the exit code 2."""
+    print(f"{name}: {error}", file=sys.stderr)
+    return 2

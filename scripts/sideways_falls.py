@@ -40,7 +40,7 @@ import sys
 import numpy as np
 
 import scarab
-from scenario_args import OneLineParser, apply_settings, robot_scenario
+from scenario_args import OneLineParser, apply_settings, refuse, robot_scenario
 
 STRETCH_TAIL_S = 0.3  # s: the end of the trial over which the stretch's saturation is measured
 FIRST_GAIT_S = 1.0  # s: the start of the gait over which the roll's swing is measured
@@ -193,8 +193,7 @@ def main(argv=None):
         scenario = scenario_of(args)
         rows = [measure(scarab.run(scenario, seed=seed), scenario) for seed in args.seeds]
     except (ValueError, TypeError) as error:  # scarab.ConfigError is a ValueError; a seed out of range too
-        print(f"sideways_falls: {error}", file=sys.stderr)
-        return 2
+        return refuse("sideways_falls", error)
     print_table(rows, sys.stdout)
     print_summary(rows, sys.stdout)
     return 0

@@ -21,13 +21,15 @@ def test_an_offset_moves_the_drawn_angle_of_every_leg_of_the_roles_and_nothing_e
     args, points = grid_of(["--roles", "middle,hind", "--grid", "CF=0.2"])
     (name, s), = points
     base = joint_convention.base_scenario(args)
-    assert name == "CF+0.20"
+    assert name == "CF+0.2"
     for leg in base.leg_specs:
         for joint in joint_convention.JOINTS:
-            before = getattr(getattr(base.robot.joints, leg["name"]), joint).drawn_rad
-            after = getattr(getattr(s.robot.joints, leg["name"]), joint).drawn_rad
+            before = getattr(getattr(base.robot.joints, leg["name"]), joint)
+            after = getattr(getattr(s.robot.joints, leg["name"]), joint)
             moved = leg["role"] in ("middle", "hind") and joint == "CF"
-            assert after == pytest.approx(before + 0.2 if moved else before, abs=1e-12)
+            assert after.drawn_rad == pytest.approx(before.drawn_rad + 0.2 if moved else before.drawn_rad, abs=1e-12)
+            assert (after.min_rad, after.max_rad) == (before.min_rad, before.max_rad)
+    assert s.to_dict()["trial"] == base.to_dict()["trial"] and s.to_dict()["controller"] == base.to_dict()["controller"]
 
 
 def test_the_zero_offset_is_the_trial_of_the_robot_file():
@@ -37,38 +39,81 @@ def test_the_zero_offset_is_the_trial_of_the_robot_file():
 
 
 def test_a_drawn_angle_outside_the_limits_is_listed_and_not_run():
-    # The middle CF's upper limit is -0.0153 rad; H1 draws it at -0.4.
-    _, points = grid_of(["--roles", "middle", "--grid", "CF=0.5", "--also", "trial.initial_pitch_deg=45,50"])
-    assert [name for name, _ in points] == ["CF+0.50 trial.initial_pitch_deg=45", "CF+0.50 trial.initial_pitch_deg=50"]
-    assert all(isinstance(reason, str) and reason.startswith("outside the joint's limits") for _, reason in points)
+    base = scarab.Scenario()
+    middle_cf = base.robot.joints.L2.CF
+    beyond = middle_cf.max_rad - middle_cf.drawn_rad + 0.01  # just above the upper limit
+    _, points = grid_of(["--roles", "middle", "--grid", f"CF={beyond!r}", "--also", "trial.initial_pitch_deg=45,50"])
+    assert [name.split()[1] for name, _ in points] == ["trial.initial_pitch_deg=45", "trial.initial_pitch_deg=50"]
+    for _, reason in points:
+        assert isinstance(reason, str) and reason.startswith("outside the joint's limits (L2.CF drawn at ")
+        assert f"limits {middle_cf.min_rad:.4f}..{middle_cf.max_rad:.4f}" in reason
 
 
-def test_a_vector_axis_takes_its_values_by_semicolons():
-    args, points = grid_of(["--grid", "CF=0", "--also", "robot.missing_mass.pos_m=[-0.1, 0, 0.3];[0.1, 0, 0.3]"])
-    assert [name for name, _ in points] == ["CF+0.00 robot.missing_mass.pos_m=[-0.1, 0, 0.3]",
-                                            "CF+0.00 robot.missing_mass.pos_m=[0.1, 0, 0.3]"]
+def test_a_vector_axis_takes_its_values_by_semicolons_or_alone():
+    _, points = grid_of(["--grid", "CF=0", "--also", "robot.missing_mass.pos_m=[-0.1, 0, 0.3];[0.1, 0, 0.3]"])
+    assert [name for name, _ in points] == ["CF+0 robot.missing_mass.pos_m=[-0.1, 0, 0.3]",
+                                            "CF+0 robot.missing_mass.pos_m=[0.1, 0, 0.3]"]
     assert [list(s.robot.missing_mass.pos_m) for _, s in points] == [[-0.1, 0, 0.3], [0.1, 0, 0.3]]
+    _, (point,) = grid_of(["--grid", "CF=0", "--also", "robot.missing_mass.pos_m=[0.05, 0, 0.3]"])
+    assert list(point[1].robot.missing_mass.pos_m) == [0.05, 0, 0.3]
 
 
-def test_the_command_prints_a_row_per_variant_and_the_best(tmp_path, capsys):
-    argv = ["--roles", "middle", "--grid", "FT=0,0.5", "--trials", "1", "--out", str(tmp_path / "sweep"),
-            "--jobs", "1", "--set", "trial.time_limit_s=0.5"]
-    assert joint_convention.main(argv) == 0
+def record(success, failure, seed=1, ball=(0.0, 0.0), ground=(10.0, 0.0, 0.0, 10.0, 0.0, 0.0), distance=0.5, end=2.0):
+    legs = ("L1", "L2", "L3", "R1", "R2", "R3")
+    return {"success": success, "failure": failure, "seed": seed, "ball_distance_m": distance, "duration_s": end,
+            "mean_speed_mps": 0.15, "ball_load_n": dict(zip(legs, (0.0, ball[0], ball[1], 0.0, ball[0], ball[1]))),
+            "ground_load_n": dict(zip(legs, ground))}
+
+
+def test_a_row_gives_the_medians_over_the_trials_and_the_ground_load_per_role():
+    roles = {"front": ["L1", "R1"], "middle": ["L2", "R2"], "hind": ["L3", "R3"]}
+    records = [record(False, "fell_off_pitch", ball=(1.0, 2.0), distance=0.2, end=1.0),
+               record(False, "fell_sideways", ball=(2.0, 2.0), ground=(12.0, 1.0, 0.0, 12.0, 1.0, 0.0), distance=0.4, end=2.0),
+               record(True, None, ball=(3.0, 3.0), ground=(20.0, 5.0, 2.0, 20.0, 5.0, 2.0), distance=3.0, end=9.0),
+               record(False, "fell_off_pitch", ball=(0.0, 0.0), distance=0.3, end=1.5)]
+    m = joint_convention.medians(records, roles)
+    assert m["ball_distance_m"] == pytest.approx(0.35) and m["end_s"] == pytest.approx(1.75)
+    assert m["on_object_n"] == pytest.approx(7.0)  # sums 6, 8, 12, 0
+    assert m["on_ground_n"] == pytest.approx({"front": 22.0, "middle": 1.0, "hind": 0.0})
+    line = joint_convention.summary_line("CF+0", records, roles)
+    assert line == ("CF+0  1/4  ball 0.35 m  end 1.8 s  on the object 7.0 N  on the ground front 22.0, middle 1.0, hind 0.0 N"
+                    "  2 fell_off_pitch, 1 fell_sideways")
+
+
+def test_the_best_line_names_every_tied_variant_or_that_none_succeeded():
+    one = [record(True, None, seed=1), record(False, "lost_ball", seed=2)]
+    none = [record(False, "lost_ball", seed=1), record(False, "lost_ball", seed=2)]
+    assert joint_convention.best_text({"a": none, "b": none}) == "no variant succeeded (2 run)"
+    assert joint_convention.best_text({"a": one, "b": none, "c": one}) == "most successes: 1 of 2 in a; c (3 variants run)"
+    assert joint_convention.successes_text({"a": one, "b": none}) == ["success: a seed 1 at 15 cm/s"]
+
+
+def test_the_command_prints_a_row_per_variant_and_counts_only_this_runs_seeds(tmp_path, capsys):
+    argv = ["--roles", "middle", "--grid", "FT=0,0.5", "--out", str(tmp_path / "sweep"), "--jobs", "1",
+            "--set", "trial.time_limit_s=0.5"]
+    assert joint_convention.main(argv + ["--trials", "2"]) == 0
+    capsys.readouterr()
+    assert joint_convention.main(argv + ["--trials", "1"]) == 0  # resumes: nothing runs, one seed is counted
     out = capsys.readouterr().out.splitlines()
     assert out[0].startswith("middle legs, offsets from H1's drawn angles (rad); seeds 1001-1001")
-    assert out[2].startswith("FT+0.00  0/1  ball ") and out[2].endswith("1 timeout")
+    assert out[2].startswith("FT+0  0/1  ball ") and out[2].endswith("1 timeout")
     assert "on the ground front " in out[2] and ", middle " in out[2] and ", hind " in out[2]
-    assert out[3].startswith("FT+0.50  0/1  ball ")
-    assert out[4].startswith("most successes: 0/1 (FT+0.00) of 2 variants run")
+    assert out[3].startswith("FT+0.5  0/1  ball ")
+    assert out[4] == "no variant succeeded (2 run)" and len(out) == 5
 
 
 @pytest.mark.parametrize("argv, message", [
     (["--grid", "KNEE=0.1"], "expected JOINT=OFFSET"),
     (["--grid", "CF=a"], "must be numbers"),
     (["--grid", "CF=nan"], "must be finite"),
+    (["--grid", "CF=0.1,0.1"], "given twice"),
     (["--grid", "CF=0", "--grid", "CF=0.1"], "one or two different joints"),
     (["--also", "seed=1,2"], "this script's own"),
-    (["--trials", "0"], "--trials must be at least 1"),
+    (["--also", "trial.initial_pitch_deg=50,50"], "given twice"),
+    (["--also", "robot.joints.L2.CF.drawn_rad=0,1"], "the grid's"),
+    (["--also", "trial.initial_pitch_deg=50", "--also", "trial.initial_pitch_deg=45"], "each field once"),
+    (["--trials", "0"], "--trials 0: at least 1"),
+    (["--jobs", "-1"], "--jobs -1: at least 0"),
 ])
 def test_bad_arguments_are_refused_in_one_line_with_exit_2(argv, message, capsys):
     with pytest.raises(SystemExit) as exit_:
@@ -82,8 +127,18 @@ def test_bad_arguments_are_refused_in_one_line_with_exit_2(argv, message, capsys
     (["--roles", "tail"], "no leg of role tail (allowed: front, hind, middle)"),
     (["--also", "trial.initial_pitch_deg=95"], "trial.initial_pitch_deg"),
     (["--set", "trial.nonsense=1"], "trial.nonsense"),
+    (["--roles", "middle", "--grid", "CF=2"], "every variant of the grid is outside the joints' limits"),
 ])
 def test_bad_values_are_refused_in_one_line_with_exit_2(argv, message, tmp_path, capsys):
     assert joint_convention.main(argv + ["--out", str(tmp_path / "sweep"), "--trials", "1"]) == 2
     err = capsys.readouterr().err
     assert err.count("\n") == 1 and err.startswith("joint_convention: ") and message in err
+
+
+def test_an_output_directory_that_cannot_be_made_is_refused_in_one_line(tmp_path, capsys):
+    blocker = tmp_path / "file"
+    blocker.write_text("")
+    argv = ["--roles", "middle", "--grid", "CF=0", "--trials", "1", "--out", str(blocker / "sweep")]
+    assert joint_convention.main(argv) == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and err.startswith("joint_convention: ")
