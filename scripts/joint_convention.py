@@ -37,9 +37,10 @@ import sys
 import numpy as np
 
 import scarab
-from scenario_args import OneLineParser, apply_settings, check_key, refuse, robot_scenario
+from scenario_args import OneLineParser, add_scenario_arguments, apply_settings, check_key, refuse, robot_scenario
 
 JOINTS = ("BC", "CF", "FT")
+CM_PER_M = 100
 # The middle and hind CF grid stops at +0.35: the middle CF's upper limit,
 # -0.0153 rad, leaves +0.3847 above H1's -0.4.
 DEFAULT_GRIDS = ("CF=-0.4,-0.2,0,0.2,0.35", "FT=-0.8,-0.4,0,0.4,0.8")
@@ -92,9 +93,7 @@ def parse(argv=None):
     parser.add_argument("--first-seed", type=int, default=1001)
     parser.add_argument("--out", default="out/joint_convention")
     parser.add_argument("--jobs", type=int, default=0, help="threads (0: every core)")
-    parser.add_argument("--robot", help="a robot file instead of ALPHA's (configs/robots/alpha.yaml)")
-    parser.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
-                        help="any scenario field, as `scarab run --set` takes it (repeatable): the condition")
+    add_scenario_arguments(parser)
     args = parser.parse_args(argv)
     args.grid = args.grid or [grid(text) for text in DEFAULT_GRIDS]
     if len(args.grid) > 2 or len({joint for joint, _ in args.grid}) != len(args.grid):
@@ -106,6 +105,8 @@ def parse(argv=None):
     if args.jobs < 0:
         parser.error(f"--jobs {args.jobs}: at least 0 (0: every core)")
     args.roles = args.roles.split(",")
+    if len(set(args.roles)) != len(args.roles):
+        parser.error(f"--roles {','.join(args.roles)}: each role once")
     return args
 
 
@@ -128,14 +129,16 @@ def base_scenario(args):
 
 
 def variant_name(offsets, settings):
-    return " ".join([f"{joint}{offset:+g}" for joint, offset in offsets] + [f"{key}={value}" for key, value in settings])
+    """The offsets in their shortest exact form (+0.2, +0.0), then the settings."""
+    return " ".join([f"{joint}{offset:+}" for joint, offset in offsets] + [f"{key}={value}" for key, value in settings])
 
 
-def drawn_outside_limits(base, legs, offsets):
-    """Why a point's drawn angles cannot be, or None: the first one outside its joint's limits."""
+def drawn_outside_limits(scenario, legs, offsets):
+    """Why a point's drawn angles cannot be, or None: the first one outside its joint's limits
+    (the scenario's, after the point's other settings)."""
     for joint, offset in offsets:
         for leg in legs:
-            spec = getattr(getattr(base.robot.joints, leg), joint)
+            spec = getattr(getattr(scenario.robot.joints, leg), joint)
             drawn = spec.drawn_rad + offset
             if not spec.min_rad <= drawn <= spec.max_rad:
                 return f"outside the joint's limits ({leg}.{joint} drawn at {drawn:.4f} rad, limits {spec.min_rad:.4f}..{spec.max_rad:.4f})"
@@ -151,16 +154,17 @@ def variants(base, args):
     for point in itertools.product(*offset_axes, *setting_axes):
         offsets, settings = point[:len(offset_axes)], point[len(offset_axes):]
         name = variant_name(offsets, settings)
-        reason = drawn_outside_limits(base, legs, offsets)
-        if reason:
-            yield name, reason
-            continue
         s = base.copy()
         for key, value in settings:
             s.set(key, value)  # a bad key or value is bad input, refused as such
+        reason = drawn_outside_limits(s, legs, offsets)
+        if reason:
+            yield name, reason
+            continue
         for joint, offset in offsets:
             for leg in legs:
-                s.set(f"robot.joints.{leg}.{joint}.drawn_rad", repr(getattr(getattr(base.robot.joints, leg), joint).drawn_rad + offset))
+                drawn = getattr(getattr(s.robot.joints, leg), joint).drawn_rad
+                s.set(f"robot.joints.{leg}.{joint}.drawn_rad", repr(drawn + offset))
         yield name, s
 
 
@@ -206,7 +210,7 @@ def best_text(by_variant):
 
 def successes_text(by_variant):
     """Each successful trial: its variant, seed and mean ball speed."""
-    return [f"success: {name} seed {r['seed']} at {100 * r['mean_speed_mps']:.0f} cm/s"
+    return [f"success: {name} seed {r['seed']} at {CM_PER_M * r['mean_speed_mps']:.0f} cm/s"
             for name, records in by_variant.items() for r in records if r["success"]]
 
 
@@ -214,9 +218,14 @@ def run_grid(args):
     """Builds the grid and runs it; the points, and the records of the runnable ones by variant (this run's seeds)."""
     base = base_scenario(args)
     points = list(variants(base, args))
+    names = [name for name, _ in points]
+    twice = sorted({name for name in names if names.count(name) > 1})
+    if twice:
+        raise scarab.ConfigError(f"two points of the grid are the same variant ({twice[0]}): give each value once")
     runnable = [(name, s) for name, s in points if not isinstance(s, str)]
     if not runnable:
         raise scarab.ConfigError("every variant of the grid is outside the joints' limits")
+    os.makedirs(args.out, exist_ok=True)  # an unusable --out is an OSError here, before anything runs
     experiment = scarab.Experiment.of([s for _, s in runnable], names=[name for name, _ in runnable],
                                       trials=args.trials, first_seed=args.first_seed, name="joint_convention")
     done = scarab.sweep(experiment, out=args.out, jobs=args.jobs)
@@ -225,6 +234,8 @@ def run_grid(args):
     for record in done.records:
         if record["seed"] in seeds and record["condition_name"] in by_variant:
             by_variant[record["condition_name"]].append(record)
+    for records in by_variant.values():
+        records.sort(key=lambda r: r["seed"])  # trials.jsonl is in the order the threads finished
     return base, points, by_variant
 
 
@@ -232,7 +243,7 @@ def main(argv=None):
     args = parse(argv)
     try:
         base, points, by_variant = run_grid(args)
-    except (ValueError, TypeError, RuntimeError, OSError) as error:  # ConfigError is a ValueError; an unwritable --out a RuntimeError
+    except (ValueError, OSError) as error:  # scarab.ConfigError is a ValueError; an unusable --out an OSError
         return refuse("joint_convention", error)
     roles = legs_by_role(base)
     print(f"{'+'.join(args.roles)} legs, offsets from H1's drawn angles (rad); seeds {args.first_seed}-{args.first_seed + args.trials - 1}; "

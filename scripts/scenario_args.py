@@ -23,6 +23,13 @@ class OneLineParser(argparse.ArgumentParser):
         sys.exit(2)
 
 
+def add_scenario_arguments(parser):
+    """--robot FILE and --set KEY=VALUE (repeatable), which robot_scenario and apply_settings take."""
+    parser.add_argument("--robot", help="a robot file instead of ALPHA's (configs/robots/alpha.yaml)")
+    parser.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
+                        help="any scenario field, as `scarab run --set` takes it (repeatable)")
+
+
 def robot_scenario(robot):
     """The default scenario, on the robot file `robot` (None: ALPHA's)."""
     return scarab.Scenario(robot=robot) if robot else scarab.Scenario()

@@ -40,7 +40,7 @@ import sys
 import numpy as np
 
 import scarab
-from scenario_args import OneLineParser, apply_settings, refuse, robot_scenario
+from scenario_args import OneLineParser, add_scenario_arguments, apply_settings, refuse, robot_scenario
 
 STRETCH_TAIL_S = 0.3  # s: the end of the trial over which the stretch's saturation is measured
 FIRST_GAIT_S = 1.0  # s: the start of the gait over which the roll's swing is measured
@@ -180,9 +180,7 @@ def parse(argv=None):
     parser.add_argument("--terrain", default="flat")
     parser.add_argument("--controller", default="lcpg+roc")
     parser.add_argument("--seeds", type=seed_range, default=seed_range("1001-1020"))
-    parser.add_argument("--robot", help="a robot file instead of ALPHA's (configs/robots/alpha.yaml)")
-    parser.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
-                        help="any scenario field, as `scarab run --set` takes it (repeatable)")
+    add_scenario_arguments(parser)
     parser.add_argument("--swap-start", action="store_true", help="the other tripod starts first (diagnostic)")
     return parser.parse_args(argv)
 

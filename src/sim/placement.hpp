@@ -24,6 +24,7 @@ struct Placement {
 /// Resets the world's state and places the robot (no settling): lowered
 /// until the lowest of the `ground_feet` (the legs the task stands on the
 /// ground: the front legs while rolling) touches, then against the ball.
+/// SimError without an object, a ground foot, or a finite pitch and gap.
 void place_robot(World& world, const JointArray& posture, const Placement& placement, const PerLeg<bool>& ground_feet);
 
 }  // namespace scarab::sim

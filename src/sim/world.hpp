@@ -97,11 +97,14 @@ class World {
   static constexpr double kStandGapM = 0.002;
 
   /// Which contacts must start clear: the ground's (standing) or all of them
-  /// (the rolling placement, against the ball too).
+  /// (the rolling placement: the ground's and the ball's, and the robot's
+  /// with itself, which raising cannot clear: those would raise it the
+  /// whole kMaxRaiseSteps).
   enum class ClearOf { Ground, Everything };
   /// Raises the robot in steps of kRaiseStepM (at most kMaxRaiseSteps) until
   /// no contact of `what` is deeper than kStartPenetrationM, so that nothing
-  /// starts inside the uneven ground's bumps; then MuJoCo's forward pass.
+  /// starts inside the uneven ground's bumps (or the ball); then MuJoCo's
+  /// forward pass.
   void raise_until_clear(ClearOf what);
   static constexpr double kRaiseStepM = 0.002;
   static constexpr int kMaxRaiseSteps = 200;

@@ -35,7 +35,10 @@ def test_an_offset_moves_the_drawn_angle_of_every_leg_of_the_roles_and_nothing_e
 def test_the_zero_offset_is_the_trial_of_the_robot_file():
     _, points = grid_of(["--grid", "CF=0", "--grid", "FT=0"])
     (_, s), = points
-    assert scarab.run(s, seed=1001).record["ball_distance_m"] == scarab.run(scarab.Scenario(), seed=1001).record["ball_distance_m"]
+    shifted, default = scarab.run(s, seed=1001).record, scarab.run(scarab.Scenario(), seed=1001).record
+    for record in (shifted, default):
+        del record["wall_time_s"]
+    assert shifted == default
 
 
 def test_a_drawn_angle_outside_the_limits_is_listed_and_not_run():
@@ -49,10 +52,28 @@ def test_a_drawn_angle_outside_the_limits_is_listed_and_not_run():
         assert f"limits {middle_cf.min_rad:.4f}..{middle_cf.max_rad:.4f}" in reason
 
 
+def test_the_limits_checked_are_those_after_the_points_other_settings():
+    base = scarab.Scenario()
+    middle_cf = base.robot.joints.L2.CF
+    beyond = middle_cf.max_rad - middle_cf.drawn_rad + 0.01  # outside the robot file's upper limit
+    widened = f"robot.joints.{{leg}}.CF.max_rad={middle_cf.max_rad + 0.005!r},{middle_cf.max_rad + 0.02!r}"
+    args = joint_convention.parse(["--roles", "middle", "--grid", f"CF={beyond!r}", "--also", widened.format(leg="L2")])
+    args.also.append(("robot.joints.R2.CF.max_rad", args.also[0][1]))  # R2 alike (a second axis, the same values)
+    points = list(joint_convention.variants(joint_convention.base_scenario(args), args))
+    # Only where both middle CFs' limits were widened past the drawn angle does the variant run.
+    runs = [not isinstance(s, str) for _, s in points]
+    assert runs == [False, False, False, True]
+
+
+def test_offsets_are_named_exactly():
+    _, points = grid_of(["--roles", "middle", "--grid", "FT=0.1234567,0.1234568,-0.05"])
+    assert [name for name, _ in points] == ["FT+0.1234567", "FT+0.1234568", "FT-0.05"]
+
+
 def test_a_vector_axis_takes_its_values_by_semicolons_or_alone():
     _, points = grid_of(["--grid", "CF=0", "--also", "robot.missing_mass.pos_m=[-0.1, 0, 0.3];[0.1, 0, 0.3]"])
-    assert [name for name, _ in points] == ["CF+0 robot.missing_mass.pos_m=[-0.1, 0, 0.3]",
-                                            "CF+0 robot.missing_mass.pos_m=[0.1, 0, 0.3]"]
+    assert [name for name, _ in points] == ["CF+0.0 robot.missing_mass.pos_m=[-0.1, 0, 0.3]",
+                                            "CF+0.0 robot.missing_mass.pos_m=[0.1, 0, 0.3]"]
     assert [list(s.robot.missing_mass.pos_m) for _, s in points] == [[-0.1, 0, 0.3], [0.1, 0, 0.3]]
     _, (point,) = grid_of(["--grid", "CF=0", "--also", "robot.missing_mass.pos_m=[0.05, 0, 0.3]"])
     assert list(point[1].robot.missing_mass.pos_m) == [0.05, 0, 0.3]
@@ -75,9 +96,17 @@ def test_a_row_gives_the_medians_over_the_trials_and_the_ground_load_per_role():
     assert m["ball_distance_m"] == pytest.approx(0.35) and m["end_s"] == pytest.approx(1.75)
     assert m["on_object_n"] == pytest.approx(7.0)  # sums 6, 8, 12, 0
     assert m["on_ground_n"] == pytest.approx({"front": 22.0, "middle": 1.0, "hind": 0.0})
-    line = joint_convention.summary_line("CF+0", records, roles)
-    assert line == ("CF+0  1/4  ball 0.35 m  end 1.8 s  on the object 7.0 N  on the ground front 22.0, middle 1.0, hind 0.0 N"
+    line = joint_convention.summary_line("CF+0.0", records, roles)
+    assert line == ("CF+0.0  1/4  ball 0.35 m  end 1.8 s  on the object 7.0 N  on the ground front 22.0, middle 1.0, hind 0.0 N"
                     "  2 fell_off_pitch, 1 fell_sideways")
+
+
+def test_failures_are_listed_most_frequent_first_and_ties_by_name_whatever_their_order():
+    records = [record(False, "lost_ball"), record(False, "fell_sideways"), record(False, "fell_off_pitch"),
+               record(False, "fell_off_pitch"), record(True, None)]
+    assert joint_convention.failures_text(records) == "2 fell_off_pitch, 1 fell_sideways, 1 lost_ball"
+    assert joint_convention.failures_text(records[::-1]) == "2 fell_off_pitch, 1 fell_sideways, 1 lost_ball"
+    assert joint_convention.failures_text([record(True, None)]) == "-"
 
 
 def test_the_best_line_names_every_tied_variant_or_that_none_succeeded():
@@ -96,7 +125,7 @@ def test_the_command_prints_a_row_per_variant_and_counts_only_this_runs_seeds(tm
     assert joint_convention.main(argv + ["--trials", "1"]) == 0  # resumes: nothing runs, one seed is counted
     out = capsys.readouterr().out.splitlines()
     assert out[0].startswith("middle legs, offsets from H1's drawn angles (rad); seeds 1001-1001")
-    assert out[2].startswith("FT+0  0/1  ball ") and out[2].endswith("1 timeout")
+    assert out[2].startswith("FT+0.0  0/1  ball ") and out[2].endswith("1 timeout")
     assert "on the ground front " in out[2] and ", middle " in out[2] and ", hind " in out[2]
     assert out[3].startswith("FT+0.5  0/1  ball ")
     assert out[4] == "no variant succeeded (2 run)" and len(out) == 5
@@ -112,6 +141,7 @@ def test_the_command_prints_a_row_per_variant_and_counts_only_this_runs_seeds(tm
     (["--also", "trial.initial_pitch_deg=50,50"], "given twice"),
     (["--also", "robot.joints.L2.CF.drawn_rad=0,1"], "the grid's"),
     (["--also", "trial.initial_pitch_deg=50", "--also", "trial.initial_pitch_deg=45"], "each field once"),
+    (["--roles", "middle,middle"], "each role once"),
     (["--trials", "0"], "--trials 0: at least 1"),
     (["--jobs", "-1"], "--jobs -1: at least 0"),
 ])

@@ -478,7 +478,24 @@ TEST(Placement, NeedsTheScenariosPitchAndGap) {
   Placement no_gap;
   no_gap.initial_pitch_deg = s.trial.initial_pitch_deg;
   EXPECT_THROW(place_robot(world, posture, no_gap, front), SimError);
+  Placement no_pitch;
+  no_pitch.gap_m = s.trial.placement_gap_m;
+  EXPECT_THROW(place_robot(world, posture, no_pitch, front), SimError);
   EXPECT_NO_THROW(place_robot(world, posture, {s.trial.initial_pitch_deg, s.trial.placement_gap_m}, front));
+}
+
+TEST(World, RaisesTheRobotClearOfTheGroundOrOfEverything) {
+  const experiments::Scenario s = experiments::default_scenario();
+  World world(s.world, s.robot, 3);
+  // Standing where the ball is: clear of the ground, inside the ball.
+  world.stand_on_ground(rolling_posture(s.controller, leg_layout(s.robot)), 0.0);
+  const auto torso_z = [&] { return world.data()->qpos[world.torso_qpos() + 2]; };
+  const double standing_z = torso_z();
+  world.raise_until_clear(World::ClearOf::Ground);
+  EXPECT_EQ(torso_z(), standing_z);
+  world.raise_until_clear(World::ClearOf::Everything);
+  EXPECT_GT(torso_z(), standing_z + 10 * World::kRaiseStepM);  // up and out of the ball
+  EXPECT_LE(torso_z(), standing_z + World::kMaxRaiseSteps * World::kRaiseStepM + 1e-9);
 }
 
 TEST(WorldModel, CompiledModelsAreReusedAsExactCopies) {
