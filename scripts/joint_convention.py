@@ -4,14 +4,16 @@ the joint convention H1 (ARCHITECTURE.md "Joint convention") shifted, to
 see whether any reading of it nearby would make the robot roll.
 
     PYTHONPATH=build/python /usr/bin/python3 scripts/joint_convention.py \
-        [--roles middle,hind] [--grid CF=-0.4,-0.2,0,0.2,0.35] \
-        [--grid FT=-0.8,-0.4,0,0.4,0.8] [--trials 20] [--first-seed 1001] \
+        [--roles middle,hind] [--grid [ROLES:]CF=-0.4,-0.2,0,0.2,0.35] \
+        [--grid [ROLES:]FT=-0.8,-0.4,0,0.4,0.8] [--trials 20] [--first-seed 1001] \
         [--also KEY=V1,V2,...] [--out out/joint_convention] [--jobs 0] \
         [--robot FILE] [--set KEY=VALUE ...]
 
-A grid of one or two joints (BC, CF, FT) gives offsets in rad. A variant
-adds its offset to the robot file's `drawn_rad` of that joint on every leg
-of the given roles (the robot file's roles: front, middle, hind), so the
+A grid of one or two axes, each a joint (BC, CF, FT) and its offsets in
+rad, gives the variants. A variant adds an axis's offset to the robot
+file's `drawn_rad` of that joint on every leg of the axis's roles (the
+robot file's roles: front, middle, hind; `ROLES:` before the joint, else
+--roles'; e.g. `--grid front:CF=... --grid middle,hind:CF=...`), so the
 model is drawn at that servo angle: every angle the controller commands
 turns the joint by the offset less than under H1. The controller, its
 poses and the real robot's limits are unchanged; a drawn angle outside a
@@ -47,10 +49,11 @@ DEFAULT_GRIDS = ("CF=-0.4,-0.2,0,0.2,0.35", "FT=-0.8,-0.4,0,0.4,0.8")
 
 
 def grid(text):
-    """JOINT=OFFSET,OFFSET,... in rad."""
-    joint, equals, values = text.partition("=")
+    """[ROLES:]JOINT=OFFSET,OFFSET,... in rad: (roles or None for --roles', joint, offsets)."""
+    target, equals, values = text.partition("=")
+    roles, _, joint = target.rpartition(":")
     if not equals or joint not in JOINTS:
-        raise argparse.ArgumentTypeError(f"{text}: expected JOINT=OFFSET,... with JOINT one of {', '.join(JOINTS)}")
+        raise argparse.ArgumentTypeError(f"{text}: expected [ROLES:]JOINT=OFFSET,... with JOINT one of {', '.join(JOINTS)}")
     try:
         offsets = [float(v) for v in values.split(",")]
     except ValueError:
@@ -59,7 +62,7 @@ def grid(text):
         raise argparse.ArgumentTypeError(f"{text}: the offsets must be finite (rad)")
     if len(set(offsets)) != len(offsets):
         raise argparse.ArgumentTypeError(f"{text}: an offset is given twice")
-    return joint, offsets
+    return (tuple(roles.split(",")) if roles else None), joint, offsets
 
 
 def also(text):
@@ -84,8 +87,8 @@ def also(text):
 def parse(argv=None):
     parser = OneLineParser("joint_convention", description=__doc__.split("\n\n")[0])
     parser.add_argument("--roles", default="middle,hind", help="the legs' roles whose joints move (comma-separated)")
-    parser.add_argument("--grid", action="append", type=grid, metavar="JOINT=OFFSETS",
-                        help="a joint and its offsets from H1's drawn angle, rad (one or two; default: "
+    parser.add_argument("--grid", action="append", type=grid, metavar="[ROLES:]JOINT=OFFSETS",
+                        help="a joint (of the legs of ROLES, default --roles) and its offsets from H1's drawn angle, rad (one or two; default: "
                         + " and ".join(DEFAULT_GRIDS) + ")")
     parser.add_argument("--also", action="append", default=[], type=also, metavar="KEY=VALUES",
                         help="another axis of the grid: a scenario field and its values (repeatable)")
@@ -96,8 +99,6 @@ def parse(argv=None):
     add_scenario_arguments(parser)
     args = parser.parse_args(argv)
     args.grid = args.grid or [grid(text) for text in DEFAULT_GRIDS]
-    if len(args.grid) > 2 or len({joint for joint, _ in args.grid}) != len(args.grid):
-        parser.error("--grid: one or two different joints")
     if len({key for key, _ in args.also}) != len(args.also):
         parser.error("--also: each field once")
     if args.trials < 1:
@@ -105,8 +106,14 @@ def parse(argv=None):
     if args.jobs < 0:
         parser.error(f"--jobs {args.jobs}: at least 0 (0: every core)")
     args.roles = args.roles.split(",")
-    if len(set(args.roles)) != len(args.roles):
-        parser.error(f"--roles {','.join(args.roles)}: each role once")
+    args.grid = [(list(roles or args.roles), joint, offsets) for roles, joint, offsets in args.grid]
+    for roles in [args.roles] + [roles for roles, _, _ in args.grid]:
+        if len(set(roles)) != len(roles):
+            parser.error(f"roles {','.join(roles)}: each role once")
+    if len(args.grid) > 2:
+        parser.error("--grid: one or two axes")
+    if len(args.grid) == 2 and args.grid[0][1] == args.grid[1][1] and set(args.grid[0][0]) & set(args.grid[1][0]):
+        parser.error(f"--grid: two axes move {args.grid[0][1]} of the same legs")
     return args
 
 
@@ -122,22 +129,29 @@ def base_scenario(args):
     s = robot_scenario(args.robot)
     apply_settings(s, args.set)
     roles = legs_by_role(s)
-    unknown = [role for role in args.roles if role not in roles]
-    if unknown:
-        raise scarab.ConfigError(f"--roles {','.join(args.roles)}: no leg of role {unknown[0]} (allowed: {', '.join(sorted(roles))})")
+    for asked in [args.roles] + [axis_roles for axis_roles, _, _ in args.grid]:
+        unknown = [role for role in asked if role not in roles]
+        if unknown:
+            raise scarab.ConfigError(f"roles {','.join(asked)}: no leg of role {unknown[0]} (allowed: {', '.join(sorted(roles))})")
     return s
 
 
-def variant_name(offsets, settings):
+def axis_label(args, roles, joint):
+    """An axis's joint, with its roles where they are not --roles'."""
+    return joint if roles == args.roles else f"{'+'.join(roles)}:{joint}"
+
+
+def variant_name(args, offsets, settings):
     """The offsets in their shortest exact form (+0.2, +0.0), then the settings."""
-    return " ".join([f"{joint}{offset:+}" for joint, offset in offsets] + [f"{key}={value}" for key, value in settings])
+    return " ".join([f"{axis_label(args, roles, joint)}{offset:+}" for roles, joint, offset in offsets]
+                    + [f"{key}={value}" for key, value in settings])
 
 
-def drawn_outside_limits(scenario, legs, offsets):
+def drawn_outside_limits(scenario, roles, offsets):
     """Why a point's drawn angles cannot be, or None: the first one outside its joint's limits
     (the scenario's, after the point's other settings)."""
-    for joint, offset in offsets:
-        for leg in legs:
+    for axis_roles, joint, offset in offsets:
+        for leg in [leg for role in axis_roles for leg in roles[role]]:
             spec = getattr(getattr(scenario.robot.joints, leg), joint)
             drawn = spec.drawn_rad + offset
             if not spec.min_rad <= drawn <= spec.max_rad:
@@ -148,21 +162,20 @@ def drawn_outside_limits(scenario, legs, offsets):
 def variants(base, args):
     """(name, scenario or the reason it cannot run) for every point of the grid."""
     roles = legs_by_role(base)
-    legs = [leg for role in args.roles for leg in roles[role]]
-    offset_axes = [[(joint, offset) for offset in offsets] for joint, offsets in args.grid]
+    offset_axes = [[(axis_roles, joint, offset) for offset in offsets] for axis_roles, joint, offsets in args.grid]
     setting_axes = [[(key, value) for value in values] for key, values in args.also]
     for point in itertools.product(*offset_axes, *setting_axes):
         offsets, settings = point[:len(offset_axes)], point[len(offset_axes):]
-        name = variant_name(offsets, settings)
+        name = variant_name(args, offsets, settings)
         s = base.copy()
         for key, value in settings:
             s.set(key, value)  # a bad key or value is bad input, refused as such
-        reason = drawn_outside_limits(s, legs, offsets)
+        reason = drawn_outside_limits(s, roles, offsets)
         if reason:
             yield name, reason
             continue
-        for joint, offset in offsets:
-            for leg in legs:
+        for axis_roles, joint, offset in offsets:
+            for leg in [leg for role in axis_roles for leg in roles[role]]:
                 drawn = getattr(getattr(s.robot.joints, leg), joint).drawn_rad
                 s.set(f"robot.joints.{leg}.{joint}.drawn_rad", repr(drawn + offset))
         yield name, s
@@ -246,7 +259,8 @@ def main(argv=None):
     except (ValueError, OSError) as error:  # scarab.ConfigError is a ValueError; an unusable --out an OSError
         return refuse("joint_convention", error)
     roles = legs_by_role(base)
-    print(f"{'+'.join(args.roles)} legs, offsets from H1's drawn angles (rad); seeds {args.first_seed}-{args.first_seed + args.trials - 1}; "
+    axes = ", ".join(f"{'+'.join(axis_roles)} {joint}" for axis_roles, joint, _ in args.grid)
+    print(f"offsets from H1's drawn angles (rad) of {axes}; seeds {args.first_seed}-{args.first_seed + args.trials - 1}; "
           f"trials in {os.path.abspath(args.out)}")
     print("variant  successes  medians: ball distance, end, load on the object, on the ground by role  failures")
     for name, result in points:

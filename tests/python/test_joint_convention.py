@@ -32,6 +32,17 @@ def test_an_offset_moves_the_drawn_angle_of_every_leg_of_the_roles_and_nothing_e
     assert s.to_dict()["trial"] == base.to_dict()["trial"] and s.to_dict()["controller"] == base.to_dict()["controller"]
 
 
+def test_an_axis_may_name_its_own_roles_and_the_same_joint_moves_on_two_axes():
+    args, points = grid_of(["--roles", "middle,hind", "--grid", "front:CF=0.1", "--grid", "CF=-0.2"])
+    (name, s), = points
+    assert name == "front:CF+0.1 CF-0.2"
+    base = joint_convention.base_scenario(args)
+    for leg in base.leg_specs:
+        before = getattr(base.robot.joints, leg["name"]).CF.drawn_rad
+        moved = 0.1 if leg["role"] == "front" else -0.2
+        assert getattr(s.robot.joints, leg["name"]).CF.drawn_rad == pytest.approx(before + moved, abs=1e-12)
+
+
 def test_the_zero_offset_is_the_trial_of_the_robot_file():
     _, points = grid_of(["--grid", "CF=0", "--grid", "FT=0"])
     (_, s), = points
@@ -124,7 +135,7 @@ def test_the_command_prints_a_row_per_variant_and_counts_only_this_runs_seeds(tm
     capsys.readouterr()
     assert joint_convention.main(argv + ["--trials", "1"]) == 0  # resumes: nothing runs, one seed is counted
     out = capsys.readouterr().out.splitlines()
-    assert out[0].startswith("middle legs, offsets from H1's drawn angles (rad); seeds 1001-1001")
+    assert out[0].startswith("offsets from H1's drawn angles (rad) of middle FT; seeds 1001-1001")
     assert out[2].startswith("FT+0.0  0/1  ball ") and out[2].endswith("1 timeout")
     assert "on the ground front " in out[2] and ", middle " in out[2] and ", hind " in out[2]
     assert out[3].startswith("FT+0.5  0/1  ball ")
@@ -132,16 +143,19 @@ def test_the_command_prints_a_row_per_variant_and_counts_only_this_runs_seeds(tm
 
 
 @pytest.mark.parametrize("argv, message", [
-    (["--grid", "KNEE=0.1"], "expected JOINT=OFFSET"),
+    (["--grid", "KNEE=0.1"], "expected [ROLES:]JOINT=OFFSET"),
     (["--grid", "CF=a"], "must be numbers"),
     (["--grid", "CF=nan"], "must be finite"),
     (["--grid", "CF=0.1,0.1"], "given twice"),
-    (["--grid", "CF=0", "--grid", "CF=0.1"], "one or two different joints"),
+    (["--grid", "CF=0", "--grid", "CF=0.1"], "two axes move CF of the same legs"),
+    (["--grid", "front,middle:CF=0", "--grid", "middle:CF=0.1"], "two axes move CF of the same legs"),
+    (["--grid", "CF=0", "--grid", "FT=0", "--grid", "BC=0"], "one or two axes"),
+    (["--grid", "front,front:CF=0"], "roles front,front: each role once"),
     (["--also", "seed=1,2"], "this script's own"),
     (["--also", "trial.initial_pitch_deg=50,50"], "given twice"),
     (["--also", "robot.joints.L2.CF.drawn_rad=0,1"], "the grid's"),
     (["--also", "trial.initial_pitch_deg=50", "--also", "trial.initial_pitch_deg=45"], "each field once"),
-    (["--roles", "middle,middle"], "each role once"),
+    (["--roles", "middle,middle"], "roles middle,middle: each role once"),
     (["--trials", "0"], "--trials 0: at least 1"),
     (["--jobs", "-1"], "--jobs -1: at least 0"),
 ])
@@ -154,7 +168,8 @@ def test_bad_arguments_are_refused_in_one_line_with_exit_2(argv, message, capsys
 
 
 @pytest.mark.parametrize("argv, message", [
-    (["--roles", "tail"], "no leg of role tail (allowed: front, hind, middle)"),
+    (["--roles", "tail"], "roles tail: no leg of role tail (allowed: front, hind, middle)"),
+    (["--grid", "tail:CF=0"], "roles tail: no leg of role tail"),
     (["--also", "trial.initial_pitch_deg=95"], "trial.initial_pitch_deg"),
     (["--set", "trial.nonsense=1"], "trial.nonsense"),
     (["--roles", "middle", "--grid", "CF=2"], "every variant of the grid is outside the joints' limits"),
