@@ -51,9 +51,11 @@ DEFAULT_GRIDS = ("CF=-0.4,-0.2,0,0.2,0.35", "FT=-0.8,-0.4,0,0.4,0.8")
 def grid(text):
     """[ROLES:]JOINT=OFFSET,OFFSET,... in rad: (roles or None for --roles', joint, offsets)."""
     target, equals, values = text.partition("=")
-    roles, _, joint = target.rpartition(":")
+    roles, colon, joint = target.rpartition(":")
     if not equals or joint not in JOINTS:
         raise argparse.ArgumentTypeError(f"{text}: expected [ROLES:]JOINT=OFFSET,... with JOINT one of {', '.join(JOINTS)}")
+    if colon and "" in roles.split(","):
+        raise argparse.ArgumentTypeError(f"{text}: a role before ':' is empty")
     try:
         offsets = [float(v) for v in values.split(",")]
     except ValueError:
@@ -86,7 +88,8 @@ def also(text):
 
 def parse(argv=None):
     parser = OneLineParser("joint_convention", description=__doc__.split("\n\n")[0])
-    parser.add_argument("--roles", default="middle,hind", help="the legs' roles whose joints move (comma-separated)")
+    parser.add_argument("--roles", default="middle,hind",
+                        help="the roles (comma-separated) whose legs an axis without ROLES: moves")
     parser.add_argument("--grid", action="append", type=grid, metavar="[ROLES:]JOINT=OFFSETS",
                         help="a joint (of the legs of ROLES, default --roles) and its offsets from H1's drawn angle, rad (one or two; default: "
                         + " and ".join(DEFAULT_GRIDS) + ")")
@@ -129,16 +132,17 @@ def base_scenario(args):
     s = robot_scenario(args.robot)
     apply_settings(s, args.set)
     roles = legs_by_role(s)
-    for asked in [args.roles] + [axis_roles for axis_roles, _, _ in args.grid]:
-        unknown = [role for role in asked if role not in roles]
+    for axis_roles, joint, _ in args.grid:  # each axis's roles, --roles' where it names none
+        unknown = [role for role in axis_roles if role not in roles]
         if unknown:
-            raise scarab.ConfigError(f"roles {','.join(asked)}: no leg of role {unknown[0]} (allowed: {', '.join(sorted(roles))})")
+            raise scarab.ConfigError(f"--grid {joint}: roles {','.join(axis_roles)}: no leg of role {unknown[0]}"
+                                     f" (allowed: {', '.join(sorted(roles))})")
     return s
 
 
 def axis_label(args, roles, joint):
-    """An axis's joint, with its roles where they are not --roles'."""
-    return joint if roles == args.roles else f"{'+'.join(roles)}:{joint}"
+    """An axis's joint, with its roles (as --grid takes them) where they are not --roles'."""
+    return joint if set(roles) == set(args.roles) else f"{','.join(roles)}:{joint}"
 
 
 def variant_name(args, offsets, settings):

@@ -43,6 +43,34 @@ def test_an_axis_may_name_its_own_roles_and_the_same_joint_moves_on_two_axes():
         assert getattr(s.robot.joints, leg["name"]).CF.drawn_rad == pytest.approx(before + moved, abs=1e-12)
 
 
+def test_an_axis_of_other_roles_is_named_by_them_and_moves_only_their_legs():
+    args, ((name, s),) = grid_of(["--roles", "hind", "--grid", "front,middle:CF=0.1", "--grid", "middle,hind:FT=0.05"])
+    assert name == "front,middle:CF+0.1 middle,hind:FT+0.05"
+    base = joint_convention.base_scenario(args)
+    for leg in base.leg_specs:
+        before, after = getattr(base.robot.joints, leg["name"]), getattr(s.robot.joints, leg["name"])
+        assert after.CF.drawn_rad == pytest.approx(before.CF.drawn_rad + (0.1 if leg["role"] != "hind" else 0), abs=1e-12)
+        assert after.FT.drawn_rad == pytest.approx(before.FT.drawn_rad + (0.05 if leg["role"] != "front" else 0), abs=1e-12)
+        assert after.BC.drawn_rad == before.BC.drawn_rad
+    # Roles equal to --roles, in any order, are left out of the name.
+    _, ((name, _),) = grid_of(["--grid", "hind,middle:CF=0.1"])
+    assert name == "CF+0.1"
+
+
+def test_the_limits_are_each_axis_legs():
+    # The front CF has room above H1's drawn angle that the middle CF has not.
+    _, ((_, front),) = grid_of(["--grid", "front:CF=0.5"])
+    _, ((_, middle),) = grid_of(["--grid", "CF=0.5"])
+    assert not isinstance(front, str)
+    assert isinstance(middle, str) and "(L2.CF drawn at " in middle
+
+
+def test_an_axis_with_its_own_roles_needs_no_leg_of_the_default_roles():
+    quadruped = os.path.join(SOURCE, "configs", "robots", "alpha-quadruped.yaml")  # front and hind legs only
+    _, points = grid_of(["--robot", quadruped, "--grid", "front:CF=0", "--grid", "hind:CF=0"])
+    assert [name for name, _ in points] == ["front:CF+0.0 hind:CF+0.0"]
+
+
 def test_the_zero_offset_is_the_trial_of_the_robot_file():
     _, points = grid_of(["--grid", "CF=0", "--grid", "FT=0"])
     (_, s), = points
@@ -142,6 +170,15 @@ def test_the_command_prints_a_row_per_variant_and_counts_only_this_runs_seeds(tm
     assert out[4] == "no variant succeeded (2 run)" and len(out) == 5
 
 
+def test_the_header_names_each_axis_by_its_roles(tmp_path, capsys):
+    argv = ["--grid", "front:CF=0", "--grid", "FT=0", "--out", str(tmp_path / "sweep"), "--jobs", "1",
+            "--trials", "1", "--set", "trial.time_limit_s=0.2"]
+    assert joint_convention.main(argv) == 0
+    out = capsys.readouterr().out.splitlines()
+    assert out[0].startswith("offsets from H1's drawn angles (rad) of front CF, middle+hind FT; seeds 1001-1001")
+    assert out[2].startswith("front:CF+0.0 FT+0.0  0/1  ")
+
+
 @pytest.mark.parametrize("argv, message", [
     (["--grid", "KNEE=0.1"], "expected [ROLES:]JOINT=OFFSET"),
     (["--grid", "CF=a"], "must be numbers"),
@@ -151,6 +188,8 @@ def test_the_command_prints_a_row_per_variant_and_counts_only_this_runs_seeds(tm
     (["--grid", "front,middle:CF=0", "--grid", "middle:CF=0.1"], "two axes move CF of the same legs"),
     (["--grid", "CF=0", "--grid", "FT=0", "--grid", "BC=0"], "one or two axes"),
     (["--grid", "front,front:CF=0"], "roles front,front: each role once"),
+    (["--grid", "front,:CF=0"], "a role before ':' is empty"),
+    (["--grid", ":CF=0"], "a role before ':' is empty"),
     (["--also", "seed=1,2"], "this script's own"),
     (["--also", "trial.initial_pitch_deg=50,50"], "given twice"),
     (["--also", "robot.joints.L2.CF.drawn_rad=0,1"], "the grid's"),
@@ -168,8 +207,9 @@ def test_bad_arguments_are_refused_in_one_line_with_exit_2(argv, message, capsys
 
 
 @pytest.mark.parametrize("argv, message", [
-    (["--roles", "tail"], "roles tail: no leg of role tail (allowed: front, hind, middle)"),
-    (["--grid", "tail:CF=0"], "roles tail: no leg of role tail"),
+    (["--roles", "tail"], "--grid CF: roles tail: no leg of role tail (allowed: front, hind, middle)"),
+    (["--grid", "tail:CF=0"], "--grid CF: roles tail: no leg of role tail"),
+    (["--grid", "front,tail:CF=0"], "roles front,tail: no leg of role tail"),
     (["--also", "trial.initial_pitch_deg=95"], "trial.initial_pitch_deg"),
     (["--set", "trial.nonsense=1"], "trial.nonsense"),
     (["--roles", "middle", "--grid", "CF=2"], "every variant of the grid is outside the joints' limits"),
