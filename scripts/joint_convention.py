@@ -151,11 +151,16 @@ def variant_name(args, offsets, settings):
                     + [f"{key}={value}" for key, value in settings])
 
 
+def axis_legs(roles, axis_roles):
+    """The legs an axis moves: every leg of its roles (`roles`: legs_by_role)."""
+    return [leg for role in axis_roles for leg in roles[role]]
+
+
 def drawn_outside_limits(scenario, roles, offsets):
     """Why a point's drawn angles cannot be, or None: the first one outside its joint's limits
     (the scenario's, after the point's other settings)."""
     for axis_roles, joint, offset in offsets:
-        for leg in [leg for role in axis_roles for leg in roles[role]]:
+        for leg in axis_legs(roles, axis_roles):
             spec = getattr(getattr(scenario.robot.joints, leg), joint)
             drawn = spec.drawn_rad + offset
             if not spec.min_rad <= drawn <= spec.max_rad:
@@ -179,7 +184,7 @@ def variants(base, args):
             yield name, reason
             continue
         for axis_roles, joint, offset in offsets:
-            for leg in [leg for role in axis_roles for leg in roles[role]]:
+            for leg in axis_legs(roles, axis_roles):
                 drawn = getattr(getattr(s.robot.joints, leg), joint).drawn_rad
                 s.set(f"robot.joints.{leg}.{joint}.drawn_rad", repr(drawn + offset))
         yield name, s
