@@ -179,6 +179,12 @@ def test_the_header_names_each_axis_by_its_roles(tmp_path, capsys):
     assert out[2].startswith("front:CF+0.0 FT+0.0  0/1  ")
 
 
+def assert_refused_in_one_line(capsys, message=""):
+    """Bad input: exactly one line on stderr, naming the script, holding `message`."""
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and err.startswith("joint_convention: ") and message in err
+
+
 @pytest.mark.parametrize("argv, message", [
     (["--grid", "KNEE=0.1"], "expected [ROLES:]JOINT=OFFSET"),
     (["--grid", "CF=a"], "must be numbers"),
@@ -202,8 +208,7 @@ def test_bad_arguments_are_refused_in_one_line_with_exit_2(argv, message, capsys
     with pytest.raises(SystemExit) as exit_:
         joint_convention.parse(argv)
     assert exit_.value.code == 2
-    err = capsys.readouterr().err
-    assert err.count("\n") == 1 and err.startswith("joint_convention: ") and message in err
+    assert_refused_in_one_line(capsys, message)
 
 
 @pytest.mark.parametrize("argv, message", [
@@ -216,8 +221,7 @@ def test_bad_arguments_are_refused_in_one_line_with_exit_2(argv, message, capsys
 ])
 def test_bad_values_are_refused_in_one_line_with_exit_2(argv, message, tmp_path, capsys):
     assert joint_convention.main(argv + ["--out", str(tmp_path / "sweep"), "--trials", "1"]) == 2
-    err = capsys.readouterr().err
-    assert err.count("\n") == 1 and err.startswith("joint_convention: ") and message in err
+    assert_refused_in_one_line(capsys, message)
 
 
 def test_an_output_directory_that_cannot_be_made_is_refused_in_one_line(tmp_path, capsys):
@@ -225,5 +229,4 @@ def test_an_output_directory_that_cannot_be_made_is_refused_in_one_line(tmp_path
     blocker.write_text("")
     argv = ["--roles", "middle", "--grid", "CF=0", "--trials", "1", "--out", str(blocker / "sweep")]
     assert joint_convention.main(argv) == 2
-    err = capsys.readouterr().err
-    assert err.count("\n") == 1 and err.startswith("joint_convention: ")
+    assert_refused_in_one_line(capsys)
