@@ -10,7 +10,7 @@ import os
 
 import yaml
 
-SCHEMA = 5
+SCHEMA = 6  # kTrialRecordSchema in src/trial/record.hpp
 
 # Key paths of a trial record (result.json, a line of trials.jsonl).
 KEYS = {

@@ -5,7 +5,36 @@
 
 namespace scarab::experiments {
 
-FailureSignals failure_signals(const std::vector<FailureSample>& steps, double pitch_reference_deg) {
+OffBallWindow::OffBallWindow(double window_s) : window_s_(window_s) {}
+
+void OffBallWindow::add(double time_s, bool on_ball, bool on_ground) {
+  if (!started_) {
+    first_time_s_ = time_s;
+    started_ = true;
+  }
+  steps_.push_back({time_s, on_ball, on_ground});
+  on_ball_ += on_ball;
+  on_ground_ += on_ground;
+  while (steps_.front().time_s <= time_s - window_s_) {
+    on_ball_ -= steps_.front().on_ball;
+    on_ground_ -= steps_.front().on_ground;
+    steps_.pop_front();
+  }
+}
+
+bool OffBallWindow::full() const { return started_ && steps_.back().time_s - first_time_s_ >= window_s_; }
+
+double OffBallWindow::ground_share() const {
+  return steps_.empty() ? 0.0 : static_cast<double>(on_ground_) / static_cast<double>(steps_.size());
+}
+
+double OffBallWindow::ball_share() const {
+  return steps_.empty() ? 0.0 : static_cast<double>(on_ball_) / static_cast<double>(steps_.size());
+}
+
+bool OffBallWindow::stands_on_ground() const { return full() && on_ground_ > on_ball_; }
+
+FailureSignals failure_signals(const std::vector<FailureSample>& steps, double pitch_reference_deg, double window_s) {
   FailureSignals s;
   if (steps.empty()) return s;
   const FailureSample& first = steps.front();
@@ -26,10 +55,14 @@ FailureSignals failure_signals(const std::vector<FailureSample>& steps, double p
   s.ball_ahead_m = along(last) - along(first);
   s.ball_aside_m = std::abs(across(last) - across(first));
   double last_on_ball = first.time_s;
+  OffBallWindow window(window_s);
   for (const FailureSample& p : steps) {
     s.max_abs_roll_deg = std::fmax(s.max_abs_roll_deg, std::abs(p.roll_deg));
     if (p.robot_on_ball) last_on_ball = p.time_s;
+    window.add(p.time_s, p.robot_on_ball, p.ball_legs_on_ground);
   }
+  s.ball_legs_on_ground_share = window.ground_share();
+  s.ball_legs_on_ball_share = window.ball_share();
   s.end_roll_deg = last.roll_deg;
   s.end_pitch_deg = last.pitch_deg;
   s.pitch_change_deg = last.pitch_deg - pitch_reference_deg;
@@ -47,6 +80,18 @@ std::string rule_text(const char* format, double a, double b = 0.0) {
   char line[128];
   std::snprintf(line, sizeof line, format, a, b);
   return line;
+}
+
+/// What the monitor saw of a lost ball that no signal explains.
+std::string lost_ball_text(TrialEnd end, const FailureSignals& s) {
+  const std::string limits = "; roll, ball offsets and pitch within their limits";
+  if (end == TrialEnd::BodyOnGround) return "body on the ground" + limits;
+  if (end == TrialEnd::OnGround) {
+    return rule_text("standing on the ground (%.0f%% of the window's steps; on the ball %.0f%%)",
+                     100.0 * s.ball_legs_on_ground_share, 100.0 * s.ball_legs_on_ball_share) +
+           limits;
+  }
+  return rule_text("off the ball %.2f s", s.time_off_ball_s) + limits;
 }
 
 }  // namespace
@@ -71,6 +116,7 @@ Failure classify_failure(TrialEnd end, const FailureSignals& s, const FailureThr
       return Failure::FellOver;
     case TrialEnd::RollBeyondLimit:
     case TrialEnd::LostBall:
+    case TrialEnd::OnGround:
     case TrialEnd::BodyOnGround:
       break;
   }
@@ -98,9 +144,7 @@ Failure classify_failure(TrialEnd end, const FailureSignals& s, const FailureThr
   }
   // Lost, and no signal says how: the end that the monitor saw, with what
   // is known of it (walking never gets here: its ends return above).
-  why = end == TrialEnd::BodyOnGround
-            ? std::string("body on the ground; roll, ball offsets and pitch within their limits")
-            : rule_text("off the ball %.2f s; roll, ball offsets and pitch within their limits", s.time_off_ball_s);
+  why = lost_ball_text(end, s);
   return Failure::LostBall;
 }
 

@@ -14,10 +14,15 @@
 //                   the pitch reference);
 //   lost_ball       the robot lost the ball and none of these says how:
 //                   reported as such, not folded into another kind.
+// The robot has lost the ball when no leg that walks on it has touched it
+// for a while, or when, over that while, those legs stood on the ground in
+// more control steps than on the ball (OffBallWindow): a robot that walks
+// on the ground and shoves the ball with a hind foot is not rolling it.
 // Pushed in place, timeout, an unstable simulation and a lost IMU (silent
 // beyond the robot file's imu_lost_s: the fault the robot exits 3 on) are
 // what their monitors say.
 #include <array>
+#include <deque>
 #include <string_view>
 #include <string>
 #include <vector>
@@ -34,8 +39,10 @@ inline constexpr std::array<std::string_view, 10> kFailureNames = {
     "timeout", "lost_ball",      "imu_lost",      "fell_over",       "stalled"};
 
 /// What ended the trial (Fell: the walking task's fall).
+/// OnGround: the legs that walk on the ball stood on the ground more than
+/// on it (OffBallWindow::stands_on_ground).
 enum class TrialEnd {
-  Running, Success, RollBeyondLimit, LostBall, BodyOnGround, Stalled, TimeLimit, Unstable, ImuLost, Fell
+  Running, Success, RollBeyondLimit, LostBall, OnGround, BodyOnGround, Stalled, TimeLimit, Unstable, ImuLost, Fell
 };
 
 /// The signals a failure is classified by, measured over the trial's
@@ -55,6 +62,11 @@ struct FailureSignals {
   double ball_aside_m = 0.0;
   /// Since a middle or hind foot last touched the ball, at the end, s.
   double time_off_ball_s = 0.0;
+  /// Over the last window (OffBallWindow) at the end, the share of control
+  /// steps in which a middle or hind foot touched the ground, and the
+  /// share in which one touched the ball (0..1; a step may count in both).
+  double ball_legs_on_ground_share = 0.0;
+  double ball_legs_on_ball_share = 0.0;
   bool body_on_ground = false;  ///< at the end
 };
 
@@ -65,11 +77,46 @@ struct FailureSample {
   double body_x = 0.0, body_y = 0.0;
   double roll_deg = 0.0, pitch_deg = 0.0;
   bool robot_on_ball = false;
+  /// A middle or hind foot (a leg that walks on the ball) on the ground.
+  bool ball_legs_on_ground = false;
   bool body_on_ground = false;
 };
 
-/// The signals of a trial's control steps (first: the gait's start).
-FailureSignals failure_signals(const std::vector<FailureSample>& steps, double pitch_reference_deg);
+/// The last `window_s` of a trial's control steps, counted: in how many a
+/// leg that walks on the ball touched the ground, in how many one touched
+/// the ball. The one definition of a robot that stands on the ground
+/// instead of the ball, which the trial's monitor and the failure signals
+/// both use.
+class OffBallWindow {
+ public:
+  /// `window_s` > 0: the steps in (t - window_s, t] count, t the last one's.
+  explicit OffBallWindow(double window_s);
+  /// The next control step (times increasing).
+  void add(double time_s, bool on_ball, bool on_ground);
+  /// The window has been watched whole: window_s since the first step.
+  bool full() const;
+  /// Shares of the window's steps (0 before the first step).
+  double ground_share() const;
+  double ball_share() const;
+  /// The window full and more of its steps with a leg that walks on the
+  /// ball on the ground than on the ball (a majority: no threshold).
+  bool stands_on_ground() const;
+
+ private:
+  struct Step {
+    double time_s;
+    bool on_ball, on_ground;
+  };
+  double window_s_;
+  double first_time_s_ = 0.0;
+  bool started_ = false;
+  std::deque<Step> steps_;
+  long on_ball_ = 0, on_ground_ = 0;
+};
+
+/// The signals of a trial's control steps (first: the gait's start);
+/// `window_s`: OffBallWindow's (trial.lost_ball_time_s).
+FailureSignals failure_signals(const std::vector<FailureSample>& steps, double pitch_reference_deg, double window_s);
 
 struct FailureThresholds {
   double sideways_roll_deg = 50.0;

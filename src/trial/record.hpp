@@ -21,12 +21,14 @@
 namespace scarab::experiments {
 
 /// The record's schema: raised whenever a key is added, renamed or removed.
-/// 5: the robot's name and legs (name, side, role, phase group: the keys
-/// of every per-leg value), the condition's object; 4: the task and body_distance_m, the failures fell_over and stalled
+/// 6: failure_signals' ball_legs_on_ground_share and ball_legs_on_ball_share
+/// (a robot standing on the ground has lost the ball, 2026-12-18); 5: the
+/// robot's name and legs (name, side, role, phase group: the keys of every
+/// per-leg value), the condition's object; 4: the task and body_distance_m, the failures fell_over and stalled
 /// (walking); 3: the wall's spread bound (parallel_spread_deg), imu_hold_steps and the
 /// failure imu_lost; 2: failure_signals, the wall's window rule, schema and
 /// identity in every record (2026-12-17); 1 (implicit): before.
-inline constexpr int kTrialRecordSchema = 5;
+inline constexpr int kTrialRecordSchema = 6;
 
 /// The condition a trial ran in, by the names of its levels.
 struct TrialCondition {
@@ -193,6 +195,8 @@ void visit_fields(V& v, FailureSignals& f) {
   v.number("ball_ahead_m", f.ball_ahead_m);
   v.number("ball_aside_m", f.ball_aside_m);
   v.number("time_off_ball_s", f.time_off_ball_s);
+  v.number("ball_legs_on_ground_share", f.ball_legs_on_ground_share);
+  v.number("ball_legs_on_ball_share", f.ball_legs_on_ball_share);
   v.boolean("body_on_ground", f.body_on_ground);
 }
 

@@ -71,11 +71,20 @@ StanceFlags stance_of(const FootContacts& contacts, const FootContacts& supports
   return stance;
 }
 
-bool robot_on_ball(const FootContacts& contacts, const LegLayout& legs) {
+/// A leg that walks on the ball (every leg but the front ones) touches `surface`.
+static bool ball_legs_touch(const FootContacts& contacts, const LegLayout& legs, sim::FootContact surface) {
   for (std::size_t l = 0; l < legs.count; ++l) {
-    if (legs.role[l] != LegGroup::Front && contacts[l] == sim::FootContact::Ball) return true;
+    if (legs.role[l] != LegGroup::Front && contacts[l] == surface) return true;
   }
   return false;
+}
+
+bool robot_on_ball(const FootContacts& contacts, const LegLayout& legs) {
+  return ball_legs_touch(contacts, legs, sim::FootContact::Ball);
+}
+
+bool ball_legs_on_ground(const FootContacts& contacts, const LegLayout& legs) {
+  return ball_legs_touch(contacts, legs, sim::FootContact::Ground);
 }
 
 void place_robot(sim::World& world, const Scenario& s, const JointArray& posture) {
@@ -123,6 +132,7 @@ TrialRunner::TrialRunner(const Scenario& scenario)
       world_(make_world(scenario_)),
       legs_(leg_layout(scenario_.robot)),
       supports_(supports_of(scenario_.task, legs_)),
+      off_ball_(scenario.trial.lost_ball_time_s),
       gait_(legs_),
       strokes_(ground_legs(supports_), legs_.count),
       wall_(WallRule{scenario.trial.parallel_tolerance_deg, scenario.trial.parallel_window_s,
@@ -260,11 +270,15 @@ const TrialSample& TrialRunner::step() {
 
 void TrialRunner::rolling_monitors(const TrialSample& sample) {
   const Scenario& s = scenario_;
-  if (robot_on_ball(sample.contacts, legs_)) last_ball_contact_ = sample.time_s;
+  const bool on_ball = robot_on_ball(sample.contacts, legs_);
+  if (on_ball) last_ball_contact_ = sample.time_s;
+  off_ball_.add(sample.time_s, on_ball, ball_legs_on_ground(sample.contacts, legs_));
   if (std::abs(sample.roll_deg) > s.trial.sideways_roll_deg) {
     end(TrialEnd::RollBeyondLimit);
   } else if (sample.time_s - last_ball_contact_ > s.trial.lost_ball_time_s) {
     end(TrialEnd::LostBall);
+  } else if (off_ball_.stands_on_ground()) {
+    end(TrialEnd::OnGround);
   } else if (sample.body_on_ground) {
     end(TrialEnd::BodyOnGround);
   } else if (s.world.terrain_kind == sim::TerrainKind::Wall) {
@@ -300,16 +314,18 @@ static std::vector<FailureSample> failure_samples(const std::vector<TrialSample>
   out.reserve(samples.size());
   for (const TrialSample& s : samples) {
     out.push_back({s.time_s, s.ball.x, s.ball.y, s.body.x, s.body.y, s.roll_deg, s.pitch_deg,
-                   robot_on_ball(s.contacts, legs), s.body_on_ground});
+                   robot_on_ball(s.contacts, legs), ball_legs_on_ground(s.contacts, legs), s.body_on_ground});
   }
   return out;
 }
 
 FailureSignals TrialRunner::task_signals() const {
-  FailureSignals f = failure_signals(failure_samples(samples_, legs_), result_.pitch_reference_deg);
+  FailureSignals f = failure_signals(failure_samples(samples_, legs_), result_.pitch_reference_deg,
+                                     scenario_.trial.lost_ball_time_s);
   if (scenario_.task == TaskKind::Walking) {
     // No ball: what is measured against it is not defined.
     f.ball_ahead_m = f.ball_aside_m = f.time_off_ball_s = std::nan("");
+    f.ball_legs_on_ground_share = f.ball_legs_on_ball_share = std::nan("");
   }
   return f;
 }

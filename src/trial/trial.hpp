@@ -126,6 +126,9 @@ StanceFlags stance_of(const FootContacts& contacts, const FootContacts& supports
 /// The one definition of "on the ball": a middle or hind foot on it (the
 /// body leaning on the ball is logged, not counted).
 bool robot_on_ball(const FootContacts& contacts, const LegLayout& legs);
+/// A middle or hind foot (a leg that walks on the ball) on the ground: with
+/// robot_on_ball, what OffBallWindow counts.
+bool ball_legs_on_ground(const FootContacts& contacts, const LegLayout& legs);
 
 /// One row per control step.
 struct TrialSample {
@@ -252,6 +255,7 @@ class TrialRunner {
   long steps_ = 0, max_steps_ = 0;
   int warnings_after_settle_ = 0;
   double last_ball_contact_ = 0.0;
+  OffBallWindow off_ball_;  // over trial.lost_ball_time_s
   GaitCounter gait_;
   RealizedStrokeMeter strokes_;
   WallMonitor wall_;

@@ -15,6 +15,7 @@ namespace {
 
 constexpr double kStepS = 1.0 / 60.0;
 constexpr double kReferencePitchDeg = -40.0;
+constexpr double kWindowS = 1.5;  // trial.lost_ball_time_s
 const FailureThresholds kThresholds{50.0, 0.3, 1.0, 30.0};
 
 /// A trial of `seconds`: the ball starts 0.2 m from the body along -x (the
@@ -52,7 +53,7 @@ TEST(Failure, TheBallRunningAheadIsAFallOffInPitch) {
   // after 3 s the gap has grown by 0.6 m, two ball radii.
   const auto steps = trial(3.0, [](double t) { return XY{-0.4 * t, 0.0}; }, [](double t) { return XY{-0.2 * t, 0.0}; },
                            level, 1.4);
-  const FailureSignals s = failure_signals(steps, kReferencePitchDeg);
+  const FailureSignals s = failure_signals(steps, kReferencePitchDeg, kWindowS);
   EXPECT_NEAR(s.ball_ahead_m, 0.6, 1e-9);
   EXPECT_NEAR(s.ball_aside_m, 0.0, 1e-12);
   EXPECT_NEAR(s.time_off_ball_s, 3.0 - 1.4, kStepS + 1e-9);
@@ -65,7 +66,7 @@ TEST(Failure, TheRobotLeavingTheBallToTheSideIsASidewaysFallEvenWithALevelRoll) 
   // The body slides 0.4 m across the rolling direction while its roll
   // stays under the limit.
   const auto steps = trial(2.0, still, [](double t) { return XY{0.0, 0.2 * t}; }, level, 0.4);
-  const FailureSignals s = failure_signals(steps, kReferencePitchDeg);
+  const FailureSignals s = failure_signals(steps, kReferencePitchDeg, kWindowS);
   EXPECT_NEAR(s.ball_aside_m, 0.4, 1e-9);
   EXPECT_LT(s.max_abs_roll_deg, 1e-12);
   std::string rule;
@@ -74,7 +75,7 @@ TEST(Failure, TheRobotLeavingTheBallToTheSideIsASidewaysFallEvenWithALevelRoll) 
   // Where both gaps grew past the offset, the larger decides.
   const auto both = trial(2.0, [](double t) { return XY{-0.18 * t, 0.0}; }, [](double t) { return XY{0.0, 0.2 * t}; },
                           level, 0.4);
-  const FailureSignals b = failure_signals(both, kReferencePitchDeg);
+  const FailureSignals b = failure_signals(both, kReferencePitchDeg, kWindowS);
   EXPECT_GT(b.ball_ahead_m, 0.3);
   EXPECT_GT(b.ball_aside_m, b.ball_ahead_m);
   EXPECT_EQ(classify_failure(TrialEnd::LostBall, b, kThresholds), Failure::FellSideways);
@@ -82,7 +83,7 @@ TEST(Failure, TheRobotLeavingTheBallToTheSideIsASidewaysFallEvenWithALevelRoll) 
 
 TEST(Failure, ARollBeyondTheLimitIsASidewaysFall) {
   const auto steps = trial(1.0, still, still, [](double t) { return XY{60.0 * t, kReferencePitchDeg}; });
-  const FailureSignals s = failure_signals(steps, kReferencePitchDeg);
+  const FailureSignals s = failure_signals(steps, kReferencePitchDeg, kWindowS);
   EXPECT_NEAR(s.max_abs_roll_deg, 60.0, 1.0);
   std::string rule;
   EXPECT_EQ(classify_failure(TrialEnd::RollBeyondLimit, s, kThresholds, &rule), Failure::FellSideways);
@@ -94,7 +95,7 @@ TEST(Failure, TheBodyPitchingOffIsAFallOffInPitch) {
   // ball barely moving, the body on the ground at the end.
   auto steps = trial(2.0, still, still, [](double t) { return XY{0.0, kReferencePitchDeg + 17.5 * t}; });
   steps.back().body_on_ground = true;
-  const FailureSignals s = failure_signals(steps, kReferencePitchDeg);
+  const FailureSignals s = failure_signals(steps, kReferencePitchDeg, kWindowS);
   EXPECT_NEAR(s.pitch_change_deg, 35.0, 1e-9);
   EXPECT_TRUE(s.body_on_ground);
   std::string rule;
@@ -107,7 +108,7 @@ TEST(Failure, ALossNoSignalExplainsIsReportedAsSuch) {
   // level and at the reference pitch.
   const auto steps = trial(2.0, [](double t) { return XY{-0.1 * t, 0.0}; }, [](double t) { return XY{-0.1 * t, 0.0}; },
                            level, 0.3);
-  const FailureSignals s = failure_signals(steps, kReferencePitchDeg);
+  const FailureSignals s = failure_signals(steps, kReferencePitchDeg, kWindowS);
   std::string rule;
   EXPECT_EQ(classify_failure(TrialEnd::LostBall, s, kThresholds, &rule), Failure::LostBall);
   // The last sample on the ball is at 17 / 60 s, the last of all at 2 s.
@@ -142,9 +143,80 @@ TEST(Failure, TheRollingDirectionIsFromTheBodyToTheBallAtTheStart) {
     s.pitch_deg = kReferencePitchDeg;
     steps.push_back(s);
   }
-  const FailureSignals s = failure_signals(steps, kReferencePitchDeg);
+  const FailureSignals s = failure_signals(steps, kReferencePitchDeg, kWindowS);
   EXPECT_NEAR(s.ball_ahead_m, 0.6, 1e-9);
   EXPECT_NEAR(s.ball_aside_m, 0.0, 1e-9);
+}
+
+TEST(OffBallWindow, StandsOnGroundWhenTheGroundOutnumbersTheBallOverAWholeWindow) {
+  OffBallWindow w(1.0);
+  EXPECT_FALSE(w.stands_on_ground());
+  EXPECT_EQ(w.ground_share(), 0.0);
+  // 0..1 s on the ground only: not before the window has been watched whole.
+  for (int k = 0; k < 60; ++k) {
+    w.add(k * kStepS, false, true);
+    EXPECT_FALSE(w.full()) << k;
+    EXPECT_FALSE(w.stands_on_ground()) << k;
+  }
+  w.add(60 * kStepS, false, true);
+  EXPECT_TRUE(w.full());
+  EXPECT_TRUE(w.stands_on_ground());
+  EXPECT_DOUBLE_EQ(w.ground_share(), 1.0);
+  EXPECT_DOUBLE_EQ(w.ball_share(), 0.0);
+}
+
+TEST(OffBallWindow, CountsOnlyTheLastWindowAndATieIsNotStanding) {
+  OffBallWindow w(1.0);
+  // 2 s on the ball, then on the ground: the old steps leave the window.
+  int k = 0;
+  for (; k <= 120; ++k) w.add(k * kStepS, true, false);
+  EXPECT_FALSE(w.stands_on_ground());
+  EXPECT_DOUBLE_EQ(w.ball_share(), 1.0);
+  // 30 steps on the ground: 30 of the window's 60 steps each way, a tie.
+  for (int n = 0; n < 30; ++n, ++k) w.add(k * kStepS, false, true);
+  EXPECT_NEAR(w.ground_share(), 0.5, 1e-12);
+  EXPECT_NEAR(w.ball_share(), 0.5, 1e-12);
+  EXPECT_FALSE(w.stands_on_ground());
+  // One more: the ground has the majority.
+  w.add(k * kStepS, false, true);
+  EXPECT_TRUE(w.stands_on_ground());
+}
+
+TEST(OffBallWindow, AStepOnBothCountsForBoth) {
+  OffBallWindow w(0.5);
+  // A hind foot on the ball and a middle foot on the ground in every step,
+  // then the ground alone in one of three: the ball never loses the count.
+  for (int k = 0; k <= 60; ++k) w.add(k * kStepS, k % 3 != 0, true);
+  EXPECT_TRUE(w.full());
+  EXPECT_DOUBLE_EQ(w.ground_share(), 1.0);
+  EXPECT_GT(w.ball_share(), 0.6);
+  EXPECT_TRUE(w.stands_on_ground());
+  OffBallWindow both(0.5);
+  for (int k = 0; k <= 60; ++k) both.add(k * kStepS, true, true);
+  EXPECT_FALSE(both.stands_on_ground());
+}
+
+TEST(Failure, ARobotStandingOnTheGroundHasLostTheBall) {
+  // The robot walks with the ball at its side, its middle and hind feet on
+  // the ground in three steps of four and on the ball in one (a robot that
+  // pushes it from the ground): the signals keep the last window's shares.
+  auto steps = trial(3.0, [](double t) { return XY{-0.1 * t, 0.0}; }, [](double t) { return XY{-0.1 * t, 0.0}; },
+                     level);
+  for (std::size_t k = 0; k < steps.size(); ++k) {
+    steps[k].robot_on_ball = k % 4 == 0;
+    steps[k].ball_legs_on_ground = k % 4 != 0;
+  }
+  const FailureSignals s = failure_signals(steps, kReferencePitchDeg, kWindowS);
+  EXPECT_NEAR(s.ball_legs_on_ground_share, 0.75, 0.02);
+  EXPECT_NEAR(s.ball_legs_on_ball_share, 0.25, 0.02);
+  std::string rule;
+  EXPECT_EQ(classify_failure(TrialEnd::OnGround, s, kThresholds, &rule), Failure::LostBall);
+  EXPECT_EQ(rule, "standing on the ground (74% of the window's steps; on the ball 26%); roll, ball offsets and pitch "
+                  "within their limits");
+  // Where a signal says how the robot left the ball, it names the kind.
+  FailureSignals pitched = s;
+  pitched.pitch_change_deg = 35.0;
+  EXPECT_EQ(classify_failure(TrialEnd::OnGround, pitched, kThresholds, &rule), Failure::FellOffPitch);
 }
 
 }  // namespace

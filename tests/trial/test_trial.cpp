@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cstring>
+#include <string>
+#include <utility>
 
 #include "trial/results.hpp"
 #include "trial/trial.hpp"
@@ -204,6 +206,42 @@ TEST(Trial, WallTrialsSucceedExactlyWhenTheRobotBecameParallelAfterTheBallMetThe
     EXPECT_TRUE(j["wall"].contains("parallel_time_s"));
     EXPECT_TRUE(j["wall"].contains("parallel_by_hold"));
   }
+}
+
+// The two behaviours the monitor "standing on the ground" (failure.hpp,
+// OffBallWindow) separates, each a trial of docs/results/figure2-fresh-seeds.md
+// ("the joint convention swept", "a robot on the ground has lost the ball"):
+// under H1 placed at 50 degrees, seed 1018 rolls the ball 3 m with its
+// middle and hind feet on it; with the front feet lifted and the middle
+// and hind ones lowered by 0.2 rad and placed at 44 degrees, seed 2002 walks
+// on six legs and shoves the ball with a hind foot, which the monitors
+// before the rule counted a success. Should a change of the model move
+// either trial, pick another that shows the same behaviour.
+TEST(Trial, ARobotPushingTheBallFromTheGroundHasLostItAndOneRollingItOnItHasNot) {
+  Scenario on_ball = default_scenario();
+  on_ball.seed = 1018;
+  apply_override(on_ball, "trial.initial_pitch_deg=50");
+  const TrialOutcome rolled = run_trial(on_ball);
+  EXPECT_TRUE(rolled.result.success) << kFailureNames[static_cast<std::size_t>(rolled.result.failure)] << " "
+                                     << rolled.result.failure_detail;
+
+  Scenario pushing = default_scenario();
+  pushing.seed = 2002;
+  apply_override(pushing, "trial.initial_pitch_deg=44");
+  const std::pair<const char*, const char*> drawn_cf[] = {
+      {"L1", "-1.1"}, {"R1", "-1.1"}, {"L2", "-0.6000000000000001"}, {"R2", "-0.6000000000000001"},
+      {"L3", "-0.7"}, {"R3", "-0.7"}};
+  for (const auto& [leg, rad] : drawn_cf) {
+    apply_override(pushing, std::string("robot.joints.") + leg + ".CF.drawn_rad=" + rad);
+  }
+  const TrialOutcome pushed = run_trial(pushing);
+  EXPECT_FALSE(pushed.result.success);
+  EXPECT_EQ(pushed.result.failure, Failure::LostBall);
+  EXPECT_EQ(pushed.result.failure_detail.rfind("standing on the ground", 0), 0u) << pushed.result.failure_detail;
+  const FailureSignals& f = pushed.result.failure_signals;
+  EXPECT_GT(f.ball_legs_on_ground_share, f.ball_legs_on_ball_share);
+  // It ended as soon as a whole window had been watched, on the ground.
+  EXPECT_NEAR(pushed.result.duration_s, pushing.trial.lost_ball_time_s, 0.1);
 }
 
 }  // namespace
