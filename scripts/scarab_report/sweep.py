@@ -21,8 +21,9 @@ def failure_meanings(monitors):
                          f"to the side by {offset})",
         "fell_off_pitch": f"fell off in pitch (the ball ran {offset} ahead of the robot, or the body pitched "
                           f"{m['pitch_off_deg']:g} degrees off)",
-        "lost_ball": f"lost the ball ({m['lost_ball_time_s']:g} s without a middle or hind foot on it) in no way "
-                     "the signals name",
+        "lost_ball": f"lost the ball ({m['lost_ball_time_s']:g} s without a middle or hind foot on it, its middle "
+                     f"and hind feet on the ground in more control steps of the last {m['lost_ball_time_s']:g} s than "
+                     "on the ball, or the body on the ground) in no way the signals name",
         "pushed_in_place": f"pushed the ball in place (less than {m['stall_distance_m']:g} m in "
                            f"{m['stall_window_s']:g} s)",
         "sim_unstable": "the simulation became unstable (a MuJoCo warning or an implausible ball speed)",

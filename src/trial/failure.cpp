@@ -2,27 +2,24 @@
 
 #include <cmath>
 #include <cstdio>
+#include <stdexcept>
 
 namespace scarab::experiments {
 
-OffBallWindow::OffBallWindow(double window_s) : window_s_(window_s) {}
+OffBallWindow::OffBallWindow(std::size_t window_steps) : window_steps_(window_steps) {
+  if (window_steps == 0) throw std::invalid_argument("OffBallWindow: a window of at least one control step");
+}
 
-void OffBallWindow::add(double time_s, bool on_ball, bool on_ground) {
-  if (!started_) {
-    first_time_s_ = time_s;
-    started_ = true;
-  }
-  steps_.push_back({time_s, on_ball, on_ground});
+void OffBallWindow::add(bool on_ball, bool on_ground) {
+  steps_.push_back({on_ball, on_ground});
   on_ball_ += on_ball;
   on_ground_ += on_ground;
-  while (steps_.front().time_s <= time_s - window_s_) {
+  if (steps_.size() > window_steps_) {
     on_ball_ -= steps_.front().on_ball;
     on_ground_ -= steps_.front().on_ground;
     steps_.pop_front();
   }
 }
-
-bool OffBallWindow::full() const { return started_ && steps_.back().time_s - first_time_s_ >= window_s_; }
 
 double OffBallWindow::ground_share() const {
   return steps_.empty() ? 0.0 : static_cast<double>(on_ground_) / static_cast<double>(steps_.size());
@@ -34,7 +31,10 @@ double OffBallWindow::ball_share() const {
 
 bool OffBallWindow::stands_on_ground() const { return full() && on_ground_ > on_ball_; }
 
-FailureSignals failure_signals(const std::vector<FailureSample>& steps, double pitch_reference_deg, double window_s) {
+long share_percent(double share) { return std::lround(100.0 * share); }
+
+FailureSignals failure_signals(const std::vector<FailureSample>& steps, double pitch_reference_deg,
+                               std::size_t window_steps) {
   FailureSignals s;
   if (steps.empty()) return s;
   const FailureSample& first = steps.front();
@@ -55,11 +55,11 @@ FailureSignals failure_signals(const std::vector<FailureSample>& steps, double p
   s.ball_ahead_m = along(last) - along(first);
   s.ball_aside_m = std::abs(across(last) - across(first));
   double last_on_ball = first.time_s;
-  OffBallWindow window(window_s);
+  OffBallWindow window(window_steps);
   for (const FailureSample& p : steps) {
     s.max_abs_roll_deg = std::fmax(s.max_abs_roll_deg, std::abs(p.roll_deg));
     if (p.robot_on_ball) last_on_ball = p.time_s;
-    window.add(p.time_s, p.robot_on_ball, p.ball_legs_on_ground);
+    window.add(p.robot_on_ball, p.ball_legs_on_ground);
   }
   s.ball_legs_on_ground_share = window.ground_share();
   s.ball_legs_on_ball_share = window.ball_share();
@@ -87,8 +87,8 @@ std::string lost_ball_text(TrialEnd end, const FailureSignals& s) {
   const std::string limits = "; roll, ball offsets and pitch within their limits";
   if (end == TrialEnd::BodyOnGround) return "body on the ground" + limits;
   if (end == TrialEnd::OnGround) {
-    return rule_text("standing on the ground (%.0f%% of the window's steps; on the ball %.0f%%)",
-                     100.0 * s.ball_legs_on_ground_share, 100.0 * s.ball_legs_on_ball_share) +
+    return "standing on the ground (" + std::to_string(share_percent(s.ball_legs_on_ground_share)) +
+           "% of the window's steps; on the ball " + std::to_string(share_percent(s.ball_legs_on_ball_share)) + "%)" +
            limits;
   }
   return rule_text("off the ball %.2f s", s.time_off_ball_s) + limits;

@@ -3,8 +3,9 @@
 // the ball in pitch, tilted and fell sideways, pushed the ball in place),
 // each kind from a measured signal that result.json keeps
 // ("failure_signals"). A monitor ends the trial (the roll beyond its limit,
-// no foot on the ball for a while, the body on the ground, no progress, the
-// time limit); what the robot and the ball did by then decides the kind:
+// no foot on the ball for a while, its feet on the ground instead, the body
+// on the ground, no progress, the time limit); what the robot and the ball
+// did by then decides the kind:
 //   fell_sideways   the roll beyond its limit, or the robot left the ball
 //                   to the side (its offset across the rolling direction
 //                   grew by fall_offset_ball_radii ball radii);
@@ -15,13 +16,15 @@
 //   lost_ball       the robot lost the ball and none of these says how:
 //                   reported as such, not folded into another kind.
 // The robot has lost the ball when no leg that walks on it has touched it
-// for a while, or when, over that while, those legs stood on the ground in
-// more control steps than on the ball (OffBallWindow): a robot that walks
-// on the ground and shoves the ball with a hind foot is not rolling it.
+// for trial.lost_ball_time_s, or when, over as many control steps, those
+// legs stood on the ground in more of them than on the ball
+// (OffBallWindow): a robot that walks on the ground and shoves the ball
+// with a hind foot is not rolling it.
 // Pushed in place, timeout, an unstable simulation and a lost IMU (silent
 // beyond the robot file's imu_lost_s: the fault the robot exits 3 on) are
 // what their monitors say.
 #include <array>
+#include <cstddef>
 #include <deque>
 #include <string_view>
 #include <string>
@@ -38,12 +41,15 @@ inline constexpr std::array<std::string_view, 10> kFailureNames = {
     "none",    "fell_off_pitch", "fell_sideways", "pushed_in_place", "sim_unstable",
     "timeout", "lost_ball",      "imu_lost",      "fell_over",       "stalled"};
 
-/// What ended the trial (Fell: the walking task's fall).
+/// What ended the trial, the monitor's (Fell: the walking task's fall;
 /// OnGround: the legs that walk on the ball stood on the ground more than
-/// on it (OffBallWindow::stands_on_ground).
+/// on it, OffBallWindow::stands_on_ground). result.json's "ended_by".
 enum class TrialEnd {
   Running, Success, RollBeyondLimit, LostBall, OnGround, BodyOnGround, Stalled, TimeLimit, Unstable, ImuLost, Fell
 };
+inline constexpr std::array<std::string_view, 11> kTrialEndNames = {
+    "running",        "success", "roll_beyond_limit", "lost_ball", "on_ground", "body_on_ground",
+    "stalled",        "time_limit", "unstable",       "imu_lost",  "fell"};
 
 /// The signals a failure is classified by, measured over the trial's
 /// control steps (m, degrees, s).
@@ -62,9 +68,10 @@ struct FailureSignals {
   double ball_aside_m = 0.0;
   /// Since a middle or hind foot last touched the ball, at the end, s.
   double time_off_ball_s = 0.0;
-  /// Over the last window (OffBallWindow) at the end, the share of control
-  /// steps in which a middle or hind foot touched the ground, and the
-  /// share in which one touched the ball (0..1; a step may count in both).
+  /// Over the last window (OffBallWindow; all steps if the trial was
+  /// shorter) at the end, the share of control steps in which a middle or
+  /// hind foot touched the ground, and the share in which one touched the
+  /// ball (0..1; a step may count in both).
   double ball_legs_on_ground_share = 0.0;
   double ball_legs_on_ball_share = 0.0;
   bool body_on_ground = false;  ///< at the end
@@ -82,20 +89,24 @@ struct FailureSample {
   bool body_on_ground = false;
 };
 
-/// The last `window_s` of a trial's control steps, counted: in how many a
-/// leg that walks on the ball touched the ground, in how many one touched
-/// the ball. The one definition of a robot that stands on the ground
-/// instead of the ball, which the trial's monitor and the failure signals
-/// both use.
+/// The last control steps of a trial, counted: in how many a leg that
+/// walks on the ball touched the ground, in how many one touched the ball.
+/// The one definition of a robot that stands on the ground instead of the
+/// ball, which the trial's monitor and the failure signals both use. The
+/// window is a number of control steps (off_ball_window_steps), not of
+/// seconds: a step's time is a sum of physics steps, and where t - window
+/// falls on a step would depend on its rounding.
 class OffBallWindow {
  public:
-  /// `window_s` > 0: the steps in (t - window_s, t] count, t the last one's.
-  explicit OffBallWindow(double window_s);
-  /// The next control step (times increasing).
-  void add(double time_s, bool on_ball, bool on_ground);
-  /// The window has been watched whole: window_s since the first step.
-  bool full() const;
-  /// Shares of the window's steps (0 before the first step).
+  /// `window_steps` >= 1 (std::invalid_argument otherwise).
+  explicit OffBallWindow(std::size_t window_steps);
+  /// The next control step.
+  void add(bool on_ball, bool on_ground);
+  std::size_t window_steps() const { return window_steps_; }
+  /// The window has been watched whole: window_steps steps added.
+  bool full() const { return steps_.size() == window_steps_; }
+  /// Shares of the last window_steps steps, or of all steps while fewer
+  /// (0 before the first).
   double ground_share() const;
   double ball_share() const;
   /// The window full and more of its steps with a leg that walks on the
@@ -104,19 +115,21 @@ class OffBallWindow {
 
  private:
   struct Step {
-    double time_s;
     bool on_ball, on_ground;
   };
-  double window_s_;
-  double first_time_s_ = 0.0;
-  bool started_ = false;
+  std::size_t window_steps_;
   std::deque<Step> steps_;
   long on_ball_ = 0, on_ground_ = 0;
 };
 
+/// A share (0..1) as a whole percentage, the one rounding of the rule's
+/// shares in result.json's detail and in the summary (half away from zero).
+long share_percent(double share);
+
 /// The signals of a trial's control steps (first: the gait's start);
-/// `window_s`: OffBallWindow's (trial.lost_ball_time_s).
-FailureSignals failure_signals(const std::vector<FailureSample>& steps, double pitch_reference_deg, double window_s);
+/// `window_steps`: OffBallWindow's (off_ball_window_steps).
+FailureSignals failure_signals(const std::vector<FailureSample>& steps, double pitch_reference_deg,
+                               std::size_t window_steps);
 
 struct FailureThresholds {
   double sideways_roll_deg = 50.0;

@@ -21,8 +21,9 @@
 namespace scarab::experiments {
 
 /// The record's schema: raised whenever a key is added, renamed or removed.
-/// 6: failure_signals' ball_legs_on_ground_share and ball_legs_on_ball_share
-/// (a robot standing on the ground has lost the ball, 2026-12-18); 5: the
+/// 6: ended_by (the monitor that ended the trial), failure_signals'
+/// ball_legs_on_ground_share and ball_legs_on_ball_share (a robot standing
+/// on the ground has lost the ball, 2026-12-18); 5: the
 /// robot's name and legs (name, side, role, phase group: the keys of every
 /// per-leg value), the condition's object; 4: the task and body_distance_m, the failures fell_over and stalled
 /// (walking); 3: the wall's spread bound (parallel_spread_deg), imu_hold_steps and the
@@ -236,6 +237,7 @@ template <class V>
 void visit_fields(V& v, TrialResult& r) {
   v.boolean("success", r.success);
   v.choice_or_null("failure", r.failure, kFailureNames, Failure::None);
+  v.choice_or_null("ended_by", r.ended_by, kTrialEndNames, TrialEnd::Running);
   v.text("failure_detail", r.failure_detail);
   v.section("failure_signals", [&] { visit_fields(v, r.failure_signals); });
   v.number("ball_distance_m", r.ball_distance_m);

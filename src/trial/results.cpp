@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <array>
-#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -257,8 +256,8 @@ void summary_signals(std::ostream& s, const FailureSignals& f, bool walking) {
   s << label("signals") << "ball ahead " << f.ball_ahead_m << " m, aside " << f.ball_aside_m << " m; roll "
     << f.end_roll_deg << " deg (max " << f.max_abs_roll_deg << "), pitch " << f.pitch_change_deg
     << " deg from theta_r; " << f.time_off_ball_s << " s off the ball; last window: on the ground "
-    << std::lround(100.0 * f.ball_legs_on_ground_share) << " %, on the ball "
-    << std::lround(100.0 * f.ball_legs_on_ball_share) << " %" << (f.body_on_ground ? ", body on the ground" : "") << "\n";
+    << share_percent(f.ball_legs_on_ground_share) << " %, on the ball " << share_percent(f.ball_legs_on_ball_share)
+    << " %" << (f.body_on_ground ? ", body on the ground" : "") << "\n";
 }
 
 }  // namespace

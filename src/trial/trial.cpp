@@ -87,6 +87,11 @@ bool ball_legs_on_ground(const FootContacts& contacts, const LegLayout& legs) {
   return ball_legs_touch(contacts, legs, sim::FootContact::Ground);
 }
 
+std::size_t off_ball_window_steps(const Scenario& s) {
+  const long steps = std::lround(s.trial.lost_ball_time_s * s.controller.control_rate_hz);
+  return static_cast<std::size_t>(std::max(1L, steps));
+}
+
 void place_robot(sim::World& world, const Scenario& s, const JointArray& posture) {
   const PerLeg<bool> ground = ground_legs(supports_of(TaskKind::Rolling, leg_layout(s.robot)));
   sim::place_robot(world, posture, {s.trial.initial_pitch_deg, s.trial.placement_gap_m}, ground);
@@ -132,7 +137,7 @@ TrialRunner::TrialRunner(const Scenario& scenario)
       world_(make_world(scenario_)),
       legs_(leg_layout(scenario_.robot)),
       supports_(supports_of(scenario_.task, legs_)),
-      off_ball_(scenario.trial.lost_ball_time_s),
+      off_ball_(off_ball_window_steps(scenario)),
       gait_(legs_),
       strokes_(ground_legs(supports_), legs_.count),
       wall_(WallRule{scenario.trial.parallel_tolerance_deg, scenario.trial.parallel_window_s,
@@ -272,7 +277,7 @@ void TrialRunner::rolling_monitors(const TrialSample& sample) {
   const Scenario& s = scenario_;
   const bool on_ball = robot_on_ball(sample.contacts, legs_);
   if (on_ball) last_ball_contact_ = sample.time_s;
-  off_ball_.add(sample.time_s, on_ball, ball_legs_on_ground(sample.contacts, legs_));
+  off_ball_.add(on_ball, ball_legs_on_ground(sample.contacts, legs_));
   if (std::abs(sample.roll_deg) > s.trial.sideways_roll_deg) {
     end(TrialEnd::RollBeyondLimit);
   } else if (sample.time_s - last_ball_contact_ > s.trial.lost_ball_time_s) {
@@ -321,7 +326,7 @@ static std::vector<FailureSample> failure_samples(const std::vector<TrialSample>
 
 FailureSignals TrialRunner::task_signals() const {
   FailureSignals f = failure_signals(failure_samples(samples_, legs_), result_.pitch_reference_deg,
-                                     scenario_.trial.lost_ball_time_s);
+                                     off_ball_.window_steps());
   if (scenario_.task == TaskKind::Walking) {
     // No ball: what is measured against it is not defined.
     f.ball_ahead_m = f.ball_aside_m = f.time_off_ball_s = std::nan("");
@@ -333,6 +338,7 @@ FailureSignals TrialRunner::task_signals() const {
 void TrialRunner::end(TrialEnd how) {
   end_ = how;
   const Scenario& s = scenario_;
+  result_.ended_by = how;
   result_.success = how == TrialEnd::Success;
   result_.failure_signals = task_signals();
   const FailureThresholds thresholds{s.trial.sideways_roll_deg, 0.5 * s.world.ball.diameter_m,
@@ -390,6 +396,7 @@ TrialOutcome TrialRunner::outcome() const {
     // Ran to its time limit (or was asked for its outcome before the end).
     res.failure_signals = task_signals();
     res.failure = Failure::Timeout;
+    res.ended_by = TrialEnd::TimeLimit;
   }
   const double g = s.world.gravity_mps2;
   res.duration_s = samples_.empty() ? 0.0 : samples_.back().time_s;

@@ -67,6 +67,9 @@ struct TrialResult {
   bool success = false;
   Failure failure = Failure::None;
   std::string failure_detail;  // e.g. which MuJoCo warning
+  /// The monitor that ended the trial (time_limit: none did); Running only
+  /// for an outcome asked for before the end (written as null).
+  TrialEnd ended_by = TrialEnd::Running;
   /// What the failure was classified by (failure.hpp).
   FailureSignals failure_signals;
   /// Rolling: how far the ball rolled from its start at the gait's
@@ -129,6 +132,9 @@ bool robot_on_ball(const FootContacts& contacts, const LegLayout& legs);
 /// A middle or hind foot (a leg that walks on the ball) on the ground: with
 /// robot_on_ball, what OffBallWindow counts.
 bool ball_legs_on_ground(const FootContacts& contacts, const LegLayout& legs);
+/// OffBallWindow's window: trial.lost_ball_time_s in whole control steps
+/// (at least one).
+std::size_t off_ball_window_steps(const Scenario& s);
 
 /// One row per control step.
 struct TrialSample {
@@ -255,7 +261,7 @@ class TrialRunner {
   long steps_ = 0, max_steps_ = 0;
   int warnings_after_settle_ = 0;
   double last_ball_contact_ = 0.0;
-  OffBallWindow off_ball_;  // over trial.lost_ball_time_s
+  OffBallWindow off_ball_;  // over off_ball_window_steps
   GaitCounter gait_;
   RealizedStrokeMeter strokes_;
   WallMonitor wall_;

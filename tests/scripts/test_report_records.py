@@ -16,6 +16,17 @@ from scarab_report import records  # noqa: E402
 RESULT = sys.argv.pop(1) if len(sys.argv) > 1 else None
 
 
+class TheReportSaysWhatALostBallIs(unittest.TestCase):
+    def test_each_rule_of_a_lost_ball_in_the_thresholds_the_trials_ran_with(self):
+        from scarab_report import sweep
+        monitors = {"sideways_roll_deg": 50, "fall_offset_ball_radii": 1, "pitch_off_deg": 30, "lost_ball_time_s": 2.5,
+                    "stall_distance_m": 0.15, "stall_window_s": 12, "time_limit_s": 60, "success_distance_m": 3}
+        meaning = sweep.failure_meanings(monitors)["lost_ball"]
+        self.assertIn("2.5 s without a middle or hind foot on it", meaning)
+        self.assertIn("on the ground in more control steps of the last 2.5 s than on the ball", meaning)
+        self.assertIn("the body on the ground", meaning)
+
+
 class ReportReadsTheKeysScarabWrites(unittest.TestCase):
     def setUp(self):
         with open(RESULT) as f:

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -15,7 +16,7 @@ namespace {
 
 constexpr double kStepS = 1.0 / 60.0;
 constexpr double kReferencePitchDeg = -40.0;
-constexpr double kWindowS = 1.5;  // trial.lost_ball_time_s
+constexpr std::size_t kWindowSteps = 90;  // trial.lost_ball_time_s (1.5 s) at 60 Hz
 const FailureThresholds kThresholds{50.0, 0.3, 1.0, 30.0};
 
 /// A trial of `seconds`: the ball starts 0.2 m from the body along -x (the
@@ -53,7 +54,7 @@ TEST(Failure, TheBallRunningAheadIsAFallOffInPitch) {
   // after 3 s the gap has grown by 0.6 m, two ball radii.
   const auto steps = trial(3.0, [](double t) { return XY{-0.4 * t, 0.0}; }, [](double t) { return XY{-0.2 * t, 0.0}; },
                            level, 1.4);
-  const FailureSignals s = failure_signals(steps, kReferencePitchDeg, kWindowS);
+  const FailureSignals s = failure_signals(steps, kReferencePitchDeg, kWindowSteps);
   EXPECT_NEAR(s.ball_ahead_m, 0.6, 1e-9);
   EXPECT_NEAR(s.ball_aside_m, 0.0, 1e-12);
   EXPECT_NEAR(s.time_off_ball_s, 3.0 - 1.4, kStepS + 1e-9);
@@ -66,7 +67,7 @@ TEST(Failure, TheRobotLeavingTheBallToTheSideIsASidewaysFallEvenWithALevelRoll) 
   // The body slides 0.4 m across the rolling direction while its roll
   // stays under the limit.
   const auto steps = trial(2.0, still, [](double t) { return XY{0.0, 0.2 * t}; }, level, 0.4);
-  const FailureSignals s = failure_signals(steps, kReferencePitchDeg, kWindowS);
+  const FailureSignals s = failure_signals(steps, kReferencePitchDeg, kWindowSteps);
   EXPECT_NEAR(s.ball_aside_m, 0.4, 1e-9);
   EXPECT_LT(s.max_abs_roll_deg, 1e-12);
   std::string rule;
@@ -75,7 +76,7 @@ TEST(Failure, TheRobotLeavingTheBallToTheSideIsASidewaysFallEvenWithALevelRoll) 
   // Where both gaps grew past the offset, the larger decides.
   const auto both = trial(2.0, [](double t) { return XY{-0.18 * t, 0.0}; }, [](double t) { return XY{0.0, 0.2 * t}; },
                           level, 0.4);
-  const FailureSignals b = failure_signals(both, kReferencePitchDeg, kWindowS);
+  const FailureSignals b = failure_signals(both, kReferencePitchDeg, kWindowSteps);
   EXPECT_GT(b.ball_ahead_m, 0.3);
   EXPECT_GT(b.ball_aside_m, b.ball_ahead_m);
   EXPECT_EQ(classify_failure(TrialEnd::LostBall, b, kThresholds), Failure::FellSideways);
@@ -83,7 +84,7 @@ TEST(Failure, TheRobotLeavingTheBallToTheSideIsASidewaysFallEvenWithALevelRoll) 
 
 TEST(Failure, ARollBeyondTheLimitIsASidewaysFall) {
   const auto steps = trial(1.0, still, still, [](double t) { return XY{60.0 * t, kReferencePitchDeg}; });
-  const FailureSignals s = failure_signals(steps, kReferencePitchDeg, kWindowS);
+  const FailureSignals s = failure_signals(steps, kReferencePitchDeg, kWindowSteps);
   EXPECT_NEAR(s.max_abs_roll_deg, 60.0, 1.0);
   std::string rule;
   EXPECT_EQ(classify_failure(TrialEnd::RollBeyondLimit, s, kThresholds, &rule), Failure::FellSideways);
@@ -95,7 +96,7 @@ TEST(Failure, TheBodyPitchingOffIsAFallOffInPitch) {
   // ball barely moving, the body on the ground at the end.
   auto steps = trial(2.0, still, still, [](double t) { return XY{0.0, kReferencePitchDeg + 17.5 * t}; });
   steps.back().body_on_ground = true;
-  const FailureSignals s = failure_signals(steps, kReferencePitchDeg, kWindowS);
+  const FailureSignals s = failure_signals(steps, kReferencePitchDeg, kWindowSteps);
   EXPECT_NEAR(s.pitch_change_deg, 35.0, 1e-9);
   EXPECT_TRUE(s.body_on_ground);
   std::string rule;
@@ -108,7 +109,7 @@ TEST(Failure, ALossNoSignalExplainsIsReportedAsSuch) {
   // level and at the reference pitch.
   const auto steps = trial(2.0, [](double t) { return XY{-0.1 * t, 0.0}; }, [](double t) { return XY{-0.1 * t, 0.0}; },
                            level, 0.3);
-  const FailureSignals s = failure_signals(steps, kReferencePitchDeg, kWindowS);
+  const FailureSignals s = failure_signals(steps, kReferencePitchDeg, kWindowSteps);
   std::string rule;
   EXPECT_EQ(classify_failure(TrialEnd::LostBall, s, kThresholds, &rule), Failure::LostBall);
   // The last sample on the ball is at 17 / 60 s, the last of all at 2 s.
@@ -143,22 +144,22 @@ TEST(Failure, TheRollingDirectionIsFromTheBodyToTheBallAtTheStart) {
     s.pitch_deg = kReferencePitchDeg;
     steps.push_back(s);
   }
-  const FailureSignals s = failure_signals(steps, kReferencePitchDeg, kWindowS);
+  const FailureSignals s = failure_signals(steps, kReferencePitchDeg, kWindowSteps);
   EXPECT_NEAR(s.ball_ahead_m, 0.6, 1e-9);
   EXPECT_NEAR(s.ball_aside_m, 0.0, 1e-9);
 }
 
 TEST(OffBallWindow, StandsOnGroundWhenTheGroundOutnumbersTheBallOverAWholeWindow) {
-  OffBallWindow w(1.0);
+  OffBallWindow w(60);
   EXPECT_FALSE(w.stands_on_ground());
   EXPECT_EQ(w.ground_share(), 0.0);
-  // 0..1 s on the ground only: not before the window has been watched whole.
-  for (int k = 0; k < 60; ++k) {
-    w.add(k * kStepS, false, true);
+  // On the ground only: not before the window has been watched whole.
+  for (int k = 0; k < 59; ++k) {
+    w.add(false, true);
     EXPECT_FALSE(w.full()) << k;
     EXPECT_FALSE(w.stands_on_ground()) << k;
   }
-  w.add(60 * kStepS, false, true);
+  w.add(false, true);
   EXPECT_TRUE(w.full());
   EXPECT_TRUE(w.stands_on_ground());
   EXPECT_DOUBLE_EQ(w.ground_share(), 1.0);
@@ -166,57 +167,71 @@ TEST(OffBallWindow, StandsOnGroundWhenTheGroundOutnumbersTheBallOverAWholeWindow
 }
 
 TEST(OffBallWindow, CountsOnlyTheLastWindowAndATieIsNotStanding) {
-  OffBallWindow w(1.0);
-  // 2 s on the ball, then on the ground: the old steps leave the window.
-  int k = 0;
-  for (; k <= 120; ++k) w.add(k * kStepS, true, false);
+  OffBallWindow w(60);
+  // 120 steps on the ball, then on the ground: the old steps leave the window.
+  for (int k = 0; k < 120; ++k) w.add(true, false);
   EXPECT_FALSE(w.stands_on_ground());
   EXPECT_DOUBLE_EQ(w.ball_share(), 1.0);
   // 30 steps on the ground: 30 of the window's 60 steps each way, a tie.
-  for (int n = 0; n < 30; ++n, ++k) w.add(k * kStepS, false, true);
-  EXPECT_NEAR(w.ground_share(), 0.5, 1e-12);
-  EXPECT_NEAR(w.ball_share(), 0.5, 1e-12);
+  for (int k = 0; k < 30; ++k) w.add(false, true);
+  EXPECT_DOUBLE_EQ(w.ground_share(), 0.5);
+  EXPECT_DOUBLE_EQ(w.ball_share(), 0.5);
   EXPECT_FALSE(w.stands_on_ground());
   // One more: the ground has the majority.
-  w.add(k * kStepS, false, true);
+  w.add(false, true);
   EXPECT_TRUE(w.stands_on_ground());
+  // A robot that climbs back onto the ball is on it again once the ball
+  // has the majority of the window.
+  for (int k = 0; k < 31; ++k) w.add(true, false);
+  EXPECT_FALSE(w.stands_on_ground());
 }
 
 TEST(OffBallWindow, AStepOnBothCountsForBoth) {
-  OffBallWindow w(0.5);
-  // A hind foot on the ball and a middle foot on the ground in every step,
-  // then the ground alone in one of three: the ball never loses the count.
-  for (int k = 0; k <= 60; ++k) w.add(k * kStepS, k % 3 != 0, true);
-  EXPECT_TRUE(w.full());
+  // A middle foot on the ground in every step and a hind foot on the ball
+  // in two of three: the ground has the majority.
+  OffBallWindow w(30);
+  for (int k = 0; k < 30; ++k) w.add(k % 3 != 0, true);
   EXPECT_DOUBLE_EQ(w.ground_share(), 1.0);
-  EXPECT_GT(w.ball_share(), 0.6);
+  EXPECT_NEAR(w.ball_share(), 2.0 / 3.0, 1e-12);
   EXPECT_TRUE(w.stands_on_ground());
-  OffBallWindow both(0.5);
-  for (int k = 0; k <= 60; ++k) both.add(k * kStepS, true, true);
+  // Both in every step: a tie, not standing.
+  OffBallWindow both(30);
+  for (int k = 0; k < 30; ++k) both.add(true, true);
   EXPECT_FALSE(both.stands_on_ground());
 }
 
+TEST(OffBallWindow, RefusesAnEmptyWindow) { EXPECT_THROW(OffBallWindow(0), std::invalid_argument); }
+
 TEST(Failure, ARobotStandingOnTheGroundHasLostTheBall) {
-  // The robot walks with the ball at its side, its middle and hind feet on
-  // the ground in three steps of four and on the ball in one (a robot that
-  // pushes it from the ground): the signals keep the last window's shares.
+  // The robot walks with the ball at its side: on the ball for its first
+  // 91 steps, then, in the last window's 90, its middle and hind feet on
+  // the ground in two steps of three and on the ball in the third. The
+  // signals keep the last window's shares, not the whole trial's.
   auto steps = trial(3.0, [](double t) { return XY{-0.1 * t, 0.0}; }, [](double t) { return XY{-0.1 * t, 0.0}; },
                      level);
-  for (std::size_t k = 0; k < steps.size(); ++k) {
-    steps[k].robot_on_ball = k % 4 == 0;
-    steps[k].ball_legs_on_ground = k % 4 != 0;
+  ASSERT_EQ(steps.size(), 181u);
+  for (std::size_t k = 91; k < steps.size(); ++k) {
+    steps[k].robot_on_ball = (k - 91) % 3 == 0;
+    steps[k].ball_legs_on_ground = (k - 91) % 3 != 0;
   }
-  const FailureSignals s = failure_signals(steps, kReferencePitchDeg, kWindowS);
-  EXPECT_NEAR(s.ball_legs_on_ground_share, 0.75, 0.02);
-  EXPECT_NEAR(s.ball_legs_on_ball_share, 0.25, 0.02);
+  const FailureSignals s = failure_signals(steps, kReferencePitchDeg, kWindowSteps);
+  EXPECT_NEAR(s.ball_legs_on_ground_share, 2.0 / 3.0, 1e-12);
+  EXPECT_NEAR(s.ball_legs_on_ball_share, 1.0 / 3.0, 1e-12);
   std::string rule;
   EXPECT_EQ(classify_failure(TrialEnd::OnGround, s, kThresholds, &rule), Failure::LostBall);
-  EXPECT_EQ(rule, "standing on the ground (74% of the window's steps; on the ball 26%); roll, ball offsets and pitch "
+  EXPECT_EQ(rule, "standing on the ground (67% of the window's steps; on the ball 33%); roll, ball offsets and pitch "
                   "within their limits");
   // Where a signal says how the robot left the ball, it names the kind.
   FailureSignals pitched = s;
   pitched.pitch_change_deg = 35.0;
   EXPECT_EQ(classify_failure(TrialEnd::OnGround, pitched, kThresholds, &rule), Failure::FellOffPitch);
+}
+
+TEST(Failure, ASharePercentRoundsHalfAwayFromZero) {
+  EXPECT_EQ(share_percent(0.745), 75);  // 100 * 0.745 is 74.5: printf("%.0f") would give 74
+  EXPECT_EQ(share_percent(0.125), 13);  // 12.5 exactly: away from zero, not to even (12)
+  EXPECT_EQ(share_percent(0.0), 0);
+  EXPECT_EQ(share_percent(1.0), 100);
 }
 
 }  // namespace

@@ -224,6 +224,7 @@ TEST(Trial, ARobotPushingTheBallFromTheGroundHasLostItAndOneRollingItOnItHasNot)
   const TrialOutcome rolled = run_trial(on_ball);
   EXPECT_TRUE(rolled.result.success) << kFailureNames[static_cast<std::size_t>(rolled.result.failure)] << " "
                                      << rolled.result.failure_detail;
+  EXPECT_EQ(rolled.result.ended_by, TrialEnd::Success);
 
   Scenario pushing = default_scenario();
   pushing.seed = 2002;
@@ -236,12 +237,16 @@ TEST(Trial, ARobotPushingTheBallFromTheGroundHasLostItAndOneRollingItOnItHasNot)
   }
   const TrialOutcome pushed = run_trial(pushing);
   EXPECT_FALSE(pushed.result.success);
+  EXPECT_EQ(pushed.result.ended_by, TrialEnd::OnGround);
+  EXPECT_EQ(result_to_json(pushed)["ended_by"], "on_ground");
   EXPECT_EQ(pushed.result.failure, Failure::LostBall);
   EXPECT_EQ(pushed.result.failure_detail.rfind("standing on the ground", 0), 0u) << pushed.result.failure_detail;
   const FailureSignals& f = pushed.result.failure_signals;
   EXPECT_GT(f.ball_legs_on_ground_share, f.ball_legs_on_ball_share);
-  // It ended as soon as a whole window had been watched, on the ground.
-  EXPECT_NEAR(pushed.result.duration_s, pushing.trial.lost_ball_time_s, 0.1);
+  // It ended as soon as a whole window had been watched: this robot has
+  // stood on the ground since the placement (the rule on a robot that
+  // leaves the ball later: test_failure.cpp's OffBallWindow tests).
+  EXPECT_EQ(pushed.samples.size(), off_ball_window_steps(pushing));
 }
 
 }  // namespace

@@ -149,6 +149,11 @@ TEST(Walking, TheWorldHasNoBallAndTheBodysForwardTravelIsTheDistance) {
   EXPECT_TRUE(o.result.failure == Failure::Timeout || o.result.failure == Failure::FellOver ||
               o.result.failure == Failure::Stalled)
       << kFailureNames[static_cast<std::size_t>(o.result.failure)];
+  // Standing on the ground is what walking is: the rolling task's rule that
+  // a robot on the ground has lost the ball neither ends it nor is measured.
+  EXPECT_NE(o.result.ended_by, TrialEnd::OnGround);
+  EXPECT_TRUE(std::isnan(o.result.failure_signals.ball_legs_on_ground_share));
+  EXPECT_TRUE(std::isnan(o.result.failure_signals.ball_legs_on_ball_share));
   EXPECT_EQ(make_record(o, 0.0).task, "walking");
 }
 
