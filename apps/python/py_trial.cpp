@@ -204,6 +204,7 @@ class Env {
       d["failure"] = o.result.failure == ex::Failure::None
                          ? std::string()
                          : std::string(ex::kFailureNames[static_cast<std::size_t>(o.result.failure)]);
+      d["ended_by"] = std::string(ex::kTrialEndNames[static_cast<std::size_t>(o.result.ended_by)]);
     }
     return d;
   }

@@ -246,7 +246,12 @@ void RobotSession::write_log(const RobotRunReport& report) const {
   r.loads.support_load_in_stance_n.fill(kNaN);
   r.orientation = orientation_histogram(samples_);
   r.failure = report.imu_lost ? Failure::ImuLost : Failure::None;
+  // The robot runs no task monitor: only its IMU fault is one; otherwise
+  // the run ended as `reason` says (duration, stop request, fault), null.
+  r.ended_by = report.imu_lost ? TrialEnd::ImuLost : TrialEnd::Running;
   r.failure_detail = report.reason;
+  // Nor does it sense what the failure signals measure against the ball.
+  r.failure_signals.ball_legs_on_ground_share = r.failure_signals.ball_legs_on_ball_share = kNaN;
   r.pitch_reference_deg = loop_.pitch_reference_deg();
   r.imu_hold_steps = report.imu_hold_steps;
   GaitCounter counter;

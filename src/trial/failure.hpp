@@ -50,6 +50,7 @@ enum class TrialEnd {
 inline constexpr std::array<std::string_view, 11> kTrialEndNames = {
     "running",        "success", "roll_beyond_limit", "lost_ball", "on_ground", "body_on_ground",
     "stalled",        "time_limit", "unstable",       "imu_lost",  "fell"};
+static_assert(kTrialEndNames.size() == static_cast<std::size_t>(TrialEnd::Fell) + 1, "a name for every TrialEnd");
 
 /// The signals a failure is classified by, measured over the trial's
 /// control steps (m, degrees, s).

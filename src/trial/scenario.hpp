@@ -94,8 +94,9 @@ struct TrialParams {
   double sideways_roll_deg = 50.0;
   /// The robot lost the ball: no middle or hind foot has touched it for
   /// this long, or over this long its middle and hind feet stood on the
-  /// ground in more control steps than on the ball (OffBallWindow), s.
-  /// Range (0, 60].
+  /// ground in more control steps than on the ball (OffBallWindow), s;
+  /// both counted in whole control steps (off_ball_window_steps). Range
+  /// (0, 60].
   double lost_ball_time_s = 1.5;
   /// How a lost ball is classified (failure.hpp): the robot left the ball
   /// when the gap between them, along or across the rolling direction,

@@ -276,11 +276,13 @@ const TrialSample& TrialRunner::step() {
 void TrialRunner::rolling_monitors(const TrialSample& sample) {
   const Scenario& s = scenario_;
   const bool on_ball = robot_on_ball(sample.contacts, legs_);
-  if (on_ball) last_ball_contact_ = sample.time_s;
+  // Both lost-ball rules count control steps (off_ball_window_steps), so
+  // that neither depends on how a step's time rounds.
+  steps_off_ball_ = on_ball ? 0 : steps_off_ball_ + 1;
   off_ball_.add(on_ball, ball_legs_on_ground(sample.contacts, legs_));
   if (std::abs(sample.roll_deg) > s.trial.sideways_roll_deg) {
     end(TrialEnd::RollBeyondLimit);
-  } else if (sample.time_s - last_ball_contact_ > s.trial.lost_ball_time_s) {
+  } else if (steps_off_ball_ > off_ball_.window_steps()) {
     end(TrialEnd::LostBall);
   } else if (off_ball_.stands_on_ground()) {
     end(TrialEnd::OnGround);
@@ -396,7 +398,7 @@ TrialOutcome TrialRunner::outcome() const {
     // Ran to its time limit (or was asked for its outcome before the end).
     res.failure_signals = task_signals();
     res.failure = Failure::Timeout;
-    res.ended_by = TrialEnd::TimeLimit;
+    res.ended_by = finished() ? TrialEnd::TimeLimit : TrialEnd::Running;
   }
   const double g = s.world.gravity_mps2;
   res.duration_s = samples_.empty() ? 0.0 : samples_.back().time_s;

@@ -67,8 +67,10 @@ struct TrialResult {
   bool success = false;
   Failure failure = Failure::None;
   std::string failure_detail;  // e.g. which MuJoCo warning
-  /// The monitor that ended the trial (time_limit: none did); Running only
-  /// for an outcome asked for before the end (written as null).
+  /// The monitor that ended the trial (time_limit: none did). Running,
+  /// written as null: an outcome asked for before the end, or a run of the
+  /// real robot that ended otherwise than on its lost IMU (its
+  /// failure_detail says how).
   TrialEnd ended_by = TrialEnd::Running;
   /// What the failure was classified by (failure.hpp).
   FailureSignals failure_signals;
@@ -132,8 +134,9 @@ bool robot_on_ball(const FootContacts& contacts, const LegLayout& legs);
 /// A middle or hind foot (a leg that walks on the ball) on the ground: with
 /// robot_on_ball, what OffBallWindow counts.
 bool ball_legs_on_ground(const FootContacts& contacts, const LegLayout& legs);
-/// OffBallWindow's window: trial.lost_ball_time_s in whole control steps
-/// (at least one).
+/// trial.lost_ball_time_s in whole control steps (at least one): the
+/// window of OffBallWindow and the steps without a foot on the ball after
+/// which the robot has lost it.
 std::size_t off_ball_window_steps(const Scenario& s);
 
 /// One row per control step.
@@ -260,7 +263,7 @@ class TrialRunner {
   FootContacts supports_{};
   long steps_ = 0, max_steps_ = 0;
   int warnings_after_settle_ = 0;
-  double last_ball_contact_ = 0.0;
+  std::size_t steps_off_ball_ = 0;  // control steps since a middle or hind foot was on the ball
   OffBallWindow off_ball_;  // over off_ball_window_steps
   GaitCounter gait_;
   RealizedStrokeMeter strokes_;

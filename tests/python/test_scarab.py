@@ -149,7 +149,7 @@ def test_the_environment_without_an_action_is_the_trial():
     assert steps == len(scarab.run(s, seed=1001).series("time_s"))
     assert total == pytest.approx(record["ball_distance_m"], abs=1e-12)  # rewards sum to the distance
     assert truncated == (record["failure"] == "timeout")  # the time limit truncates; a monitor terminates
-    assert info["success"] == record["success"] and info["ended"]
+    assert info["success"] == record["success"] and info["ended"] and info["ended_by"] == record["ended_by"]
     with pytest.raises(ValueError, match="reset"):
         env.step()
 

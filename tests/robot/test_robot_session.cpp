@@ -329,8 +329,14 @@ TEST(RobotSession, ASilentImuHoldsThePostureThenExits3) {
     rig.options.duration_s = 5.0;
     rig.imu.silent_from = kSilentFrom;
     rig.imu.silent_until = 1L << 40;
+    const auto dir = testing::make_temp_dir();
+    rig.options.log_dir = dir.string();
     const RobotRunReport report = rig.run();
     EXPECT_EQ(report.exit_code, kExitHardwareFault);
+    // The log's record says so as a simulated trial's would.
+    const auto record = nlohmann::json::parse(testing::read_file(dir / "result.json"));
+    EXPECT_EQ(record["failure"], "imu_lost");
+    EXPECT_EQ(record["ended_by"], "imu_lost");
     EXPECT_NE(report.reason.find("IMU silent"), std::string::npos) << report.reason;
     // 75 gait steps before the silence, 60 in it (54 of them held).
     EXPECT_EQ(report.gait_steps, 75 + 60);
@@ -486,6 +492,10 @@ TEST(RobotSession, TheLogNamesTheTaskItRanSoThatItReplays) {
   const auto record = nlohmann::json::parse(testing::read_file(dir / "result.json"));
   EXPECT_EQ(record["task"], "walking");
   EXPECT_TRUE(record["body_distance_m"].is_null());  // the robot does not sense where it is
+  EXPECT_TRUE(record["ended_by"].is_null());         // it ran its duration: no monitor ended it
+  // Nor what its feet touch.
+  EXPECT_TRUE(record["failure_signals"]["ball_legs_on_ground_share"].is_null());
+  EXPECT_TRUE(record["failure_signals"]["ball_legs_on_ball_share"].is_null());
   const Scenario replayed = load_scenario((dir / "config.yaml").string());
   EXPECT_EQ(replayed.task, TaskKind::Walking);
   EXPECT_EQ(replayed.world.object, sim::ObjectKind::None);

@@ -234,5 +234,16 @@ TEST(Failure, ASharePercentRoundsHalfAwayFromZero) {
   EXPECT_EQ(share_percent(1.0), 100);
 }
 
+TEST(Failure, EveryTrialEndHasItsOwnName) {
+  for (std::size_t a = 0; a < kTrialEndNames.size(); ++a) {
+    EXPECT_FALSE(kTrialEndNames[a].empty()) << a;
+    for (std::size_t b = a + 1; b < kTrialEndNames.size(); ++b) EXPECT_NE(kTrialEndNames[a], kTrialEndNames[b]);
+  }
+  EXPECT_EQ(kTrialEndNames[static_cast<std::size_t>(TrialEnd::OnGround)], "on_ground");
+  EXPECT_EQ(kTrialEndNames[static_cast<std::size_t>(TrialEnd::LostBall)], "lost_ball");
+  EXPECT_EQ(kTrialEndNames[static_cast<std::size_t>(TrialEnd::TimeLimit)], "time_limit");
+  EXPECT_EQ(kTrialEndNames[static_cast<std::size_t>(TrialEnd::Fell)], "fell");
+}
+
 }  // namespace
 }  // namespace scarab::experiments

@@ -39,6 +39,7 @@ TEST(Faults, ASilentImuHoldsThePostureAndALostOneEndsTheTrialWithTheFault) {
   ASSERT_EQ(static_cast<long>(samples.size()), kLostAt + 1) << "the trial ended otherwise";
   const TrialOutcome o = runner.outcome();
   EXPECT_EQ(o.result.failure, Failure::ImuLost);
+  EXPECT_EQ(o.result.ended_by, TrialEnd::ImuLost);
   EXPECT_NE(o.result.failure_detail.find("IMU silent for 1.0166"), std::string::npos) << o.result.failure_detail;
   EXPECT_EQ(o.result.imu_hold_steps, kLostAt - kSilentFrom);
   // While held the controller is not stepped: its CPG stands still, and the

@@ -31,6 +31,10 @@ TEST(Record, ATrialsRecordReadsBackAsItWasWritten) {
   EXPECT_EQ(back.seed, r.seed);
   EXPECT_EQ(back.condition.terrain, "wall");
   EXPECT_EQ(back.result.failure, r.result.failure);
+  // 1 s of gait, no monitor: the time limit ended it, and the record says so.
+  EXPECT_EQ(r.result.ended_by, TrialEnd::TimeLimit);
+  EXPECT_EQ(j["ended_by"], "time_limit");
+  EXPECT_EQ(back.result.ended_by, TrialEnd::TimeLimit);
   EXPECT_EQ(back.result.duty_factor, r.result.duty_factor);
   EXPECT_EQ(back.result.orientation.roll, r.result.orientation.roll);
   EXPECT_EQ(back.result.wall->yaw_to_wall_trace_deg, r.result.wall->yaw_to_wall_trace_deg);

@@ -249,5 +249,34 @@ TEST(Trial, ARobotPushingTheBallFromTheGroundHasLostItAndOneRollingItOnItHasNot)
   EXPECT_EQ(pushed.samples.size(), off_ball_window_steps(pushing));
 }
 
+TEST(Trial, BothLostBallRulesCountControlSteps) {
+  Scenario s = default_scenario();
+  EXPECT_EQ(off_ball_window_steps(s), 90u);  // 1.5 s at 60 Hz
+  s.trial.lost_ball_time_s = 1.51;
+  EXPECT_EQ(off_ball_window_steps(s), 91u);  // 90.6 steps, rounded
+  s.trial.lost_ball_time_s = 0.001;
+  EXPECT_EQ(off_ball_window_steps(s), 1u);  // at least one
+}
+
+// The signals' shares are the last window's, as the monitor counted them,
+// in a trial that lasts well beyond its first window (make run's default
+// trial, seed 1, which ends on the rule after about 8 s).
+TEST(Trial, TheSignalsKeepTheSharesOfTheLastWindowTheMonitorCounted) {
+  const Scenario s = default_scenario();
+  const TrialOutcome o = run_trial(s);
+  const std::size_t window = off_ball_window_steps(s);
+  ASSERT_GT(o.samples.size(), 3 * window) << "the trial ended too early to tell the last window from the whole";
+  const LegLayout legs = leg_layout(s.robot);
+  long on_ball = 0, on_ground = 0;
+  for (std::size_t k = o.samples.size() - window; k < o.samples.size(); ++k) {
+    on_ball += robot_on_ball(o.samples[k].contacts, legs);
+    on_ground += ball_legs_on_ground(o.samples[k].contacts, legs);
+  }
+  const FailureSignals& f = o.result.failure_signals;
+  EXPECT_DOUBLE_EQ(f.ball_legs_on_ball_share, static_cast<double>(on_ball) / static_cast<double>(window));
+  EXPECT_DOUBLE_EQ(f.ball_legs_on_ground_share, static_cast<double>(on_ground) / static_cast<double>(window));
+  EXPECT_EQ(o.result.ended_by == TrialEnd::OnGround, on_ground > on_ball);
+}
+
 }  // namespace
 }  // namespace scarab::experiments
