@@ -236,17 +236,26 @@ def successes_text(by_variant):
             for name, records in by_variant.items() for r in records if r["success"]]
 
 
+def refuse_the_same_scenario_twice(runnable):
+    """Two points that resolve to one scenario (50 and 50.0, say, which differ as text) would run one variant
+    twice under two names: refused, naming both."""
+    first = {}
+    for name, s in runnable:
+        text = s.to_yaml()
+        if text in first:
+            raise scarab.ConfigError(f"two points of the grid are the same scenario ({first[text]}; {name}): "
+                                     "give each value once")
+        first[text] = name
+
+
 def run_grid(args):
     """Builds the grid and runs it; the points, and the records of the runnable ones by variant (this run's seeds)."""
     base = base_scenario(args)
     points = list(variants(base, args))
-    names = [name for name, _ in points]
-    twice = sorted({name for name in names if names.count(name) > 1})
-    if twice:
-        raise scarab.ConfigError(f"two points of the grid are the same variant ({twice[0]}): give each value once")
     runnable = [(name, s) for name, s in points if not isinstance(s, str)]
     if not runnable:
         raise scarab.ConfigError("every variant of the grid is outside the joints' limits")
+    refuse_the_same_scenario_twice(runnable)
     os.makedirs(args.out, exist_ok=True)  # an unusable --out is an OSError here, before anything runs
     experiment = scarab.Experiment.of([s for _, s in runnable], names=[name for name, _ in runnable],
                                       trials=args.trials, first_seed=args.first_seed, name="joint_convention")

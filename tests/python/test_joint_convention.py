@@ -218,6 +218,9 @@ def test_bad_arguments_are_refused_in_one_line_with_exit_2(argv, message, capsys
     (["--also", "trial.initial_pitch_deg=95"], "trial.initial_pitch_deg"),
     (["--set", "trial.nonsense=1"], "trial.nonsense"),
     (["--roles", "middle", "--grid", "CF=2"], "every variant of the grid is outside the joints' limits"),
+    (["--roles", "middle", "--grid", "CF=0", "--also", "trial.initial_pitch_deg=50,50.0"],
+     "two points of the grid are the same scenario (CF+0.0 trial.initial_pitch_deg=50; CF+0.0 "
+     "trial.initial_pitch_deg=50.0)"),
 ])
 def test_bad_values_are_refused_in_one_line_with_exit_2(argv, message, tmp_path, capsys):
     assert joint_convention.main(argv + ["--out", str(tmp_path / "sweep"), "--trials", "1"]) == 2
