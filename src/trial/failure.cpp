@@ -11,6 +11,7 @@ OffBallWindow::OffBallWindow(std::size_t window_steps) : window_steps_(window_st
 }
 
 void OffBallWindow::add(bool on_ball, bool on_ground) {
+  steps_off_ball_ = on_ball ? 0 : steps_off_ball_ + 1;
   steps_.push_back({on_ball, on_ground});
   on_ball_ += on_ball;
   on_ground_ += on_ground;

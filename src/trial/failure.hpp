@@ -91,9 +91,10 @@ struct FailureSample {
 };
 
 /// The last control steps of a trial, counted: in how many a leg that
-/// walks on the ball touched the ground, in how many one touched the ball.
-/// The one definition of a robot that stands on the ground instead of the
-/// ball, which the trial's monitor and the failure signals both use. The
+/// walks on the ball touched the ground, in how many one touched the ball,
+/// and how long since one touched it. The one definition of both ways the
+/// robot loses the ball (no foot on it for the window, standing on the
+/// ground over it), which the trial's monitor and the failure signals use. The
 /// window is a number of control steps (off_ball_window_steps), not of
 /// seconds: a step's time is a sum of physics steps, and where t - window
 /// falls on a step would depend on its rounding.
@@ -113,6 +114,9 @@ class OffBallWindow {
   /// The window full and more of its steps with a leg that walks on the
   /// ball on the ground than on the ball (a majority: no threshold).
   bool stands_on_ground() const;
+  /// The first lost-ball rule, over the same window: more than
+  /// window_steps steps since a leg that walks on the ball was on it.
+  bool off_ball_longer_than_window() const { return steps_off_ball_ > window_steps_; }
 
  private:
   struct Step {
@@ -121,6 +125,7 @@ class OffBallWindow {
   std::size_t window_steps_;
   std::deque<Step> steps_;
   long on_ball_ = 0, on_ground_ = 0;
+  std::size_t steps_off_ball_ = 0;  // since a leg that walks on the ball was on it
 };
 
 /// A share (0..1) as a whole percentage, the one rounding of the rule's

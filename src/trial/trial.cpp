@@ -275,14 +275,12 @@ const TrialSample& TrialRunner::step() {
 
 void TrialRunner::rolling_monitors(const TrialSample& sample) {
   const Scenario& s = scenario_;
-  const bool on_ball = robot_on_ball(sample.contacts, legs_);
   // Both lost-ball rules count control steps (off_ball_window_steps), so
   // that neither depends on how a step's time rounds.
-  steps_off_ball_ = on_ball ? 0 : steps_off_ball_ + 1;
-  off_ball_.add(on_ball, ball_legs_on_ground(sample.contacts, legs_));
+  off_ball_.add(robot_on_ball(sample.contacts, legs_), ball_legs_on_ground(sample.contacts, legs_));
   if (std::abs(sample.roll_deg) > s.trial.sideways_roll_deg) {
     end(TrialEnd::RollBeyondLimit);
-  } else if (steps_off_ball_ > off_ball_.window_steps()) {
+  } else if (off_ball_.off_ball_longer_than_window()) {
     end(TrialEnd::LostBall);
   } else if (off_ball_.stands_on_ground()) {
     end(TrialEnd::OnGround);

@@ -263,8 +263,7 @@ class TrialRunner {
   FootContacts supports_{};
   long steps_ = 0, max_steps_ = 0;
   int warnings_after_settle_ = 0;
-  std::size_t steps_off_ball_ = 0;  // control steps since a middle or hind foot was on the ball
-  OffBallWindow off_ball_;  // over off_ball_window_steps
+  OffBallWindow off_ball_;  // both lost-ball rules, over off_ball_window_steps
   GaitCounter gait_;
   RealizedStrokeMeter strokes_;
   WallMonitor wall_;

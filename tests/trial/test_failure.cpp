@@ -200,6 +200,17 @@ TEST(OffBallWindow, AStepOnBothCountsForBoth) {
   EXPECT_FALSE(both.stands_on_ground());
 }
 
+TEST(OffBallWindow, NoFootOnTheBallForLongerThanTheWindowIsTheFirstRule) {
+  OffBallWindow w(30);
+  for (int k = 0; k < 30; ++k) w.add(false, false);  // feet in the air: not standing on the ground
+  EXPECT_FALSE(w.off_ball_longer_than_window());
+  EXPECT_FALSE(w.stands_on_ground());
+  w.add(false, false);  // the 31st step without the ball
+  EXPECT_TRUE(w.off_ball_longer_than_window());
+  w.add(true, false);  // a touch resets it
+  EXPECT_FALSE(w.off_ball_longer_than_window());
+}
+
 TEST(OffBallWindow, RefusesAnEmptyWindow) { EXPECT_THROW(OffBallWindow(0), std::invalid_argument); }
 
 TEST(Failure, ARobotStandingOnTheGroundHasLostTheBall) {
