@@ -9,8 +9,9 @@ see whether any reading of it nearby would make the robot roll.
         [--also KEY=V1,V2,...] [--out out/joint_convention] [--jobs 0] \
         [--robot FILE] [--set KEY=VALUE ...]
 
-A grid of one or two axes, each a joint (BC, CF, FT) and its offsets in
-rad, gives the variants. A variant adds an axis's offset to the robot
+A grid of axes, each a joint (BC, CF, FT) and its offsets in rad, gives
+the variants (every combination: the grid grows as the product of its
+axes; no two axes may move the same joint of one leg). A variant adds an axis's offset to the robot
 file's `drawn_rad` of that joint on every leg of the axis's roles (the
 robot file's roles: front, middle, hind; `ROLES:` before the joint, else
 --roles'; e.g. `--grid front:CF=... --grid middle,hind:CF=...`), so the
@@ -91,7 +92,7 @@ def parse(argv=None):
     parser.add_argument("--roles", default="middle,hind",
                         help="the roles (comma-separated) whose legs an axis without ROLES: moves")
     parser.add_argument("--grid", action="append", type=grid, metavar="[ROLES:]JOINT=OFFSETS",
-                        help="a joint (of the legs of ROLES, default --roles) and its offsets from H1's drawn angle, rad (one or two; default: "
+                        help="a joint (of the legs of ROLES, default --roles) and its offsets from H1's drawn angle, rad (repeatable; default: "
                         + " and ".join(DEFAULT_GRIDS) + ")")
     parser.add_argument("--also", action="append", default=[], type=also, metavar="KEY=VALUES",
                         help="another axis of the grid: a scenario field and its values (repeatable)")
@@ -113,10 +114,9 @@ def parse(argv=None):
     for roles in [args.roles] + [roles for roles, _, _ in args.grid]:
         if len(set(roles)) != len(roles):
             parser.error(f"roles {','.join(roles)}: each role once")
-    if len(args.grid) > 2:
-        parser.error("--grid: one or two axes")
-    if len(args.grid) == 2 and args.grid[0][1] == args.grid[1][1] and set(args.grid[0][0]) & set(args.grid[1][0]):
-        parser.error(f"--grid: two axes move {args.grid[0][1]} of the same legs")
+    for (roles_a, joint_a, _), (roles_b, joint_b, _) in itertools.combinations(args.grid, 2):
+        if joint_a == joint_b and set(roles_a) & set(roles_b):
+            parser.error(f"--grid: two axes move {joint_a} of the same legs")
     return args
 
 

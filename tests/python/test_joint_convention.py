@@ -57,6 +57,24 @@ def test_an_axis_of_other_roles_is_named_by_them_and_moves_only_their_legs():
     assert name == "CF+0.1"
 
 
+def test_four_axes_give_every_combination_each_moving_its_own_joint_of_its_own_legs():
+    # CF and FT on both groups at once: 2 x 2 x 1 x 2 points, in the order the axes are given.
+    args, points = grid_of(["--grid", "front:CF=0,0.2", "--grid", "front:FT=-0.4,0", "--grid", "middle,hind:CF=-0.2",
+                            "--grid", "middle,hind:FT=0,0.4"])
+    assert [name for name, _ in points][:3] == ["front:CF+0.0 front:FT-0.4 CF-0.2 FT+0.0", "front:CF+0.0 front:FT-0.4 CF-0.2 FT+0.4",
+                                                "front:CF+0.0 front:FT+0.0 CF-0.2 FT+0.0"]
+    assert len(points) == 8
+    base = joint_convention.base_scenario(args)
+    name, s = points[-1]
+    assert name == "front:CF+0.2 front:FT+0.0 CF-0.2 FT+0.4"
+    for leg in base.leg_specs:
+        before, after = getattr(base.robot.joints, leg["name"]), getattr(s.robot.joints, leg["name"])
+        front = leg["role"] == "front"
+        assert after.CF.drawn_rad == pytest.approx(before.CF.drawn_rad + (0.2 if front else -0.2), abs=1e-12)
+        assert after.FT.drawn_rad == pytest.approx(before.FT.drawn_rad + (0 if front else 0.4), abs=1e-12)
+        assert after.BC.drawn_rad == before.BC.drawn_rad
+
+
 def test_the_limits_are_each_axis_legs():
     # The front CF has room above H1's drawn angle that the middle CF has not.
     _, ((_, front),) = grid_of(["--grid", "front:CF=0.5"])
@@ -192,7 +210,7 @@ def assert_refused_in_one_line(capsys, message=""):
     (["--grid", "CF=0.1,0.1"], "given twice"),
     (["--grid", "CF=0", "--grid", "CF=0.1"], "two axes move CF of the same legs"),
     (["--grid", "front,middle:CF=0", "--grid", "middle:CF=0.1"], "two axes move CF of the same legs"),
-    (["--grid", "CF=0", "--grid", "FT=0", "--grid", "BC=0"], "one or two axes"),
+    (["--grid", "front:CF=0", "--grid", "FT=0", "--grid", "front,hind:CF=0.1"], "two axes move CF of the same legs"),
     (["--grid", "front,front:CF=0"], "roles front,front: each role once"),
     (["--grid", "front,:CF=0"], "a role before ':' is empty"),
     (["--grid", ":CF=0"], "a role before ':' is empty"),
