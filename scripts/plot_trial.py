@@ -48,10 +48,12 @@ def gait_diagram(rows, out_dir, formats, window_s=6.0):
     # A window after the start-up, where the gait is steady.
     start = min(4.0, max(0.0, t[-1] - window_s))
     fig, ax = plt.subplots(figsize=(8, 3.2))
-    colors = {"ground": "#7a5c3a", "ball": "#d33b2c"}
+    colors = {"ground": "#7a5c3a", "ball": "#d33b2c", "wall": "#8c8c8c"}
     legs = leg_names(rows)
+    touches_wall = False
     for k, leg in enumerate(legs):
         contact = col(rows, f"contact.{leg}", str)
+        touches_wall = touches_wall or "wall" in contact
         run_start, run_kind = None, None
         for i, (ti, c) in enumerate(zip(t, contact)):
             kind = c if c != "none" else None
@@ -66,7 +68,8 @@ def gait_diagram(rows, out_dir, formats, window_s=6.0):
     ax.invert_yaxis()
     ax.set_xlim(start, min(t[-1], start + window_s))
     ax.set_xlabel("time (s)")
-    ax.set_title("Gait: stance bars (brown: foot on the ground, red: on the ball)")
+    wall = ", grey: on the wall, no stance" if touches_wall else ""
+    ax.set_title(f"Gait: stance bars (brown: foot on the ground, red: on the ball{wall})")
     save(fig, out_dir, "gait", formats)
 
 

@@ -111,7 +111,7 @@ py::dict observation_of(const scarab::sim::World& w, const scarab::runtime::Tick
   obs["orientation_deg"] = orientation;  // roll (right side down > 0), pitch (head up > 0), yaw
   obs["imu_deg"] = imu;                  // roll, pitch as the controller read them (the simulated IMU: noise, filter, axes)
   obs["joint_angles"] = joints;          // rad, leg-major in the robot file's order
-  obs["contacts"] = contacts;            // per leg: 0 none, 1 ground, 2 the object
+  obs["contacts"] = contacts;            // per leg: 0 none, 1 ground, 2 the object, 3 the wall
   if (w.has_ball()) {  // the ball or the cylinder; none in walking
     obs["object_position"] = vec(w.ball_position());                        // m, world frame
     obs["object_velocity"] = vec(w.ball_velocity_mps());                    // m/s, world frame
@@ -222,7 +222,7 @@ void bind_trial(py::module_& m) {
       .def_readonly("record", &Trial::record, "result.json's content as a dict (from Env.outcome(): wall_time_s 0).")
       .def_readonly("columns", &Trial::columns, "The time series' column names (timeseries.csv's header).")
       .def_readonly("table", &Trial::table, "The time series, samples x columns, float64 (contacts as codes: "
-                                            "0 none, 1 ground, 2 ball).")
+                                            "0 none, 1 ground, 2 ball, 3 wall).")
       .def_readonly("summary", &Trial::summary, "The lines `scarab run` prints.")
       .def_readonly("scenario", &Trial::resolved, "The resolved scenario (config.yaml's).")
       .def_readonly("wall_time_s", &Trial::wall_time_s, "Seconds the trial took (the record's wall_time_s).")

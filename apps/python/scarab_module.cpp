@@ -95,4 +95,7 @@ PYBIND11_MODULE(_scarab, m) {
   sp::bind_sweep(m);
   sp::bind_robot(m);
   m.attr("tasks") = std::vector<std::string>(scarab::config::kTaskNames.begin(), scarab::config::kTaskNames.end());
+  // What a foot touches, by its code (obs["contacts"], Trial.table).
+  m.attr("foot_contacts") =
+      std::vector<std::string>(scarab::sim::kFootContactNames.begin(), scarab::sim::kFootContactNames.end());
 }

@@ -416,8 +416,10 @@ FeetReading World::feet() const {
       if (other == ball_geom_) {
         out.contact[leg] = FootContact::Ball;  // ball wins over ground if both
         out.ball_load_n[leg] += up_on_foot;
+      } else if (other == wall_geom_) {
+        if (out.contact[leg] == FootContact::None) out.contact[leg] = FootContact::Wall;
       } else if (model_->geom_bodyid[other] == 0) {
-        if (out.contact[leg] == FootContact::None) out.contact[leg] = FootContact::Ground;
+        if (out.contact[leg] != FootContact::Ball) out.contact[leg] = FootContact::Ground;
         out.ground_load_n[leg] += up_on_foot;
         weighted[leg].x += up_on_foot * con.pos[0];
         weighted[leg].y += up_on_foot * con.pos[1];
@@ -436,7 +438,7 @@ FeetReading World::feet() const {
 
 bool World::body_touches_ground() const {
   return any_contact([&](int g, int other) {
-    return model_->geom_bodyid[g] == torso_body_ && model_->geom_bodyid[other] == 0;
+    return model_->geom_bodyid[g] == torso_body_ && model_->geom_bodyid[other] == 0 && other != wall_geom_;
   });
 }
 

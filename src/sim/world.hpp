@@ -25,20 +25,25 @@ class SimError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-enum class FootContact { None = 0, Ground = 1, Ball = 2 };
-inline constexpr std::array<std::string_view, 3> kFootContactNames = {"none", "ground", "ball"};
+/// What a foot touches. The wall is not ground: a foot against it stands
+/// on nothing (no stance, no ground load) and a body against it has not
+/// fallen.
+enum class FootContact { None = 0, Ground = 1, Ball = 2, Wall = 3 };
+inline constexpr std::array<std::string_view, 4> kFootContactNames = {"none", "ground", "ball", "wall"};
 
 struct Vec3 {
   double x = 0.0, y = 0.0, z = 0.0;
 };
 
 struct FeetReading {
-  /// What each foot touches (the ball wins over the ground if both).
+  /// What each foot touches (the ball wins over the ground, the ground
+  /// over the wall).
   PerLeg<FootContact> contact{};
   /// Normal force of each foot's contacts (ground and ball), N.
   PerLeg<double> normal_force_n{};
   /// Vertical load of each foot on the ball and on the ground: the upward
-  /// component (world z) of the contact force on the foot, N (Fig. 3).
+  /// component (world z) of the contact force on the foot, N (Fig. 3). A
+  /// foot's contact with the wall counts in normal_force_n only.
   PerLeg<double> ball_load_n{};
   PerLeg<double> ground_load_n{};
   /// Where each foot's ground load acts: the contacts' points weighted by
@@ -156,7 +161,8 @@ class World {
   /// Each foot's contact and normal force, from one pass over MuJoCo's
   /// contact list.
   FeetReading feet() const;
-  /// True if a robot geom other than a foot or a leg touches the floor.
+  /// True if a robot geom other than a foot or a leg touches the ground
+  /// (the floor or the terrain; not the wall).
   bool body_touches_ground() const;
   /// True if the torso (thorax, head, abdomen) touches the ball.
   bool body_touches_ball() const;

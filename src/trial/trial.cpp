@@ -71,20 +71,23 @@ StanceFlags stance_of(const FootContacts& contacts, const FootContacts& supports
   return stance;
 }
 
-/// A leg that walks on the ball (every leg but the front ones) touches `surface`.
-static bool ball_legs_touch(const FootContacts& contacts, const LegLayout& legs, sim::FootContact surface) {
+/// A leg that walks on the ball (every leg but the front ones) touches a
+/// surface for which `is_one` holds.
+template <typename Surface>
+static bool ball_legs_touch(const FootContacts& contacts, const LegLayout& legs, Surface is_one) {
   for (std::size_t l = 0; l < legs.count; ++l) {
-    if (legs.role[l] != LegGroup::Front && contacts[l] == surface) return true;
+    if (legs.role[l] != LegGroup::Front && is_one(contacts[l])) return true;
   }
   return false;
 }
 
 bool robot_on_ball(const FootContacts& contacts, const LegLayout& legs) {
-  return ball_legs_touch(contacts, legs, sim::FootContact::Ball);
+  return ball_legs_touch(contacts, legs, [](sim::FootContact c) { return c == sim::FootContact::Ball; });
 }
 
 bool ball_legs_on_ground(const FootContacts& contacts, const LegLayout& legs) {
-  return ball_legs_touch(contacts, legs, sim::FootContact::Ground);
+  return ball_legs_touch(contacts, legs,
+                         [](sim::FootContact c) { return c == sim::FootContact::Ground || c == sim::FootContact::Wall; });
 }
 
 std::size_t off_ball_window_steps(const Scenario& s) {

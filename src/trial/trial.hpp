@@ -131,8 +131,9 @@ StanceFlags stance_of(const FootContacts& contacts, const FootContacts& supports
 /// The one definition of "on the ball": a middle or hind foot on it (the
 /// body leaning on the ball is logged, not counted).
 bool robot_on_ball(const FootContacts& contacts, const LegLayout& legs);
-/// A middle or hind foot (a leg that walks on the ball) on the ground: with
-/// robot_on_ball, what OffBallWindow counts.
+/// A middle or hind foot (a leg that walks on the ball) on the ground or
+/// the wall, the world and not the ball: with robot_on_ball, what
+/// OffBallWindow counts.
 bool ball_legs_on_ground(const FootContacts& contacts, const LegLayout& legs);
 /// trial.lost_ball_time_s in whole control steps (at least one): the
 /// window of OffBallWindow and the steps without a foot on the ball after

@@ -34,7 +34,12 @@ def without_wall_time(record):
     return {k: v for k, v in record.items() if k != "wall_time_s"}
 
 
-CONTACT_CODES = {"none": 0, "ground": 1, "ball": 2}
+CONTACT_CODES = {name: code for code, name in enumerate(scarab.foot_contacts)}
+
+
+def test_the_contact_codes_are_the_time_series_names_in_order():
+    # The codes obs["contacts"] and Trial.table hold; the wall is not ground.
+    assert scarab.foot_contacts == ["none", "ground", "ball", "wall"]
 
 
 @pytest.mark.parametrize("task", ["rolling", "walking"])

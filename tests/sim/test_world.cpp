@@ -281,6 +281,72 @@ TEST(WorldModel, TheWallStandsWhereItsParametersPutIt) {
   EXPECT_EQ(mj_name2id(flat.model(), mjOBJ_GEOM, kWallGeom), -1);
 }
 
+/// The robot standing in its drawn (walking) pose, facing +x, moved back
+/// 5 mm at a time towards the wall behind it until `touching` holds; false
+/// if it never does within 1 m.
+template <typename Touching>
+bool back_until(World& w, Touching touching) {
+  const RobotDescription robot = alpha_robot_description();
+  JointArray drawn{};
+  for (std::size_t k = 0; k < robot.leg_joint_count(); ++k) drawn[k] = robot.leg_servos[k].drawn_rad;
+  constexpr double kStartXm = -0.8, kStepM = 0.005, kTravelM = 1.0;
+  for (double x = kStartXm; x > kStartXm - kTravelM; x -= kStepM) {
+    w.stand_on_ground(drawn, x);  // the lowest point kStandGapM above the floor: nothing on the ground yet
+    if (touching()) return true;
+  }
+  return false;
+}
+
+TEST(WorldModel, AFootAgainstTheWallStandsOnNothing) {
+  // The wall is not ground: a foot that touches only the wall has no
+  // stance and no ground load (the rolling monitors count a middle or
+  // hind foot on the ground as the robot standing off the ball).
+  World w = make(BallKind::Soft, TerrainKind::Wall, LegSetup::FL);
+  const int wall = mj_name2id(w.model(), mjOBJ_GEOM, kWallGeom);
+  const RobotDescription robot = alpha_robot_description();
+  std::vector<int> foot_geoms;
+  for (const auto& spec : robot.legs) foot_geoms.push_back(mj_name2id(w.model(), mjOBJ_GEOM, foot_geom_name(spec.name).c_str()));
+  std::size_t leg = foot_geoms.size();
+  const auto touches = [&](int g, int other) {
+    for (int c = 0; c < w.data()->ncon; ++c) {
+      const mjContact& con = w.data()->contact[c];
+      if ((con.geom1 == g && con.geom2 == other) || (con.geom1 == other && con.geom2 == g)) return true;
+    }
+    return false;
+  };
+  const auto a_foot_touches_the_wall = [&] {
+    for (leg = 0; leg < foot_geoms.size(); ++leg) {
+      if (touches(foot_geoms[leg], wall)) return true;
+    }
+    return false;
+  };
+  ASSERT_TRUE(back_until(w, a_foot_touches_the_wall));
+  ASSERT_FALSE(touches(foot_geoms[leg], mj_name2id(w.model(), mjOBJ_GEOM, kFloorGeom)));
+  const FeetReading feet = w.feet();
+  EXPECT_EQ(feet.contact[leg], FootContact::Wall) << robot.legs[leg].name;
+  EXPECT_GT(feet.normal_force_n[leg], 0.0);
+  EXPECT_EQ(feet.ground_load_n[leg], 0.0);
+  EXPECT_EQ(feet.ball_load_n[leg], 0.0);
+  EXPECT_EQ(kFootContactNames[static_cast<std::size_t>(FootContact::Wall)], "wall");
+}
+
+TEST(WorldModel, ABodyAgainstTheWallIsNotOnTheGround) {
+  World w = make(BallKind::Soft, TerrainKind::Wall, LegSetup::FL);
+  const mjModel* m = w.model();
+  const int wall = mj_name2id(m, mjOBJ_GEOM, kWallGeom);
+  const int torso = mj_name2id(m, mjOBJ_BODY, kTorsoBody);
+  const auto the_body_touches_the_wall = [&] {
+    for (int c = 0; c < w.data()->ncon; ++c) {
+      const mjContact& con = w.data()->contact[c];
+      const int other = con.geom1 == wall ? con.geom2 : con.geom2 == wall ? con.geom1 : -1;
+      if (other >= 0 && m->geom_bodyid[other] == torso) return true;
+    }
+    return false;
+  };
+  ASSERT_TRUE(back_until(w, the_body_touches_the_wall));
+  EXPECT_FALSE(w.body_touches_ground());
+}
+
 TEST(WorldModel, TheHeightfieldsMeanSurfaceLiesAtZero) {
   // Elevations are stored in [0, 1] of a range of 8 bump deviations; the
   // field is lowered by half of it (4 deviations), so the mean surface is

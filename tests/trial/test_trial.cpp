@@ -118,6 +118,25 @@ TEST(Trial, FeetLoadsAreUpwardAndCarryAtMostTheRobotsWeight) {
   EXPECT_EQ(counted, static_cast<long>(o.samples.size()));
 }
 
+TEST(Trial, AFootOnTheWallIsNoStanceButOffTheBall) {
+  // Rolling: the front feet's support is the ground, the others' the ball;
+  // a foot against the wall stands on neither, and a middle or hind foot
+  // there counts, with one on the ground, as the robot off the ball.
+  const LegLayout& legs = alpha::layout();
+  const FootContacts supports = supports_of(TaskKind::Rolling, legs);
+  FootContacts contacts{};
+  contacts[index(Leg::L1)] = sim::FootContact::Wall;
+  contacts[index(Leg::L3)] = sim::FootContact::Wall;
+  const StanceFlags stance = stance_of(contacts, supports);
+  for (Leg leg : kAllLegs) EXPECT_FALSE(stance[index(leg)]) << name(leg);
+  EXPECT_FALSE(robot_on_ball(contacts, legs));
+  EXPECT_TRUE(ball_legs_on_ground(contacts, legs));
+  contacts[index(Leg::L3)] = sim::FootContact::None;
+  EXPECT_FALSE(ball_legs_on_ground(contacts, legs));  // a front foot on the wall is not a ball leg
+  contacts[index(Leg::R2)] = sim::FootContact::Ground;
+  EXPECT_TRUE(ball_legs_on_ground(contacts, legs));
+}
+
 TEST(Trial, SamplesCarryTheControllersSwingCommandOfEveryLeg) {
   Scenario s = default_scenario();
   s.trial.time_limit_s = 4.0;

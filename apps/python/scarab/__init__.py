@@ -28,6 +28,7 @@ from ._scarab import (
     Sweep,
     Trial,
     UsageError,
+    foot_contacts,
     load_sweep,
     records_table,
     report,
@@ -48,6 +49,6 @@ gymnasium_ids = _register_gymnasium()
 
 __all__ = [
     "BusEmulator", "ConfigError", "Env", "Experiment", "RecordError", "Scenario", "Section", "SimError",
-    "Sweep", "Trial", "UsageError", "gymnasium_ids", "load_sweep", "records_table", "report", "robot_run",
+    "Sweep", "Trial", "UsageError", "foot_contacts", "gymnasium_ids", "load_sweep", "records_table", "report", "robot_run",
     "run", "sweep", "tasks",
 ]

@@ -13,7 +13,7 @@ file's joint limits. It is a module-level class (the entry point
 """
 import math
 
-from ._scarab import Env, Scenario, tasks
+from ._scarab import Env, Scenario, foot_contacts, tasks
 
 try:
     import gymnasium
@@ -46,7 +46,7 @@ def observation_and_action_spaces(scenario, action):
         "orientation_deg": spaces.Box(-180.0, 180.0, shape=(3,), dtype=np.float64),
         "imu_deg": spaces.Box(-180.0, 180.0, shape=(2,), dtype=np.float64),
         "joint_angles": spaces.Box(-math.pi, math.pi, shape=(joints,), dtype=np.float64),
-        "contacts": spaces.Box(0, 2, shape=(len(scenario.legs),), dtype=np.int32),
+        "contacts": spaces.Box(0, len(foot_contacts) - 1, shape=(len(scenario.legs),), dtype=np.int32),  # codes
         "body_position": anywhere,
     }
     if scenario.has_object:
