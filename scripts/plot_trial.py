@@ -2,7 +2,7 @@
 """Figures of one trial from its timeseries.csv (written by `scarab run`).
 
 Usage: plot_trial.py RUN_DIR [OUT_DIR]
-Writes gait.png (stance bars per leg, ground or ball contact), neural.png
+Writes gait.png (contact bars per leg: ground, ball or wall), neural.png
 (CPG, PSN drives and motor targets of the first two legs, like the paper's Fig. 5C),
 orientation.png (roll, pitch and ROC signals) and distance.png (the
 task's distance over time: the ball's, or the body's walking) into OUT_DIR
@@ -50,10 +50,11 @@ def gait_diagram(rows, out_dir, formats, window_s=6.0):
     fig, ax = plt.subplots(figsize=(8, 3.2))
     colors = {"ground": "#7a5c3a", "ball": "#d33b2c", "wall": "#8c8c8c"}
     legs = leg_names(rows)
+    end = min(t[-1], start + window_s)
     touches_wall = False
     for k, leg in enumerate(legs):
         contact = col(rows, f"contact.{leg}", str)
-        touches_wall = touches_wall or "wall" in contact
+        touches_wall = touches_wall or any(c == "wall" for ti, c in zip(t, contact) if start <= ti <= end)
         run_start, run_kind = None, None
         for i, (ti, c) in enumerate(zip(t, contact)):
             kind = c if c != "none" else None
@@ -66,10 +67,10 @@ def gait_diagram(rows, out_dir, formats, window_s=6.0):
     ax.set_yticks(range(len(legs)))
     ax.set_yticklabels(legs)
     ax.invert_yaxis()
-    ax.set_xlim(start, min(t[-1], start + window_s))
+    ax.set_xlim(start, end)
     ax.set_xlabel("time (s)")
-    wall = ", grey: on the wall, no stance" if touches_wall else ""
-    ax.set_title(f"Gait: stance bars (brown: foot on the ground, red: on the ball{wall})")
+    wall = ", grey: on the wall" if touches_wall else ""
+    ax.set_title(f"Gait: contact bars (brown: foot on the ground, red: on the ball{wall})")
     save(fig, out_dir, "gait", formats)
 
 

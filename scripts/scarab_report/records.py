@@ -23,6 +23,8 @@ KEYS = {
     "roll_activation": ("roc_activation", "roll"), "pitch_activation": ("roc_activation", "pitch"),
     "ball_ahead_m": ("failure_signals", "ball_ahead_m"), "ball_aside_m": ("failure_signals", "ball_aside_m"),
     "pitch_change_deg": ("failure_signals", "pitch_change_deg"), "end_roll_deg": ("failure_signals", "end_roll_deg"),
+    "ball_legs_on_ball_share": ("failure_signals", "ball_legs_on_ball_share"),
+    "pitch_reference_deg": ("pitch_reference_deg",),
     "histogram_low_deg": ("orientation_histogram", "low_deg"), "histogram_bin_deg": ("orientation_histogram", "bin_deg"),
     "histogram_roll": ("orientation_histogram", "roll"), "histogram_pitch": ("orientation_histogram", "pitch"),
 }

@@ -44,6 +44,10 @@ obs, *_ = walking.step(np.zeros(18))
 assert walking.observation_space.contains(obs), obs
 quadruped = gymnasium.make("scarab/Rolling-v0", robot=sys.argv[1])
 assert quadruped.action_space.shape == (12,) and quadruped.observation_space["contacts"].shape == (4,)
+# Every contact code is in the space, the wall's (3) too.
+contacts = env.observation_space["contacts"]
+assert contacts.contains(np.full(contacts.shape, len(scarab.foot_contacts) - 1, dtype=np.int32))
+assert int(contacts.high.max()) == scarab.foot_contacts.index("wall") == 3
 entry = gymnasium.registry["scarab/Rolling-v0"].entry_point
 assert entry == "scarab._gym:ScarabEnv" and pickle.loads(pickle.dumps(scarab._gym.ScarabEnv)) is scarab._gym.ScarabEnv
 print("registered", steps)

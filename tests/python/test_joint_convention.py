@@ -61,9 +61,8 @@ def test_four_axes_give_every_combination_each_moving_its_own_joint_of_its_own_l
     # CF and FT on both groups at once: 2 x 2 x 1 x 2 points, in the order the axes are given.
     args, points = grid_of(["--grid", "front:CF=0,0.2", "--grid", "front:FT=-0.4,0", "--grid", "middle,hind:CF=-0.2",
                             "--grid", "middle,hind:FT=0,0.4"])
-    assert [name for name, _ in points][:3] == ["front:CF+0.0 front:FT-0.4 CF-0.2 FT+0.0", "front:CF+0.0 front:FT-0.4 CF-0.2 FT+0.4",
-                                                "front:CF+0.0 front:FT+0.0 CF-0.2 FT+0.0"]
-    assert len(points) == 8
+    assert [name for name, _ in points] == [f"front:CF+{cf} front:FT{ft} CF-0.2 FT+{mh_ft}"
+                                            for cf in ("0.0", "0.2") for ft in ("-0.4", "+0.0") for mh_ft in ("0.0", "0.4")]
     base = joint_convention.base_scenario(args)
     name, s = points[-1]
     assert name == "front:CF+0.2 front:FT+0.0 CF-0.2 FT+0.4"
