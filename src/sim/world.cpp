@@ -164,6 +164,14 @@ void World::bind(const std::vector<std::string>& leg_names) {
     foot_geom_[leg] = require_id(m, mjOBJ_GEOM, foot_geom_name(leg_names[leg]));
   }
   torso_body_ = require_id(m, mjOBJ_BODY, kTorsoBody);
+  // MuJoCo lists a parent before its children: a body is a segment if its
+  // parent is one and no joint moves it against that parent.
+  body_segment_.assign(static_cast<std::size_t>(m->nbody), false);
+  body_segment_[static_cast<std::size_t>(torso_body_)] = true;
+  for (int b = torso_body_ + 1; b < m->nbody; ++b) {
+    body_segment_[static_cast<std::size_t>(b)] =
+        body_segment_[static_cast<std::size_t>(m->body_parentid[b])] && m->body_jntnum[b] == 0;
+  }
   // A world without a ball (the walking task) has neither: -1.
   ball_body_ = mj_name2id(m, mjOBJ_BODY, kBallBody);
   ball_geom_ = ball_body_ >= 0 ? require_id(m, mjOBJ_GEOM, kBallGeom) : -1;
@@ -438,12 +446,12 @@ FeetReading World::feet() const {
 
 bool World::body_touches_ground() const {
   return any_contact([&](int g, int other) {
-    return model_->geom_bodyid[g] == torso_body_ && model_->geom_bodyid[other] == 0 && other != wall_geom_;
+    return is_body_segment_geom(g) && model_->geom_bodyid[other] == 0 && other != wall_geom_;
   });
 }
 
 bool World::body_touches_ball() const {
-  return any_contact([&](int g, int other) { return model_->geom_bodyid[g] == torso_body_ && other == ball_geom_; });
+  return any_contact([&](int g, int other) { return is_body_segment_geom(g) && other == ball_geom_; });
 }
 
 double World::actuator_positive_power_w() const {

@@ -39,7 +39,7 @@ struct FeetReading {
   /// What each foot touches (the ball wins over the ground, the ground
   /// over the wall).
   PerLeg<FootContact> contact{};
-  /// Normal force of each foot's contacts (ground and ball), N.
+  /// Normal force of each foot's contacts (ground, ball and wall), N.
   PerLeg<double> normal_force_n{};
   /// Vertical load of each foot on the ball and on the ground: the upward
   /// component (world z) of the contact force on the foot, N (Fig. 3). A
@@ -161,10 +161,12 @@ class World {
   /// Each foot's contact and normal force, from one pass over MuJoCo's
   /// contact list.
   FeetReading feet() const;
-  /// True if a robot geom other than a foot or a leg touches the ground
-  /// (the floor or the terrain; not the wall).
+  /// True if a geom of a body segment (the torso or a segment welded to
+  /// it, not a leg) touches the ground (the floor or the terrain; not the
+  /// wall).
   bool body_touches_ground() const;
-  /// True if the torso (thorax, head, abdomen) touches the ball.
+  /// True if a body segment (the torso or a segment welded to it, such as
+  /// the thorax) touches the ball.
   bool body_touches_ball() const;
   /// True if the ball touches the wall (false in a world without one).
   bool ball_touches_wall() const;
@@ -224,6 +226,10 @@ class World {
   JointArray set_point_{};
   std::array<ProfileState, kMaxJoints> profile_{};
   int torso_body_ = -1, ball_body_ = -1, ball_geom_ = -1, floor_geom_ = -1, wall_geom_ = -1;
+  /// Per MuJoCo body: one of the robot's body segments (the torso and every
+  /// body fixed to it without a joint, such as a welded thorax), not a leg.
+  std::vector<bool> body_segment_;
+  bool is_body_segment_geom(int geom) const { return body_segment_[static_cast<std::size_t>(model_->geom_bodyid[geom])]; }
   int torso_qpos_ = -1, ball_qpos_ = -1;
   std::size_t leg_count_ = 0;
   std::vector<std::string> leg_names_;

@@ -71,8 +71,8 @@ struct FailureSignals {
   double time_off_ball_s = 0.0;
   /// Over the last window (OffBallWindow; all steps if the trial was
   /// shorter) at the end, the share of control steps in which a middle or
-  /// hind foot touched the ground, and the share in which one touched the
-  /// ball (0..1; a step may count in both).
+  /// hind foot touched the ground (or the wall), and the share in which one
+  /// touched the ball (0..1; a step may count in both).
   double ball_legs_on_ground_share = 0.0;
   double ball_legs_on_ball_share = 0.0;
   bool body_on_ground = false;  ///< at the end
@@ -85,7 +85,8 @@ struct FailureSample {
   double body_x = 0.0, body_y = 0.0;
   double roll_deg = 0.0, pitch_deg = 0.0;
   bool robot_on_ball = false;
-  /// A middle or hind foot (a leg that walks on the ball) on the ground.
+  /// A middle or hind foot (a leg that walks on the ball) on the ground or
+  /// the wall (ball_legs_on_ground of trial.hpp).
   bool ball_legs_on_ground = false;
   bool body_on_ground = false;
 };

@@ -72,11 +72,11 @@ StanceFlags stance_of(const FootContacts& contacts, const FootContacts& supports
 }
 
 /// A leg that walks on the ball (every leg but the front ones) touches a
-/// surface for which `is_one` holds.
-template <typename Surface>
-static bool ball_legs_touch(const FootContacts& contacts, const LegLayout& legs, Surface is_one) {
+/// surface for which `counts(contact)` holds.
+template <typename Counts>
+static bool ball_legs_touch(const FootContacts& contacts, const LegLayout& legs, Counts counts) {
   for (std::size_t l = 0; l < legs.count; ++l) {
-    if (legs.role[l] != LegGroup::Front && is_one(contacts[l])) return true;
+    if (legs.role[l] != LegGroup::Front && counts(contacts[l])) return true;
   }
   return false;
 }

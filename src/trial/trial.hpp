@@ -162,9 +162,10 @@ struct TrialSample {
   /// The robot's body (thorax, head, abdomen) touches the ball: part of the
   /// paper's strategy, logged so that it can be measured.
   bool body_on_ball;
-  /// The body (any of its segments) touches the ground.
+  /// The body (any of its segments, the thorax too) touches the ground
+  /// (the floor or the terrain, not the wall).
   bool body_on_ground;
-  /// Normal force of each foot's contacts (ground and ball), N.
+  /// Normal force of each foot's contacts (ground, ball and wall), N.
   PerLeg<double> foot_normal_force_n;
   /// Vertical load of each foot on the ball and on the ground, N.
   PerLeg<double> ball_load_n;

@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <map>
+#include <numbers>
 
 #include "config/robot_yaml.hpp"
 #include "trial/scenario.hpp"
@@ -233,6 +234,39 @@ TEST(LabAlpha, TheAuthorsWalkingPoseStandsTheRobotOnSixFeet) {
   EXPECT_LT(std::fabs(roll), 3.0);
   EXPECT_LT(std::fabs(pitch), 6.0);
   EXPECT_EQ(w.warning_count(), 0);
+}
+
+TEST(LabAlpha, TheThoraxOnTheFloorIsTheBodyOnTheGround) {
+  // The robot on its back, head down, lowered 5 mm at a time until it
+  // first touches the floor: its thorax does (the legs point up), and that
+  // is the body on the ground, though the thorax is a body of its own,
+  // welded to the rear body at the held thorax-abdomen angle.
+  World w = alpha_world(false);
+  const mjModel* m = w.model();
+  mjData* d = w.data();
+  const int thorax = mj_name2id(m, mjOBJ_BODY, "Thorax");
+  const int floor = mj_name2id(m, mjOBJ_GEOM, kFloorGeom);
+  ASSERT_GE(thorax, 0);
+  ASSERT_GE(floor, 0);
+  constexpr double kHeadDownRad = 20.0 * std::numbers::pi / 180.0, kStartZm = 1.5, kStepM = 0.005, kAwayFromBallXm = -1.5;
+  const mjtNum on_back[4] = {0.0, 1.0, 0.0, 0.0};  // half a turn about x
+  const mjtNum head_down[4] = {std::cos(kHeadDownRad / 2), 0.0, std::sin(kHeadDownRad / 2), 0.0};  // about y: +x down
+  mjtNum* torso = d->qpos + m->jnt_qposadr[m->body_jntadr[w.torso_body()]];
+  mju_mulQuat(torso + 3, head_down, on_back);
+  torso[0] = kAwayFromBallXm;
+  int first = -1;
+  for (double z = kStartZm; z > 0.0 && first < 0; z -= kStepM) {
+    torso[2] = z;
+    mj_forward(m, d);
+    for (int c = 0; c < d->ncon && first < 0; ++c) {
+      const mjContact& con = d->contact[c];
+      const int other = con.geom1 == floor ? con.geom2 : con.geom2 == floor ? con.geom1 : -1;
+      if (other >= 0 && m->body_rootid[m->geom_bodyid[other]] == w.torso_body()) first = other;  // not the ball
+    }
+  }
+  ASSERT_GE(first, 0);
+  EXPECT_EQ(m->geom_bodyid[first], thorax) << mj_id2name(m, mjOBJ_GEOM, first);
+  EXPECT_TRUE(w.body_touches_ground());
 }
 
 TEST(LabAlpha, TheJointsTurnTheSameWayOnEitherSide) {
