@@ -120,19 +120,45 @@ def evaluate(binary, setting, seeds, time_limit_s):
     return results
 
 
+MASS_KEY = "robot.missing_mass.pos_m"
+BEST_PREFIX = "best:"
+
+
+def centre_item(key, value):
+    """One --set argument of a centre as {range key: value}; ValueError if it is not one of RANGES'."""
+    if key == MASS_KEY:
+        x, y, z = (float(v) for v in value.strip("[]").split(","))  # three numbers, y unused (0 by symmetry)
+        return {f"{MASS_KEY}.x": x, f"{MASS_KEY}.z": z}
+    if key not in RANGES:
+        allowed = ", ".join([MASS_KEY] + [k for k in RANGES if not k.startswith(MASS_KEY)])
+        raise ValueError(f"{key}: not a calibrated key (allowed: {allowed})")
+    return {key: float(value)}
+
+
+def read_centre(path):
+    """The centre of a search: one line of --set arguments, as the "best:" line prints them (with or
+    without that prefix). ValueError naming the file for anything else."""
+    with open(path) as f:
+        text = f.read().strip()
+    if text.startswith(BEST_PREFIX):
+        text = text[len(BEST_PREFIX):]
+    text = re.sub(r"\[([^\]]*)\]", lambda m: "[" + m.group(1).replace(" ", "") + "]", text)
+    centre = {}
+    for argument in text.split():
+        key, equals, value = argument.partition("=")
+        try:
+            if not equals:
+                raise ValueError("expected KEY=VALUE")
+            centre.update(centre_item(key, value))
+        except ValueError as error:
+            raise ValueError(f"--centre {path}: {argument}: {error}") from None
+    if not centre:
+        raise ValueError(f"--centre {path}: no KEY=VALUE to draw around")
+    return centre
+
+
 def candidates(args, rng):
-    centre = None
-    if args.centre:
-        centre = {}
-        with open(args.centre) as f:
-            text = re.sub(r"\[([^\]]*)\]", lambda m: "[" + m.group(1).replace(" ", "") + "]", f.read())
-        for a in text.split():
-            key, value = a.split("=", 1)
-            if key == "robot.missing_mass.pos_m":
-                x, _, z = (float(v) for v in value.strip("[]").split(","))
-                centre["robot.missing_mass.pos_m.x"], centre["robot.missing_mass.pos_m.z"] = x, z
-            elif key in RANGES:
-                centre[key] = float(value)
+    centre = read_centre(args.centre) if args.centre else None
     out = []
     for _ in range(args.candidates):
         c = {}
@@ -161,7 +187,11 @@ def main():
     if any(s < 1 or s > 500 for s in seeds):
         sys.exit("calibrate.py: development seeds are 1-500")
     rng = random.Random(args.search_seed)
-    cands = candidates(args, rng)
+    try:
+        cands = candidates(args, rng)
+    except (OSError, ValueError) as error:
+        print(f"calibrate.py: {error}", file=sys.stderr)
+        sys.exit(2)
     best = None
     with ThreadPoolExecutor(args.jobs) as pool:
         for k, (c, results) in enumerate(zip(cands, pool.map(lambda c: evaluate(args.binary, c, seeds, args.time_limit), cands))):

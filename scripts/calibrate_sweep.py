@@ -13,10 +13,11 @@ The objective is calibrate.py's over the seeds, (1) the successes, (2)
 among equals the successes' mean speed closest to 15 cm/s, with one
 change: (3) among candidates with none, the mean ball distance at the end
 (calibrate.py credits the distance 2 s before the failure, which needs the
-time series that a sweep does not keep). Prints the 15 best candidates,
-how many candidates had each number of successes, and the best as --set
-arguments (one line, the form --centre reads). Development seeds only
-(1-500).
+time series that a sweep does not keep). Each trial runs to the
+scenario's time limit (60 s) unless --time-limit says otherwise
+(calibrate.py's default is 40 s). Prints the 15 best candidates, how many
+candidates had each number of successes, and the best as --set arguments
+(the "best:" line, which --centre reads). Development seeds only (1-500).
 """
 import argparse
 import collections
@@ -26,6 +27,7 @@ import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import calibrate  # noqa: E402  (the ranges, draws and target, named once)
+from one_line_parser import OneLineParser  # noqa: E402
 
 import scarab  # noqa: E402
 
@@ -45,12 +47,12 @@ def seed_range(text):
 
 
 def parse(argv=None):
-    p = argparse.ArgumentParser(prog="calibrate_sweep", description=__doc__.split("\n\n")[0])
+    p = OneLineParser("calibrate_sweep", description=__doc__.split("\n\n")[0])
     p.add_argument("candidates", type=int)
     p.add_argument("--seeds", type=seed_range, required=True, help="development seeds A-B (within 1-500)")
     p.add_argument("--out", required=True, help="the sweep's directory (resumable)")
     p.add_argument("--search-seed", type=int, default=20261218)
-    p.add_argument("--centre", help="one line of --set arguments: draw around it (calibrate.py's --centre)")
+    p.add_argument("--centre", help="a file: one line of --set arguments (a 'best:' line) to draw around")
     p.add_argument("--spread", type=float, default=0.1, help="with --centre: the normal spread, times each range")
     p.add_argument("--time-limit", type=float, help="trial.time_limit_s, s (default: the scenario's)")
     p.add_argument("--jobs", type=int, default=0, help="threads (0: every core)")
@@ -74,6 +76,8 @@ def scenario_of(setting, time_limit_s):
 
 def score(records):
     """calibrate.py's objective over the seeds, its third term the ball's distance at the end."""
+    if not records:
+        raise ValueError("a candidate has no trial of these seeds in --out")
     wins = [r for r in records if r["success"]]
     if wins:
         speed = sum(r["mean_speed_mps"] for r in wins) / len(wins)

@@ -40,7 +40,8 @@ import sys
 import numpy as np
 
 import scarab
-from scenario_args import OneLineParser, add_scenario_arguments, apply_settings, check_key, refuse, robot_scenario
+from one_line_parser import OneLineParser
+from scenario_args import add_scenario_arguments, apply_settings, check_key, refuse, robot_scenario
 
 JOINTS = ("BC", "CF", "FT")
 CM_PER_M = 100

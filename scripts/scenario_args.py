@@ -1,7 +1,7 @@
 """What the analysis scripts (sideways_falls.py, joint_convention.py) share
-on their command lines: a parser that refuses bad input in one line with
-exit 2, and the scenario they start from with its `--set KEY=VALUE`s."""
-import argparse
+on their command lines: the scenario they start from with its `--set
+KEY=VALUE`s, refused in one line with exit 2 (their parser is
+one_line_parser.OneLineParser)."""
 import sys
 
 import scarab
@@ -9,18 +9,6 @@ import scarab
 # Keys a script sets itself (the seed per trial; a task or robot file would
 # reset the condition): its --seeds or --first-seed and --robot take them.
 PRESET_KEYS = ("seed", "task", "robot_file")
-
-
-class OneLineParser(argparse.ArgumentParser):
-    """argparse, with bad input as one line `NAME: message` and exit 2."""
-
-    def __init__(self, name, **kwargs):
-        super().__init__(**kwargs)
-        self.script_name = name
-
-    def error(self, message):
-        print(f"{self.script_name}: {message}", file=sys.stderr)
-        sys.exit(2)
 
 
 def add_scenario_arguments(parser):

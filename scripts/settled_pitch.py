@@ -6,7 +6,7 @@ settled at against the ball, measured over 1 s before the gait).
 
     /usr/bin/python3 scripts/settled_pitch.py SWEEP_DIR [--seeds A-B]
 
-Per condition it prints theta_r's median and range, the trials per degree
+Per condition (by name) it prints theta_r's median and range, the trials per degree
 of theta_r with their successes, failures, and how many ended with the
 middle and hind feet mostly on the ball (the last window's
 `failure_signals.ball_legs_on_ball_share` above one half), then the rule
@@ -26,6 +26,7 @@ import os
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from one_line_parser import OneLineParser  # noqa: E402
 from scarab_report import records  # noqa: E402  (the record's keys, named once)
 
 # The rule, written on development seeds 101-300 (H1, the default
@@ -52,19 +53,45 @@ def seed_range(text):
     return seeds
 
 
+# What a record must hold, each a number but the name and the outcome.
+NEEDED = ("seed", "condition_name", "success", "pitch_reference_deg", "ball_legs_on_ball_share")
+
+
+def checked(record, where):
+    """The record if it is a rolling trial of this schema with every needed value; else ValueError naming it."""
+    if not isinstance(record, dict) or record.get("schema") != records.SCHEMA:
+        schema = record.get("schema") if isinstance(record, dict) else None
+        raise ValueError(f"{where}: a record of schema {schema}; this script reads schema {records.SCHEMA} "
+                         "(rerun the trials with this scarab)")
+    if record.get("task") != "rolling":
+        raise ValueError(f"{where}: a {record.get('task')} trial; the settled pitch is a rolling trial's")
+    for name in NEEDED:
+        try:
+            value = records.get(record, name)
+        except (KeyError, TypeError):
+            raise ValueError(f"{where}: no {name}") from None
+        numeric = name in ("pitch_reference_deg", "ball_legs_on_ball_share")
+        if numeric and not (isinstance(value, (int, float)) and math.isfinite(value)):
+            raise ValueError(f"{where}: {name} is {value!r}, not a number")
+    return record
+
+
 def load(sweep_dir, seeds):
-    """The rolling trials of the sweep, by condition, in the file's order of conditions."""
+    """The trials of the sweep (of `seeds`, all if None) by condition, sorted by name, and how many
+    lines were damaged (a line cut short when a sweep was stopped: skipped, as scarab.sweep does)."""
     path = os.path.join(sweep_dir, "trials.jsonl")
-    by_condition = collections.OrderedDict()
+    by_condition, damaged = {}, 0
     with open(path) as f:
         for n, line in enumerate(f, start=1):
-            record = json.loads(line)
-            if record.get("schema") != records.SCHEMA:
-                raise ValueError(f"{path}:{n}: a record of schema {record.get('schema')}; this script reads schema "
-                                 f"{records.SCHEMA} (rerun the trials with this scarab)")
+            try:
+                record = json.loads(line)
+            except ValueError:
+                damaged += 1
+                continue
+            checked(record, f"{path}:{n}")
             if seeds is None or records.get(record, "seed") in seeds:
                 by_condition.setdefault(records.get(record, "condition_name"), []).append(record)
-    return by_condition
+    return dict(sorted(by_condition.items())), damaged
 
 
 def on_ball(record):
@@ -91,7 +118,8 @@ def bins_lines(trials):
 
 
 def share_text(part, whole):
-    return f"{part} of {whole} ({100 * part / whole:.0f} %)" if whole else "no trial"
+    # One decimal, so that a share just below a threshold does not print as the threshold.
+    return f"{part} of {whole} ({100 * part / whole:.1f} %)" if whole else "no trial"
 
 
 def rule_lines(trials):
@@ -121,21 +149,24 @@ def condition_lines(name, trials):
 
 
 def main(argv=None):
-    parser = argparse.ArgumentParser(prog="settled_pitch", description=__doc__.split("\n\n")[0])
+    parser = OneLineParser("settled_pitch", description=__doc__.split("\n\n")[0])
     parser.add_argument("sweep_dir")
     parser.add_argument("--seeds", type=seed_range, help="only these seeds, A-B")
     args = parser.parse_args(argv)
     try:
-        by_condition = load(args.sweep_dir, args.seeds)
-    except (OSError, ValueError, KeyError) as error:
-        print(f"settled_pitch: {args.sweep_dir}: {error}", file=sys.stderr)
+        by_condition, damaged = load(args.sweep_dir, args.seeds)
+    except (OSError, ValueError) as error:
+        print(f"settled_pitch: {error}", file=sys.stderr)
         return 2
     if not by_condition:
-        print(f"settled_pitch: {args.sweep_dir}: no trial of these seeds", file=sys.stderr)
+        which = "of these seeds " if args.seeds else ""
+        print(f"settled_pitch: {args.sweep_dir}: no trial {which}in trials.jsonl", file=sys.stderr)
         return 2
     for name, trials in by_condition.items():
         for line in condition_lines(name, trials):
             print(line)
+    if damaged:
+        print(f"({damaged} damaged lines of trials.jsonl skipped)")
     return 0
 
 

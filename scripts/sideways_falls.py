@@ -40,7 +40,8 @@ import sys
 import numpy as np
 
 import scarab
-from scenario_args import OneLineParser, add_scenario_arguments, apply_settings, refuse, robot_scenario
+from one_line_parser import OneLineParser
+from scenario_args import add_scenario_arguments, apply_settings, refuse, robot_scenario
 
 STRETCH_TAIL_S = 0.3  # s: the end of the trial over which the stretch's saturation is measured
 FIRST_GAIT_S = 1.0  # s: the start of the gait over which the roll's swing is measured

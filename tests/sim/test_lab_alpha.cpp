@@ -7,6 +7,7 @@
 #include <cmath>
 #include <map>
 #include <numbers>
+#include <vector>
 
 #include "config/robot_yaml.hpp"
 #include "trial/scenario.hpp"
@@ -254,19 +255,30 @@ TEST(LabAlpha, TheThoraxOnTheFloorIsTheBodyOnTheGround) {
   mjtNum* torso = d->qpos + m->jnt_qposadr[m->body_jntadr[w.torso_body()]];
   mju_mulQuat(torso + 3, head_down, on_back);
   torso[0] = kAwayFromBallXm;
-  int first = -1;
-  for (double z = kStartZm; z > 0.0 && first < 0; z -= kStepM) {
-    torso[2] = z;
-    mj_forward(m, d);
-    for (int c = 0; c < d->ncon && first < 0; ++c) {
+  // The robot's geoms on the floor at the present height (not the ball's).
+  const auto robot_on_floor = [&] {
+    std::vector<int> geoms;
+    for (int c = 0; c < d->ncon; ++c) {
       const mjContact& con = d->contact[c];
       const int other = con.geom1 == floor ? con.geom2 : con.geom2 == floor ? con.geom1 : -1;
-      if (other >= 0 && m->body_rootid[m->geom_bodyid[other]] == w.torso_body()) first = other;  // not the ball
+      if (other >= 0 && m->body_rootid[m->geom_bodyid[other]] == w.torso_body()) geoms.push_back(other);
     }
+    return geoms;
+  };
+  double z = kStartZm;
+  for (; z > 0.0; z -= kStepM) {
+    torso[2] = z;
+    mj_forward(m, d);
+    if (!robot_on_floor().empty()) break;
   }
-  ASSERT_GE(first, 0);
-  EXPECT_EQ(m->geom_bodyid[first], thorax) << mj_id2name(m, mjOBJ_GEOM, first);
+  const std::vector<int> touching = robot_on_floor();
+  ASSERT_FALSE(touching.empty());
+  for (int g : touching) EXPECT_EQ(m->geom_bodyid[g], thorax) << mj_id2name(m, mjOBJ_GEOM, g);  // the thorax alone
   EXPECT_TRUE(w.body_touches_ground());
+  torso[2] = z + kStepM;  // a step higher nothing touches
+  mj_forward(m, d);
+  EXPECT_TRUE(robot_on_floor().empty());
+  EXPECT_FALSE(w.body_touches_ground());
 }
 
 TEST(LabAlpha, TheJointsTurnTheSameWayOnEitherSide) {
