@@ -27,7 +27,7 @@ import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import calibrate  # noqa: E402  (the ranges, draws and target, named once)
-from one_line_parser import OneLineParser  # noqa: E402
+from one_line_parser import OneLineParser, seed_range  # noqa: E402
 
 import scarab  # noqa: E402
 
@@ -35,21 +35,18 @@ DEVELOPMENT_SEEDS = range(1, 501)
 SHOWN = 15
 
 
-def seed_range(text):
-    first, dash, last = text.partition("-")
-    try:
-        seeds = range(int(first), int(last if dash else first) + 1)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"{text}: expected A-B") from None
-    if not seeds or seeds[0] < DEVELOPMENT_SEEDS[0] or seeds[-1] > DEVELOPMENT_SEEDS[-1]:
-        raise argparse.ArgumentTypeError(f"{text}: development seeds only, within 1-500, A <= B")
+def development_seeds(text):
+    """--seeds A-B within the development seeds."""
+    seeds = seed_range(text)
+    if seeds[0] < DEVELOPMENT_SEEDS[0] or seeds[-1] > DEVELOPMENT_SEEDS[-1]:
+        raise argparse.ArgumentTypeError(f"{text}: development seeds only, within 1-500")
     return seeds
 
 
 def parse(argv=None):
     p = OneLineParser("calibrate_sweep", description=__doc__.split("\n\n")[0])
     p.add_argument("candidates", type=int)
-    p.add_argument("--seeds", type=seed_range, required=True, help="development seeds A-B (within 1-500)")
+    p.add_argument("--seeds", type=development_seeds, required=True, help="development seeds A-B (within 1-500)")
     p.add_argument("--out", required=True, help="the sweep's directory (resumable)")
     p.add_argument("--search-seed", type=int, default=20261218)
     p.add_argument("--centre", help="a file: one line of --set arguments (a 'best:' line) to draw around")

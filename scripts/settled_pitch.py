@@ -18,7 +18,6 @@ trial"), judged on these trials:
      least 70 %;
   3. no trial settled less head down than SHALLOW_DEG succeeds.
 """
-import argparse
 import collections
 import json
 import math
@@ -26,7 +25,7 @@ import os
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from one_line_parser import OneLineParser  # noqa: E402
+from one_line_parser import OneLineParser, seed_range  # noqa: E402
 from scarab_report import records  # noqa: E402  (the record's keys, named once)
 
 # The rule, written on development seeds 101-300 (H1, the default
@@ -40,17 +39,6 @@ ON_THE_BALL_AT_LEAST = 0.70
 # with a middle or hind foot on it.
 MOSTLY = 0.5
 BIN_DEG = 1.0
-
-
-def seed_range(text):
-    first, dash, last = text.partition("-")
-    try:
-        seeds = range(int(first), int(last if dash else first) + 1)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"{text}: expected A-B (seeds, A <= B)") from None
-    if not seeds:
-        raise argparse.ArgumentTypeError(f"{text}: expected A-B with A <= B")
-    return seeds
 
 
 # What a record must hold, each a number but the name and the outcome.

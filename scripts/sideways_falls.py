@@ -33,27 +33,18 @@ starts first: a diagnostic of which side the robot falls to, not a
 condition of the paper.
 The figures and their reading: docs/results/figure2-fresh-seeds.md.
 """
-import argparse
 import math
 import sys
 
 import numpy as np
 
 import scarab
-from one_line_parser import OneLineParser
+from one_line_parser import OneLineParser, seed_range
 from scenario_args import add_scenario_arguments, apply_settings, refuse, robot_scenario
 
 STRETCH_TAIL_S = 0.3  # s: the end of the trial over which the stretch's saturation is measured
 FIRST_GAIT_S = 1.0  # s: the start of the gait over which the roll's swing is measured
 AT_LIMIT_RAD = 1e-3  # rad: a goal this close to the limit counts as at the limit
-
-
-def seed_range(text):
-    first, _, last = text.partition("-")
-    first, last = int(first), int(last or first)
-    if last < first:
-        raise argparse.ArgumentTypeError(f"--seeds {text}: the last seed is below the first")
-    return range(first, last + 1)
 
 
 def scenario_of(args):
