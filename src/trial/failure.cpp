@@ -8,26 +8,30 @@ namespace scarab::experiments {
 
 OffBallWindow::OffBallWindow(std::size_t window_steps) : window_steps_(window_steps) {
   if (window_steps == 0) throw std::invalid_argument("OffBallWindow: a window of at least one control step");
+  ring_.resize(window_steps);
 }
 
 void OffBallWindow::add(bool on_ball, bool on_ground) {
   steps_off_ball_ = on_ball ? 0 : steps_off_ball_ + 1;
-  steps_.push_back({on_ball, on_ground});
+  Step& slot = ring_[next_];
+  if (full()) {  // the oldest step leaves the window
+    on_ball_ -= slot.on_ball;
+    on_ground_ -= slot.on_ground;
+  } else {
+    ++count_;
+  }
+  slot = {on_ball, on_ground};
   on_ball_ += on_ball;
   on_ground_ += on_ground;
-  if (steps_.size() > window_steps_) {
-    on_ball_ -= steps_.front().on_ball;
-    on_ground_ -= steps_.front().on_ground;
-    steps_.pop_front();
-  }
+  next_ = (next_ + 1) % window_steps_;
 }
 
 double OffBallWindow::ground_share() const {
-  return steps_.empty() ? 0.0 : static_cast<double>(on_ground_) / static_cast<double>(steps_.size());
+  return count_ == 0 ? 0.0 : static_cast<double>(on_ground_) / static_cast<double>(count_);
 }
 
 double OffBallWindow::ball_share() const {
-  return steps_.empty() ? 0.0 : static_cast<double>(on_ball_) / static_cast<double>(steps_.size());
+  return count_ == 0 ? 0.0 : static_cast<double>(on_ball_) / static_cast<double>(count_);
 }
 
 bool OffBallWindow::stands_on_ground() const { return full() && on_ground_ > on_ball_; }

@@ -25,7 +25,6 @@
 // what their monitors say.
 #include <array>
 #include <cstddef>
-#include <deque>
 #include <string_view>
 #include <string>
 #include <vector>
@@ -107,7 +106,7 @@ class OffBallWindow {
   void add(bool on_ball, bool on_ground);
   std::size_t window_steps() const { return window_steps_; }
   /// The window has been watched whole: window_steps steps added.
-  bool full() const { return steps_.size() == window_steps_; }
+  bool full() const { return count_ == window_steps_; }
   /// Shares of the last window_steps steps, or of all steps while fewer
   /// (0 before the first).
   double ground_share() const;
@@ -124,7 +123,11 @@ class OffBallWindow {
     bool on_ball, on_ground;
   };
   std::size_t window_steps_;
-  std::deque<Step> steps_;
+  // The last window_steps steps, a ring sized once: the 60 Hz step
+  // allocates nothing. next_: where the next step goes; count_: how many
+  // the ring holds (window_steps_ once full).
+  std::vector<Step> ring_;
+  std::size_t next_ = 0, count_ = 0;
   long on_ball_ = 0, on_ground_ = 0;
   std::size_t steps_off_ball_ = 0;  // since a leg that walks on the ball was on it
 };
