@@ -106,11 +106,16 @@ struct Node {
   const std::string& source;
 
   [[noreturn]] void fail(const std::string& key, const std::string& what) const {
-    throw ConfigError(source + ": " + where + (key.empty() ? "" : "." + key) + ": " + what);
+    const std::string path = key.empty() ? where : where.empty() ? key : where + "." + key;
+    throw ConfigError(source + ": " + path + ": " + what);
   }
+  /// Refuses a key not in `known`, and a key given twice (yaml-cpp keeps
+  /// both, and the first would silently win).
   void only(const std::set<std::string>& known) const {
+    std::set<std::string> given;
     for (const auto& kv : node) {
       const std::string key = kv.first.as<std::string>();
+      if (!given.insert(key).second) fail(key, "given twice (each key once)");
       if (!known.count(key)) {
         std::string list;
         for (const std::string& k : known) list += (list.empty() ? "" : ", ") + k;
@@ -140,6 +145,21 @@ struct Node {
       fail(key, "expected a number");
     }
     if (!(v >= lo && v <= hi)) fail(key, fmt("%g is outside [%g, %g]", v, lo, hi));
+    return v;
+  }
+  /// A whole number in [lo, hi]: 2.5 trials is refused, not cut to 2.
+  long integer(const std::string& key, long lo, long hi) const {
+    const double v = number(key, static_cast<double>(lo), static_cast<double>(hi));
+    if (v != std::floor(v)) fail(key, fmt("%g is not a whole number", v));
+    return static_cast<long>(v);
+  }
+  /// true or false (YAML's spellings of them); absent: fallback. A word
+  /// that is neither is refused rather than read as false.
+  bool flag_or(const std::string& key, bool fallback) const {
+    if (!has(key)) return fallback;
+    const YAML::Node n = need(key);
+    bool v = fallback;
+    if (!n.IsScalar() || !YAML::convert<bool>::decode(n, v)) fail(key, "expected true or false");
     return v;
   }
   std::vector<double> numbers(const std::string& key, std::size_t count) const {
@@ -177,10 +197,10 @@ ClaimRules read_rules(const Node& n) {
   r.alpha = n.number("alpha", 1e-6, 0.5);
   r.rate_margin = n.number("rate_margin", 0.0, 1.0);
   r.dominant_share = n.number("dominant_share", 0.0, 1.0);
-  r.bootstrap_resamples = static_cast<int>(n.number("bootstrap_resamples", 100, 1e6));
-  r.bootstrap_seed = static_cast<std::uint64_t>(n.number("bootstrap_seed", 0, 4e9));
-  r.decide_up_to_trials = static_cast<int>(n.number("decide_up_to_trials", 5, 1e5));
-  r.min_trials_per_group = static_cast<int>(n.number("min_trials_per_group", 2, 1e4));
+  r.bootstrap_resamples = static_cast<int>(n.integer("bootstrap_resamples", 100, 1000000));
+  r.bootstrap_seed = static_cast<std::uint64_t>(n.integer("bootstrap_seed", 0, 4000000000L));
+  r.decide_up_to_trials = static_cast<int>(n.integer("decide_up_to_trials", 5, 100000));
+  r.min_trials_per_group = static_cast<int>(n.integer("min_trials_per_group", 2, 10000));
   return r;
 }
 
@@ -218,86 +238,100 @@ void read_paper_range(const Node& n, PartSpec& p) {
   p.paper_range = std::array<double, 2>{v[0], v[1]};
 }
 
-PartSpec read_part(const Node& n) {
-  PartSpec p;
-  p.where = n.source + ": " + n.where;
+void read_rate(const Node& n, PartSpec& p) {
+  n.only({"kind", "experiment", "condition", "paper"});
+  p.experiment = experiment_of(n);
+  p.condition = n.text("condition");
+  const std::vector<double> k = n.numbers("paper", 2);
+  if (k[1] < 1 || k[0] < 0 || k[0] > k[1] || k[0] != std::floor(k[0]) || k[1] != std::floor(k[1])) {
+    n.fail("paper", "expected [successes, trials] with 0 <= successes <= trials");
+  }
+  p.paper_successes = static_cast<int>(k[0]);
+  p.paper_trials = static_cast<int>(k[1]);
+}
+
+void read_rise(const Node& n, PartSpec& p) {
+  n.only({"kind", "experiment", "from", "to", "paper"});
+  p.experiment = experiment_of(n);
+  p.from = n.text("from");
+  p.to = n.text("to");
+  read_paper_range(n, p);
+  if (!p.paper_range) n.fail("paper", "missing: the paper's rise [low, high]");
+}
+
+void read_largest_rise(const Node& n, PartSpec& p) {
+  n.only({"kind", "experiment", "rises", "paper"});
+  p.experiment = experiment_of(n);
+  const YAML::Node rises = n.need("rises");
+  if (!rises.IsSequence() || rises.size() == 0) n.fail("rises", "expected a list of [from, to] pairs");
+  for (const auto& pair : rises) {
+    if (!pair.IsSequence() || pair.size() != 2 || !pair[0].IsScalar() || !pair[1].IsScalar()) {
+      n.fail("rises", "expected a list of [from, to] pairs of condition names");
+    }
+    p.rises.push_back({pair[0].Scalar(), pair[1].Scalar()});
+  }
+  read_paper_range(n, p);
+  if (!p.paper_range) n.fail("paper", "missing: the paper's largest rise [low, high]");
+}
+
+void read_failure_mode(const Node& n, PartSpec& p) {
+  n.only({"kind", "experiment", "conditions", "failure"});
+  p.experiment = experiment_of(n);
+  p.conditions = n.texts("conditions");
+  p.failure = n.text("failure");
+  if (std::find(kFailureNames.begin() + 1, kFailureNames.end(), p.failure) == kFailureNames.end()) {
+    n.fail("failure", "'" + p.failure + "': not a failure kind");
+  }
+}
+
+void read_difference(const Node& n, PartSpec& p) {
+  n.only({"kind", "what", "metric", "successes_only", "a", "b", "direction", "paper", "context"});
+  p.what = n.text("what");
+  const std::string metric = n.text_or("metric", "");
+  p.a = read_selector(n.child("a"), metric);
+  p.b = read_selector(n.child("b"), metric);
+  p.successes_only = n.flag_or("successes_only", false);
+  p.direction = read_direction(n);
+  read_paper_range(n, p);
+  if (n.has("context")) {
+    p.context = n.texts("context");
+    for (const std::string& m : p.context) {
+      if (!find_metric(m)) n.fail("context", "'" + m + "': unknown metric");
+    }
+  }
+}
+
+void read_speed_range(const Node& n, PartSpec& p) {
+  n.only({"kind", "experiment", "range_cm_per_s", "min_successes"});
+  p.experiment = experiment_of(n);
+  const std::vector<double> r = n.numbers("range_cm_per_s", 2);
+  if (r[0] > r[1]) n.fail("range_cm_per_s", "expected [low, high]");
+  p.range_cm_per_s = {r[0], r[1]};
+  p.min_successes = static_cast<int>(n.integer("min_successes", 1, 1000));
+}
+
+PartKind read_part_kind(const Node& n) {
   const std::string kind = n.text("kind");
   const auto it = std::find(kPartKindNames.begin(), kPartKindNames.end(), kind);
   if (it == kPartKindNames.end()) {
-    n.fail("kind", "'" + kind + "': expected rate, rise, largest_rise, failure_mode, difference or speed_range");
+    std::string allowed;
+    for (std::string_view k : kPartKindNames) allowed += (allowed.empty() ? "" : ", ") + std::string(k);
+    n.fail("kind", "'" + kind + "': expected one of " + allowed);
   }
-  p.kind = static_cast<PartKind>(it - kPartKindNames.begin());
+  return static_cast<PartKind>(it - kPartKindNames.begin());
+}
+
+PartSpec read_part(const Node& n) {
+  PartSpec p;
+  p.where = n.source + ": " + n.where;
+  p.kind = read_part_kind(n);
   switch (p.kind) {
-    case PartKind::Rate: {
-      n.only({"kind", "experiment", "condition", "paper"});
-      p.experiment = experiment_of(n);
-      p.condition = n.text("condition");
-      const std::vector<double> k = n.numbers("paper", 2);
-      if (k[1] < 1 || k[0] < 0 || k[0] > k[1] || k[0] != std::floor(k[0]) || k[1] != std::floor(k[1])) {
-        n.fail("paper", "expected [successes, trials] with 0 <= successes <= trials");
-      }
-      p.paper_successes = static_cast<int>(k[0]);
-      p.paper_trials = static_cast<int>(k[1]);
-      break;
-    }
-    case PartKind::Rise:
-      n.only({"kind", "experiment", "from", "to", "paper"});
-      p.experiment = experiment_of(n);
-      p.from = n.text("from");
-      p.to = n.text("to");
-      read_paper_range(n, p);
-      if (!p.paper_range) n.fail("paper", "missing: the paper's rise [low, high]");
-      break;
-    case PartKind::LargestRise: {
-      n.only({"kind", "experiment", "rises", "paper"});
-      p.experiment = experiment_of(n);
-      const YAML::Node rises = n.need("rises");
-      if (!rises.IsSequence() || rises.size() == 0) n.fail("rises", "expected a list of [from, to] pairs");
-      for (const auto& pair : rises) {
-        if (!pair.IsSequence() || pair.size() != 2 || !pair[0].IsScalar() || !pair[1].IsScalar()) {
-          n.fail("rises", "expected a list of [from, to] pairs of condition names");
-        }
-        p.rises.push_back({pair[0].Scalar(), pair[1].Scalar()});
-      }
-      read_paper_range(n, p);
-      if (!p.paper_range) n.fail("paper", "missing: the paper's largest rise [low, high]");
-      break;
-    }
-    case PartKind::FailureMode: {
-      n.only({"kind", "experiment", "conditions", "failure"});
-      p.experiment = experiment_of(n);
-      p.conditions = n.texts("conditions");
-      p.failure = n.text("failure");
-      if (std::find(kFailureNames.begin() + 1, kFailureNames.end(), p.failure) == kFailureNames.end()) {
-        n.fail("failure", "'" + p.failure + "': not a failure kind");
-      }
-      break;
-    }
-    case PartKind::Difference: {
-      n.only({"kind", "what", "metric", "successes_only", "a", "b", "direction", "paper", "context"});
-      p.what = n.text("what");
-      const std::string metric = n.text_or("metric", "");
-      p.a = read_selector(n.child("a"), metric);
-      p.b = read_selector(n.child("b"), metric);
-      p.successes_only = n.text_or("successes_only", "false") == "true";
-      p.direction = read_direction(n);
-      read_paper_range(n, p);
-      if (n.has("context")) {
-        p.context = n.texts("context");
-        for (const std::string& m : p.context) {
-          if (!find_metric(m)) n.fail("context", "'" + m + "': unknown metric");
-        }
-      }
-      break;
-    }
-    case PartKind::SpeedRange: {
-      n.only({"kind", "experiment", "range_cm_per_s", "min_successes"});
-      p.experiment = experiment_of(n);
-      const std::vector<double> r = n.numbers("range_cm_per_s", 2);
-      p.range_cm_per_s = {r[0], r[1]};
-      p.min_successes = static_cast<int>(n.number("min_successes", 1, 1000));
-      break;
-    }
+    case PartKind::Rate: read_rate(n, p); break;
+    case PartKind::Rise: read_rise(n, p); break;
+    case PartKind::LargestRise: read_largest_rise(n, p); break;
+    case PartKind::FailureMode: read_failure_mode(n, p); break;
+    case PartKind::Difference: read_difference(n, p); break;
+    case PartKind::SpeedRange: read_speed_range(n, p); break;
   }
   return p;
 }
@@ -305,7 +339,7 @@ PartSpec read_part(const Node& n) {
 ClaimSpec read_claim(const Node& n) {
   n.only({"number", "id", "figure", "statement", "headline", "parts"});
   ClaimSpec c;
-  c.number = static_cast<int>(n.number("number", 1, 1000));
+  c.number = static_cast<int>(n.integer("number", 1, 1000));
   c.id = n.text("id");
   c.figure = n.text("figure");
   c.statement = n.text("statement");
@@ -314,7 +348,7 @@ ClaimSpec read_claim(const Node& n) {
   for (std::size_t k = 0; k < parts.size(); ++k) {
     c.parts.push_back(read_part({parts[k], n.where + ".parts[" + std::to_string(k) + "]", n.source}));
   }
-  c.headline = n.has("headline") ? static_cast<std::size_t>(n.number("headline", 0, c.parts.size() - 1)) : 0;
+  c.headline = n.has("headline") ? static_cast<std::size_t>(n.integer("headline", 0, static_cast<long>(c.parts.size()) - 1)) : 0;
   return c;
 }
 

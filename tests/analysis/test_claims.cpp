@@ -160,6 +160,25 @@ TEST(ClaimRules, TheFileIsReadAndABadOneIsRefusedWithTheKeyNamed) {
   EXPECT_NE(error_of(head + claim + "{kind: failure_mode, conditions: [[x]], failure: fell_sideways}]}\n")
                 .find("claims[0].parts[0].conditions: expected a list of names"),
             std::string::npos);
+  // A word that is neither true nor false is refused, not read as false.
+  const std::string difference = "{kind: difference, what: w, metric: tripod_percent, a: {}, b: {}, direction: larger";
+  EXPECT_NE(error_of(head + claim + difference + ", successes_only: maybe}]}\n")
+                .find("claims[0].parts[0].successes_only: expected true or false"),
+            std::string::npos);
+  EXPECT_EQ(error_of(head + claim + difference + ", successes_only: True}]}\n"), "");
+  // A count must be whole, and a key once.
+  EXPECT_NE(error_of(head + claim + "{kind: speed_range, range_cm_per_s: [10, 20], min_successes: 2.5}]}\n")
+                .find("claims[0].parts[0].min_successes: 2.5 is not a whole number"),
+            std::string::npos);
+  EXPECT_NE(error_of(head + claim + "{kind: speed_range, range_cm_per_s: [20, 10], min_successes: 2}]}\n")
+                .find("claims[0].parts[0].range_cm_per_s: expected [low, high]"),
+            std::string::npos);
+  EXPECT_NE(error_of(head + claim + "{kind: rate, kind: rise, condition: x, paper: [1, 5]}]}\n")
+                .find("claims[0].parts[0].kind: given twice"),
+            std::string::npos);
+  EXPECT_NE(error_of("rules: {confidence: 0.95}\nclaims: []\n").find(": rules.alpha: missing"), std::string::npos);
+  EXPECT_NE(error_of(head + claim + "{kind: guess}]}\n").find("expected one of rate, rise, largest_rise"),
+            std::string::npos);
 }
 
 // ---- the claims on constructed records --------------------------------------
