@@ -338,60 +338,58 @@ static nlohmann::json condition_json(const TrialCondition& c) {
   return {{"ball", c.ball}, {"terrain", c.terrain}, {"legs", c.legs}, {"controller", c.controller}, {"object", c.object}};
 }
 
-nlohmann::json summarize(const Experiment& e, const std::vector<TrialRecord>& records) {
-  std::map<std::string, const TrialRecord*> by_id;
-  for (const auto& r : records) by_id.emplace(r.id, &r);
-  nlohmann::json conditions = nlohmann::json::array();
-  int total = 0, done = 0;
-  for (std::size_t c = 0; c < e.conditions.size(); ++c) {
-    std::vector<double> speed, speed_l, cot, froude, tripod, atypical, roll, pitch, wall_yaw;
-    int n = 0, successes = 0, parallel = 0, parallel_by_hold = 0, wall_trials = 0, met_wall = 0;
-    std::map<std::string, int> failures;
-    double size_ratio = 0.0, weight_ratio = 0.0, roughness_ratio = 0.0;
-    TrialCondition condition_values;
-    for (int t = 0; t < e.trials; ++t) {
-      ++total;
-      const auto it = by_id.find(trial_id(e, {c, e.first_seed + t}));
-      if (it == by_id.end()) continue;
-      const TrialRecord& rec = *it->second;
-      const TrialResult& r = rec.result;
-      ++n;
-      ++done;
-      condition_values = rec.condition;
-      size_ratio = r.size_ratio;
-      weight_ratio = r.weight_ratio;
-      roughness_ratio = r.terrain_roughness_ratio;
-      if (r.success) {
-        ++successes;
-        speed.push_back(100.0 * r.mean_speed_mps);
-        speed_l.push_back(r.mean_speed_leg_lengths_per_s);
-        cot.push_back(r.cost_of_transport);
-        froude.push_back(r.froude);
-      } else {
-        ++failures[std::string(kFailureNames[static_cast<std::size_t>(r.failure)])];
-      }
-      tripod.push_back(r.support.tripod);
-      atypical.push_back(r.support.atypical_tripod);
-      roll.push_back(100.0 * r.roll_activation);
-      pitch.push_back(100.0 * r.pitch_activation);
-      if (r.wall) {
-        ++wall_trials;
-        parallel += r.wall->parallel;
-        parallel_by_hold += r.wall->parallel_by_hold;
-        met_wall += r.wall->contact_time_s.has_value();
-        wall_yaw.push_back(std::abs(r.wall->final_yaw_to_wall_deg));
-      }
+namespace {
+
+/// One condition's trials as the summary counts them: every trial's
+/// support, ROC activity and wall heading; speed, cost of transport and
+/// Froude number over its successes only.
+struct ConditionTally {
+  std::vector<double> speed_cm_per_s, speed_leg_lengths_per_s, cot, froude, tripod, atypical, roll, pitch, wall_yaw;
+  int trials = 0, successes = 0, parallel = 0, parallel_by_hold = 0, wall_trials = 0, met_wall = 0;
+  std::map<std::string, int> failures;
+  double size_ratio = 0.0, weight_ratio = 0.0, roughness_ratio = 0.0;
+  TrialCondition condition;
+
+  void add(const TrialRecord& rec) {
+    const TrialResult& r = rec.result;
+    ++trials;
+    condition = rec.condition;
+    size_ratio = r.size_ratio;
+    weight_ratio = r.weight_ratio;
+    roughness_ratio = r.terrain_roughness_ratio;
+    if (r.success) {
+      ++successes;
+      speed_cm_per_s.push_back(100.0 * r.mean_speed_mps);
+      speed_leg_lengths_per_s.push_back(r.mean_speed_leg_lengths_per_s);
+      cot.push_back(r.cost_of_transport);
+      froude.push_back(r.froude);
+    } else {
+      ++failures[std::string(kFailureNames[static_cast<std::size_t>(r.failure)])];
     }
-    nlohmann::json cj = {{"name", e.conditions[c].name},
-                         {"condition", condition_json(condition_values)},
-                         {"trials", n},
-                         {"planned_trials", e.trials},
+    tripod.push_back(r.support.tripod);
+    atypical.push_back(r.support.atypical_tripod);
+    roll.push_back(100.0 * r.roll_activation);
+    pitch.push_back(100.0 * r.pitch_activation);
+    if (r.wall) {
+      ++wall_trials;
+      parallel += r.wall->parallel;
+      parallel_by_hold += r.wall->parallel_by_hold;
+      met_wall += r.wall->contact_time_s.has_value();
+      wall_yaw.push_back(std::abs(r.wall->final_yaw_to_wall_deg));
+    }
+  }
+
+  nlohmann::json to_json(const std::string& name, int planned_trials) const {
+    nlohmann::json cj = {{"name", name},
+                         {"condition", condition_json(condition)},
+                         {"trials", trials},
+                         {"planned_trials", planned_trials},
                          {"successes", successes},
-                         {"success_rate", n ? static_cast<double>(successes) / n : 0.0},
-                         {"success_interval", interval_json(wilson_interval(successes, n))},
+                         {"success_rate", trials ? static_cast<double>(successes) / trials : 0.0},
+                         {"success_interval", interval_json(wilson_interval(successes, trials))},
                          {"failures", failures},
-                         {"speed_cm_per_s", stats(speed)},
-                         {"speed_leg_lengths_per_s", stats(speed_l)},
+                         {"speed_cm_per_s", stats(speed_cm_per_s)},
+                         {"speed_leg_lengths_per_s", stats(speed_leg_lengths_per_s)},
                          {"cost_of_transport", stats(cot)},
                          {"froude", stats(froude)},
                          {"tripod_share", stats(tripod)},
@@ -409,44 +407,64 @@ nlohmann::json summarize(const Experiment& e, const std::vector<TrialRecord>& re
                     {"final_abs_yaw_to_wall_deg", stats(wall_yaw)}};
     }
     cj["speed_note"] = "speed, cost of transport and Froude number over successful trials";
-    conditions.push_back(cj);
+    return cj;
   }
+};
+
+}  // namespace
+
+nlohmann::json summarize(const Experiment& e, const std::vector<TrialRecord>& records) {
+  std::map<std::string, const TrialRecord*> by_id;
+  for (const auto& r : records) by_id.emplace(r.id, &r);
+  nlohmann::json conditions = nlohmann::json::array();
+  int done = 0;
+  for (std::size_t c = 0; c < e.conditions.size(); ++c) {
+    ConditionTally tally;
+    for (int t = 0; t < e.trials; ++t) {
+      const auto it = by_id.find(trial_id(e, {c, e.first_seed + t}));
+      if (it != by_id.end()) tally.add(*it->second);
+    }
+    done += tally.trials;
+    conditions.push_back(tally.to_json(e.conditions[c].name, e.trials));
+  }
+  const int planned = static_cast<int>(e.conditions.size()) * e.trials;
   return {{"schema", kTrialRecordSchema}, {"experiment", e.name},     {"trials_done", done},
-          {"trials_planned", total},       {"monitors", monitors_json(e)}, {"conditions", conditions}};
+          {"trials_planned", planned},     {"monitors", monitors_json(e)}, {"conditions", conditions}};
 }
 
-SweepReport run_sweep(const Experiment& e, const std::string& out_dir, const SweepOptions& o) {
+namespace {
+
+/// Creates out_dir and writes the resolved experiment.yaml (rank 0 only);
+/// a directory holding another experiment's results is refused (resuming
+/// may add trials per condition, nothing else).
+void claim_output_dir(const Experiment& e, const std::string& out_dir, int rank) {
   namespace fs = std::filesystem;
-  check_trial_seeds(e.trials, e.first_seed, "experiment " + e.name);
   std::error_code ec;
   fs::create_directories(out_dir, ec);
   if (ec) throw std::runtime_error(out_dir + ": cannot create the output directory: " + ec.message());
   const std::string exp_path = out_dir + "/experiment.yaml";
-  const std::string resolved = experiment_to_yaml(e);
   if (fs::exists(exp_path)) {
-    // Resuming: the directory must hold the same conditions (more trials
-    // per condition may be added).
-    Experiment old = experiment_from_yaml(config::read_text_file(exp_path, "the sweep's experiment.yaml"), exp_path);
-    bool same = old.base == e.base && old.conditions.size() == e.conditions.size() &&
-                old.first_seed == e.first_seed;
+    const Experiment old =
+        experiment_from_yaml(config::read_text_file(exp_path, "the sweep's experiment.yaml"), exp_path);
+    bool same = old.base == e.base && old.conditions.size() == e.conditions.size() && old.first_seed == e.first_seed;
     for (std::size_t c = 0; same && c < e.conditions.size(); ++c) {
       same = old.conditions[c].name == e.conditions[c].name && old.conditions[c].overrides == e.conditions[c].overrides &&
              old.conditions[c].scenario_yaml == e.conditions[c].scenario_yaml;
     }
     if (!same) throw ConfigError(out_dir + ": holds results of a different experiment (see its experiment.yaml)");
   }
-  if (o.rank == 0) {
-    std::ofstream(exp_path + ".tmp") << resolved;
+  if (rank == 0) {
+    std::ofstream(exp_path + ".tmp") << experiment_to_yaml(e);
     fs::rename(exp_path + ".tmp", exp_path, ec);
   }
+}
 
-  const TrialLog log(out_dir + "/trials.jsonl");
-  const TrialLog::Contents existing = log.read();
-  SweepReport report;
-  report.damaged_lines = existing.damaged_lines;
+/// This shard's and rank's trials not yet in the log, in the experiment's
+/// order; report.planned and report.skipped count them.
+std::vector<TrialKey> trials_to_run(const Experiment& e, const std::vector<TrialRecord>& finished_records,
+                                    const SweepOptions& o, SweepReport& report) {
   std::set<std::string> finished;
-  for (const auto& r : existing.records) finished.insert(r.id);
-
+  for (const auto& r : finished_records) finished.insert(r.id);
   std::vector<TrialKey> todo;
   const auto keys = all_trials(e);
   for (std::size_t k = 0; k < keys.size(); ++k) {
@@ -460,28 +478,52 @@ SweepReport run_sweep(const Experiment& e, const std::string& out_dir, const Swe
     }
     todo.push_back(keys[k]);
   }
+  return todo;
+}
+
+/// The progress line on stderr: trials done, successes, time left.
+class Progress {
+ public:
+  Progress(std::size_t total, const SweepOptions& o) : total_(total), o_(o), start_(hw::RealTimeClock::now_s()) {}
+  void done(int n, int successes) {
+    if (!o_.progress) return;
+    const double elapsed = hw::RealTimeClock::now_s() - start_;
+    const double left = elapsed / n * (static_cast<double>(total_) - n);
+    std::lock_guard<std::mutex> lock(mutex_);
+    std::fprintf(stderr, "\r%d/%zu trials done, %d successes, %.0f s elapsed, about %.0f s left   ", n, total_,
+                 successes, elapsed, left);
+    if (n == static_cast<int>(total_) || (o_.stop && o_.stop->load())) std::fputc('\n', stderr);
+    std::fflush(stderr);
+  }
+
+ private:
+  std::size_t total_;
+  const SweepOptions& o_;
+  double start_;  // wall time for progress only
+  std::mutex mutex_;
+};
+
+}  // namespace
+
+SweepReport run_sweep(const Experiment& e, const std::string& out_dir, const SweepOptions& o) {
+  check_trial_seeds(e.trials, e.first_seed, "experiment " + e.name);
+  claim_output_dir(e, out_dir, o.rank);
+  const TrialLog log(out_dir + "/trials.jsonl");
+  const TrialLog::Contents existing = log.read();
+  SweepReport report;
+  report.damaged_lines = existing.damaged_lines;
+  const std::vector<TrialKey> todo = trials_to_run(e, existing.records, o, report);
 
   std::atomic<int> done{0}, successes{0};
-  std::mutex print_mutex;
-  const double start = hw::RealTimeClock::now_s();  // wall time for progress and records only
+  Progress progress(todo.size(), o);
   auto run_one = [&](std::size_t i) {
     if (o.stop && o.stop->load()) return;
     const TrialKey& key = todo[i];
-    const double t0 = hw::RealTimeClock::now_s();
+    const double t0 = hw::RealTimeClock::now_s();  // wall time for the record only
     const TrialOutcome outcome = run_trial(scenario_for(e, key));
-    const double wall = hw::RealTimeClock::now_s() - t0;
-    log.append(trial_record(e, key, outcome, wall));
+    log.append(trial_record(e, key, outcome, hw::RealTimeClock::now_s() - t0));
     const int n = ++done;
-    const int s = (successes += outcome.result.success ? 1 : 0);
-    if (o.progress) {
-      const double elapsed = hw::RealTimeClock::now_s() - start;
-      const double left = elapsed / n * (static_cast<double>(todo.size()) - n);
-      std::lock_guard<std::mutex> lock(print_mutex);
-      std::fprintf(stderr, "\r%d/%zu trials done, %d successes, %.0f s elapsed, about %.0f s left   ", n,
-                   todo.size(), s, elapsed, left);
-      if (n == static_cast<int>(todo.size()) || (o.stop && o.stop->load())) std::fputc('\n', stderr);
-      std::fflush(stderr);
-    }
+    progress.done(n, successes += outcome.result.success ? 1 : 0);
   };
   tbb::task_arena arena(std::max(1, o.jobs));
   arena.execute([&] {
