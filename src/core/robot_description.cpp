@@ -66,17 +66,18 @@ std::string check_legs(const RobotDescription& r) {
   return "";
 }
 
-std::string check_bodies(const RobotDescription& r) {
+/// The bodies form a tree from the first, each once, with positive mass
+/// and moments; `names` and `joints` collect the bodies' and joints' names.
+std::string check_body_tree(const RobotDescription& r, std::set<std::string>& names, std::set<std::string>& joints) {
   if (r.bodies.empty()) return "bodies: none (a robot file lists its bodies)";
-  std::set<std::string> seen, joints;
   for (std::size_t k = 0; k < r.bodies.size(); ++k) {
     const Body& b = r.bodies[k];
     const std::string label = "bodies." + b.name;
     if (k == 0 && !b.parent.empty()) return label + ".parent: the first body is the root (parent \"\")";
-    if (k > 0 && !seen.count(b.parent)) {
+    if (k > 0 && !names.count(b.parent)) {
       return label + ".parent: '" + b.parent + "' is no body listed before it (the bodies form a tree from the first)";
     }
-    if (!seen.insert(b.name).second) return label + ": listed twice";
+    if (!names.insert(b.name).second) return label + ": listed twice";
     if (!(b.mass_kg > 0.0)) return label + ".mass_kg: must be positive";
     for (double i : b.inertia_kgm2) {
       if (!(i > 0.0)) return label + ".inertia_kgm2: every principal moment must be positive";
@@ -88,6 +89,12 @@ std::string check_bodies(const RobotDescription& r) {
       if (norm(b.joint_axis) < 1e-9) return label + ".joint_axis: zero";
     }
   }
+  return "";
+}
+
+/// Every leg's three joints attach a body, and its foot hangs on the body
+/// its FT joint moves.
+std::string check_leg_bodies(const RobotDescription& r, const std::set<std::string>& joints) {
   for (const LegSpec& leg : r.legs) {
     for (Joint joint : kAllJoints) {
       if (!joints.count(leg_joint_name(leg, joint))) {
@@ -102,6 +109,12 @@ std::string check_bodies(const RobotDescription& r) {
       return label + ": '" + foot->name + "' must hang on the body the leg's FT joint moves";
     }
   }
+  return "";
+}
+
+/// Each body's joint is a leg joint or a body joint a servo holds, and each
+/// held body joint attaches a body.
+std::string check_body_joints(const RobotDescription& r, const std::set<std::string>& joints) {
   std::set<std::string> held;
   for (const HeldJoint& h : r.body) {
     if (!h.model_joint.empty()) held.insert(h.model_joint);
@@ -123,7 +136,15 @@ std::string check_bodies(const RobotDescription& r) {
       return "joints.body." + std::string(kBodyJointNames[k]) + ".model_joint: no body is attached by '" + j + "'";
     }
   }
-  if (!seen.count(r.missing_mass.body)) return "missing_mass.body: '" + r.missing_mass.body + "' is no body";
+  return "";
+}
+
+std::string check_bodies(const RobotDescription& r) {
+  std::set<std::string> names, joints;
+  if (std::string problem = check_body_tree(r, names, joints); !problem.empty()) return problem;
+  if (std::string problem = check_leg_bodies(r, joints); !problem.empty()) return problem;
+  if (std::string problem = check_body_joints(r, joints); !problem.empty()) return problem;
+  if (!names.count(r.missing_mass.body)) return "missing_mass.body: '" + r.missing_mass.body + "' is no body";
   if (!(r.total_mass_kg > bodies_mass_kg(r))) {
     return "total_mass_kg: " + std::to_string(r.total_mass_kg) + " kg is not more than the bodies' " +
            std::to_string(bodies_mass_kg(r)) + " kg (the missing mass must be positive)";
