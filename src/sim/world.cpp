@@ -422,12 +422,12 @@ FeetReading World::feet() const {
       const double on_geom2_z = force[0] * con.frame[2] + force[1] * con.frame[5] + force[2] * con.frame[8];
       const double up_on_foot = con.geom2 == foot ? on_geom2_z : -on_geom2_z;
       if (other == ball_geom_) {
-        out.contact[leg] = FootContact::Ball;  // ball wins over ground if both
+        out.contact[leg] = foot_contact_of(out.contact[leg], FootContact::Ball);
         out.ball_load_n[leg] += up_on_foot;
       } else if (other == wall_geom_) {
-        if (out.contact[leg] == FootContact::None) out.contact[leg] = FootContact::Wall;
+        out.contact[leg] = foot_contact_of(out.contact[leg], FootContact::Wall);
       } else if (model_->geom_bodyid[other] == 0) {
-        if (out.contact[leg] != FootContact::Ball) out.contact[leg] = FootContact::Ground;
+        out.contact[leg] = foot_contact_of(out.contact[leg], FootContact::Ground);
         out.ground_load_n[leg] += up_on_foot;
         weighted[leg].x += up_on_foot * con.pos[0];
         weighted[leg].y += up_on_foot * con.pos[1];

@@ -31,6 +31,15 @@ class SimError : public std::runtime_error {
 enum class FootContact { None = 0, Ground = 1, Ball = 2, Wall = 3 };
 inline constexpr std::array<std::string_view, 4> kFootContactNames = {"none", "ground", "ball", "wall"};
 
+/// What a foot that touches both `so_far` and `touched` counts as: the
+/// ball wins over the ground, the ground over the wall, anything over
+/// nothing (a foot in a corner stands on the ground; one pushing the ball
+/// while it grazes the floor is on the ball).
+constexpr FootContact foot_contact_of(FootContact so_far, FootContact touched) {
+  constexpr std::array<int, 4> rank = {0, 2, 3, 1};  // indexed by FootContact: none, ground, ball, wall
+  return rank[static_cast<std::size_t>(touched)] > rank[static_cast<std::size_t>(so_far)] ? touched : so_far;
+}
+
 struct Vec3 {
   double x = 0.0, y = 0.0, z = 0.0;
 };

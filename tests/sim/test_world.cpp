@@ -330,6 +330,22 @@ TEST(WorldModel, AFootAgainstTheWallStandsOnNothing) {
   EXPECT_EQ(kFootContactNames[static_cast<std::size_t>(FootContact::Wall)], "wall");
 }
 
+TEST(WorldModel, AFootTouchingSeveralSurfacesCountsOnTheBallFirstThenTheGroundThenTheWall) {
+  using C = FootContact;
+  const std::array<C, 4> all = {C::None, C::Ground, C::Ball, C::Wall};
+  for (C c : all) {
+    EXPECT_EQ(foot_contact_of(C::None, c), c);
+    EXPECT_EQ(foot_contact_of(c, C::None), c);
+    EXPECT_EQ(foot_contact_of(c, C::Ball), C::Ball);
+    EXPECT_EQ(foot_contact_of(C::Ball, c), C::Ball);
+    EXPECT_EQ(foot_contact_of(c, c), c);
+  }
+  // A foot in the corner of the wall and the floor stands on the floor,
+  // in whichever order its contacts come.
+  EXPECT_EQ(foot_contact_of(C::Wall, C::Ground), C::Ground);
+  EXPECT_EQ(foot_contact_of(C::Ground, C::Wall), C::Ground);
+}
+
 TEST(WorldModel, ABodyAgainstTheWallIsNotOnTheGround) {
   World w = make(BallKind::Soft, TerrainKind::Wall, LegSetup::FL);
   const mjModel* m = w.model();
