@@ -7,6 +7,7 @@
 #include <limits>
 #include <map>
 #include <set>
+#include <string_view>
 #include <utility>
 
 #include "config/yaml_io.hpp"
@@ -147,19 +148,31 @@ struct Node {
     if (!(v >= lo && v <= hi)) fail(key, fmt("%g is outside [%g, %g]", v, lo, hi));
     return v;
   }
-  /// A whole number in [lo, hi]: 2.5 trials is refused, not cut to 2.
-  long integer(const std::string& key, long lo, long hi) const {
-    const double v = number(key, static_cast<double>(lo), static_cast<double>(hi));
-    if (v != std::floor(v)) fail(key, fmt("%g is not a whole number", v));
-    return static_cast<long>(v);
+  /// A whole number in [lo, hi], read as config::YamlReader::integer reads
+  /// one: 2.5 trials is refused, not cut to 2.
+  std::int64_t integer(const std::string& key, std::int64_t lo, std::int64_t hi) const {
+    const YAML::Node n = need(key);
+    if (!n.IsScalar()) fail(key, "expected a single value");
+    const std::string range = "[" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
+    std::int64_t v = 0;
+    try {
+      v = n.as<std::int64_t>();
+    } catch (const YAML::Exception&) {
+      fail(key, "expected an integer in " + range + ", got '" + n.Scalar() + "'");
+    }
+    if (v < lo || v > hi) fail(key, "value " + n.Scalar() + " is out of range (allowed: " + range + ")");
+    return v;
   }
-  /// true or false (YAML's spellings of them); absent: fallback. A word
-  /// that is neither is refused rather than read as false.
+  /// A boolean, in the spellings config::YamlReader::boolean takes (YAML's:
+  /// true/false, yes/no, on/off); absent or empty: fallback. Any other word
+  /// is refused rather than read as false.
   bool flag_or(const std::string& key, bool fallback) const {
     if (!has(key)) return fallback;
     const YAML::Node n = need(key);
     bool v = fallback;
-    if (!n.IsScalar() || !YAML::convert<bool>::decode(n, v)) fail(key, "expected true or false");
+    if (!YAML::convert<bool>::decode(n, v)) {
+      fail(key, "expected true or false, got '" + (n.IsScalar() ? n.Scalar() : std::string("a list or mapping")) + "'");
+    }
     return v;
   }
   std::vector<double> numbers(const std::string& key, std::size_t count) const {
@@ -189,6 +202,15 @@ struct Node {
   Node child(const std::string& key) const { return {need(key), where + "." + key, source}; }
 };
 
+// The ranges of the rules' counts: enough resamples for a 95 % interval's
+// tails, a decision sought up to kMaxTrials trials per condition.
+constexpr std::int64_t kMinResamples = 100, kMaxResamples = 1'000'000;
+constexpr std::int64_t kMaxBootstrapSeed = 4'000'000'000;
+constexpr std::int64_t kMinDecideTrials = 5, kMaxTrials = 100'000;
+constexpr std::int64_t kMinGroupTrials = 2, kMaxGroupTrials = 10'000;
+// A claim's number, and the successes a speed range needs, up to this.
+constexpr std::int64_t kMaxCount = 1000;
+
 ClaimRules read_rules(const Node& n) {
   n.only({"confidence", "alpha", "rate_margin", "dominant_share", "bootstrap_resamples", "bootstrap_seed",
           "decide_up_to_trials", "min_trials_per_group"});
@@ -197,10 +219,10 @@ ClaimRules read_rules(const Node& n) {
   r.alpha = n.number("alpha", 1e-6, 0.5);
   r.rate_margin = n.number("rate_margin", 0.0, 1.0);
   r.dominant_share = n.number("dominant_share", 0.0, 1.0);
-  r.bootstrap_resamples = static_cast<int>(n.integer("bootstrap_resamples", 100, 1000000));
-  r.bootstrap_seed = static_cast<std::uint64_t>(n.integer("bootstrap_seed", 0, 4000000000L));
-  r.decide_up_to_trials = static_cast<int>(n.integer("decide_up_to_trials", 5, 100000));
-  r.min_trials_per_group = static_cast<int>(n.integer("min_trials_per_group", 2, 10000));
+  r.bootstrap_resamples = static_cast<int>(n.integer("bootstrap_resamples", kMinResamples, kMaxResamples));
+  r.bootstrap_seed = static_cast<std::uint64_t>(n.integer("bootstrap_seed", 0, kMaxBootstrapSeed));
+  r.decide_up_to_trials = static_cast<int>(n.integer("decide_up_to_trials", kMinDecideTrials, kMaxTrials));
+  r.min_trials_per_group = static_cast<int>(n.integer("min_trials_per_group", kMinGroupTrials, kMaxGroupTrials));
   return r;
 }
 
@@ -234,7 +256,7 @@ Direction read_direction(const Node& n) {
 void read_paper_range(const Node& n, PartSpec& p) {
   if (!n.has("paper")) return;
   const std::vector<double> v = n.numbers("paper", 2);
-  if (v[0] > v[1]) n.fail("paper", "expected [low, high]");
+  if (v[0] > v[1]) n.fail("paper", fmt("[%g, %g]: expected [low, high] with low <= high", v[0], v[1]));
   p.paper_range = std::array<double, 2>{v[0], v[1]};
 }
 
@@ -305,9 +327,9 @@ void read_speed_range(const Node& n, PartSpec& p) {
   n.only({"kind", "experiment", "range_cm_per_s", "min_successes"});
   p.experiment = experiment_of(n);
   const std::vector<double> r = n.numbers("range_cm_per_s", 2);
-  if (r[0] > r[1]) n.fail("range_cm_per_s", "expected [low, high]");
+  if (r[0] > r[1]) n.fail("range_cm_per_s", fmt("[%g, %g]: expected [low, high] with low <= high", r[0], r[1]));
   p.range_cm_per_s = {r[0], r[1]};
-  p.min_successes = static_cast<int>(n.integer("min_successes", 1, 1000));
+  p.min_successes = static_cast<int>(n.integer("min_successes", 1, kMaxCount));
 }
 
 PartKind read_part_kind(const Node& n) {
@@ -339,7 +361,7 @@ PartSpec read_part(const Node& n) {
 ClaimSpec read_claim(const Node& n) {
   n.only({"number", "id", "figure", "statement", "headline", "parts"});
   ClaimSpec c;
-  c.number = static_cast<int>(n.integer("number", 1, 1000));
+  c.number = static_cast<int>(n.integer("number", 1, kMaxCount));
   c.id = n.text("id");
   c.figure = n.text("figure");
   c.statement = n.text("statement");
@@ -348,7 +370,8 @@ ClaimSpec read_claim(const Node& n) {
   for (std::size_t k = 0; k < parts.size(); ++k) {
     c.parts.push_back(read_part({parts[k], n.where + ".parts[" + std::to_string(k) + "]", n.source}));
   }
-  c.headline = n.has("headline") ? static_cast<std::size_t>(n.integer("headline", 0, static_cast<long>(c.parts.size()) - 1)) : 0;
+  const auto last_part = static_cast<std::int64_t>(c.parts.size()) - 1;
+  c.headline = n.has("headline") ? static_cast<std::size_t>(n.integer("headline", 0, last_part)) : 0;
   return c;
 }
 

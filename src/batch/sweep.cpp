@@ -344,6 +344,8 @@ namespace {
 /// support, ROC activity and wall heading; speed, cost of transport and
 /// Froude number over its successes only.
 struct ConditionTally {
+  static constexpr double kCmPerM = 100.0;
+  static constexpr double kPercent = 100.0;  // per unit share
   std::vector<double> speed_cm_per_s, speed_leg_lengths_per_s, cot, froude, tripod, atypical, roll, pitch, wall_yaw;
   int trials = 0, successes = 0, parallel = 0, parallel_by_hold = 0, wall_trials = 0, met_wall = 0;
   std::map<std::string, int> failures;
@@ -359,7 +361,7 @@ struct ConditionTally {
     roughness_ratio = r.terrain_roughness_ratio;
     if (r.success) {
       ++successes;
-      speed_cm_per_s.push_back(100.0 * r.mean_speed_mps);
+      speed_cm_per_s.push_back(kCmPerM * r.mean_speed_mps);
       speed_leg_lengths_per_s.push_back(r.mean_speed_leg_lengths_per_s);
       cot.push_back(r.cost_of_transport);
       froude.push_back(r.froude);
@@ -368,8 +370,8 @@ struct ConditionTally {
     }
     tripod.push_back(r.support.tripod);
     atypical.push_back(r.support.atypical_tripod);
-    roll.push_back(100.0 * r.roll_activation);
-    pitch.push_back(100.0 * r.pitch_activation);
+    roll.push_back(kPercent * r.roll_activation);
+    pitch.push_back(kPercent * r.pitch_activation);
     if (r.wall) {
       ++wall_trials;
       parallel += r.wall->parallel;
@@ -437,7 +439,7 @@ namespace {
 /// Creates out_dir and writes the resolved experiment.yaml (rank 0 only);
 /// a directory holding another experiment's results is refused (resuming
 /// may add trials per condition, nothing else).
-void claim_output_dir(const Experiment& e, const std::string& out_dir, int rank) {
+void prepare_output_dir(const Experiment& e, const std::string& out_dir, int rank) {
   namespace fs = std::filesystem;
   std::error_code ec;
   fs::create_directories(out_dir, ec);
@@ -460,7 +462,8 @@ void claim_output_dir(const Experiment& e, const std::string& out_dir, int rank)
 }
 
 /// This shard's and rank's trials not yet in the log, in the experiment's
-/// order; report.planned and report.skipped count them.
+/// order. report.planned counts all of this shard's and rank's trials,
+/// report.skipped those already in the log.
 std::vector<TrialKey> trials_to_run(const Experiment& e, const std::vector<TrialRecord>& finished_records,
                                     const SweepOptions& o, SweepReport& report) {
   std::set<std::string> finished;
@@ -481,33 +484,44 @@ std::vector<TrialKey> trials_to_run(const Experiment& e, const std::vector<Trial
   return todo;
 }
 
-/// The progress line on stderr: trials done, successes, time left.
+/// The progress line on stderr: trials done, successes, time left. Trials
+/// finish in any order on several threads; the line shows the most done
+/// so far, and ends once, when all are done or the sweep is stopped.
 class Progress {
  public:
-  Progress(std::size_t total, const SweepOptions& o) : total_(total), o_(o), start_(hw::RealTimeClock::now_s()) {}
+  Progress(std::size_t total, const SweepOptions& o)
+      : total_(total), enabled_(o.progress), stop_(o.stop), start_(hw::RealTimeClock::now_s()) {}
   void done(int n, int successes) {
-    if (!o_.progress) return;
+    if (!enabled_) return;
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (ended_ || n < shown_) return;
+    shown_ = n;
     const double elapsed = hw::RealTimeClock::now_s() - start_;
     const double left = elapsed / n * (static_cast<double>(total_) - n);
-    std::lock_guard<std::mutex> lock(mutex_);
     std::fprintf(stderr, "\r%d/%zu trials done, %d successes, %.0f s elapsed, about %.0f s left   ", n, total_,
                  successes, elapsed, left);
-    if (n == static_cast<int>(total_) || (o_.stop && o_.stop->load())) std::fputc('\n', stderr);
+    if (n == static_cast<int>(total_) || (stop_ && stop_->load())) {
+      std::fputc('\n', stderr);
+      ended_ = true;
+    }
     std::fflush(stderr);
   }
 
  private:
   std::size_t total_;
-  const SweepOptions& o_;
+  bool enabled_;
+  const std::atomic<bool>* stop_;
   double start_;  // wall time for progress only
   std::mutex mutex_;
+  int shown_ = 0;
+  bool ended_ = false;
 };
 
 }  // namespace
 
 SweepReport run_sweep(const Experiment& e, const std::string& out_dir, const SweepOptions& o) {
   check_trial_seeds(e.trials, e.first_seed, "experiment " + e.name);
-  claim_output_dir(e, out_dir, o.rank);
+  prepare_output_dir(e, out_dir, o.rank);
   const TrialLog log(out_dir + "/trials.jsonl");
   const TrialLog::Contents existing = log.read();
   SweepReport report;

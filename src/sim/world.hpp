@@ -31,13 +31,22 @@ class SimError : public std::runtime_error {
 enum class FootContact { None = 0, Ground = 1, Ball = 2, Wall = 3 };
 inline constexpr std::array<std::string_view, 4> kFootContactNames = {"none", "ground", "ball", "wall"};
 
+/// Which of two contacts of one foot counts (the larger wins).
+constexpr int foot_contact_rank(FootContact c) {
+  switch (c) {
+    case FootContact::None: return 0;
+    case FootContact::Wall: return 1;
+    case FootContact::Ground: return 2;
+    case FootContact::Ball: return 3;
+  }
+  return 0;
+}
 /// What a foot that touches both `so_far` and `touched` counts as: the
 /// ball wins over the ground, the ground over the wall, anything over
 /// nothing (a foot in a corner stands on the ground; one pushing the ball
 /// while it grazes the floor is on the ball).
 constexpr FootContact foot_contact_of(FootContact so_far, FootContact touched) {
-  constexpr std::array<int, 4> rank = {0, 2, 3, 1};  // indexed by FootContact: none, ground, ball, wall
-  return rank[static_cast<std::size_t>(touched)] > rank[static_cast<std::size_t>(so_far)] ? touched : so_far;
+  return foot_contact_rank(touched) > foot_contact_rank(so_far) ? touched : so_far;
 }
 
 struct Vec3 {

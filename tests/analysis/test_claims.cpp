@@ -160,25 +160,39 @@ TEST(ClaimRules, TheFileIsReadAndABadOneIsRefusedWithTheKeyNamed) {
   EXPECT_NE(error_of(head + claim + "{kind: failure_mode, conditions: [[x]], failure: fell_sideways}]}\n")
                 .find("claims[0].parts[0].conditions: expected a list of names"),
             std::string::npos);
-  // A word that is neither true nor false is refused, not read as false.
+  // A word that is neither true nor false is refused, not read as false;
+  // YAML's spellings of the two are read as every config file reads them.
   const std::string difference = "{kind: difference, what: w, metric: tripod_percent, a: {}, b: {}, direction: larger";
   EXPECT_NE(error_of(head + claim + difference + ", successes_only: maybe}]}\n")
-                .find("claims[0].parts[0].successes_only: expected true or false"),
+                .find("claims[0].parts[0].successes_only: expected true or false, got 'maybe'"),
             std::string::npos);
-  EXPECT_EQ(error_of(head + claim + difference + ", successes_only: True}]}\n"), "");
+  const auto successes_only = [&](const std::string& word) {
+    testing::write_file(dir / "claims.yaml", head + claim + difference + ", successes_only: " + word + "}]}\n");
+    return load_claims_file((dir / "claims.yaml").string()).claims.at(0).parts.at(0).successes_only;
+  };
+  EXPECT_TRUE(successes_only("true"));
+  EXPECT_TRUE(successes_only("True"));
+  EXPECT_FALSE(successes_only("false"));
+  EXPECT_FALSE(successes_only("no"));
   // A count must be whole, and a key once.
   EXPECT_NE(error_of(head + claim + "{kind: speed_range, range_cm_per_s: [10, 20], min_successes: 2.5}]}\n")
-                .find("claims[0].parts[0].min_successes: 2.5 is not a whole number"),
+                .find("claims[0].parts[0].min_successes: expected an integer in [1, 1000], got '2.5'"),
+            std::string::npos);
+  EXPECT_NE(error_of(head + claim + "{kind: speed_range, range_cm_per_s: [10, 20], min_successes: 1001}]}\n")
+                .find("claims[0].parts[0].min_successes: value 1001 is out of range (allowed: [1, 1000])"),
             std::string::npos);
   EXPECT_NE(error_of(head + claim + "{kind: speed_range, range_cm_per_s: [20, 10], min_successes: 2}]}\n")
-                .find("claims[0].parts[0].range_cm_per_s: expected [low, high]"),
+                .find("claims[0].parts[0].range_cm_per_s: [20, 10]: expected [low, high] with low <= high"),
             std::string::npos);
   EXPECT_NE(error_of(head + claim + "{kind: rate, kind: rise, condition: x, paper: [1, 5]}]}\n")
                 .find("claims[0].parts[0].kind: given twice"),
             std::string::npos);
-  EXPECT_NE(error_of("rules: {confidence: 0.95}\nclaims: []\n").find(": rules.alpha: missing"), std::string::npos);
   EXPECT_NE(error_of(head + claim + "{kind: guess}]}\n").find("expected one of rate, rise, largest_rise"),
             std::string::npos);
+  // A key at the top level is named without a leading dot.
+  const std::string top = error_of("claims: []\n");
+  EXPECT_NE(top.find("claims.yaml: rules: missing"), std::string::npos) << top;
+  EXPECT_EQ(top.find(": .rules"), std::string::npos) << top;
 }
 
 // ---- the claims on constructed records --------------------------------------
