@@ -125,14 +125,18 @@ std::string video_problem(const RunOptions& o, int& width, int& height) {
 
 int run_trial_command(const RunOptions& o) {
   const experiments::Scenario scenario = resolve_scenario(o.scenario);
-  if (!o.save_model.empty()) {
-    experiments::make_world(scenario)->save_model(o.save_model);
-    std::printf("model written to %s\n", o.save_model.c_str());
-  }
   // Fail on an unwritable output before simulating, not after.
   std::error_code ec;
   std::filesystem::create_directories(o.out, ec);
   if (ec) throw UsageError(o.out + ": cannot create the output directory: " + ec.message());
+  if (!o.save_model.empty()) {
+    // The model's directory as the outputs' (e.g. out/run/model.xml before out/run exists).
+    const std::filesystem::path model_dir = std::filesystem::path(o.save_model).parent_path();
+    if (!model_dir.empty()) std::filesystem::create_directories(model_dir, ec);
+    if (ec) throw UsageError(o.save_model + ": cannot create its directory: " + ec.message());
+    experiments::make_world(scenario)->save_model(o.save_model);
+    std::printf("model written to %s\n", o.save_model.c_str());
+  }
 
   // A bad video request must not cost the result: run the trial without
   // video, write its outputs, then report the problem (exit code 2).

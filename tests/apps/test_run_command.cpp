@@ -104,7 +104,9 @@ TEST(RunCommand, TheWalkingTaskWalksWithoutABallAndSaysSo) {
 
 TEST(RunCommand, SaveModelWritesALoadableModel) {
   const auto dir = make_temp_dir();
-  const auto model = dir / "model.xml";
+  // Into the output directory before it exists, as the README's
+  // `--save-model out/run/model.xml` does.
+  const auto model = dir / "o" / "model.xml";
   const Result r = scarab_cmd("run --set trial.time_limit_s=0.2 --save-model " + model.string() +
                                   " --out " + (dir / "o").string(),
                               dir);
