@@ -3,7 +3,8 @@
 # fault at growing magnitude. Relative values ("*2") scale the default, so
 # this file never repeats a nominal value. The servo faults take the left
 # hind leg's CF joint, the one that lifts the leg pushing the ball; the push
-# is lateral (+y, towards the robot's left), 0.2 s long, 5 s after the start.
+# is lateral (+y, towards the robot's left), 0.2 s long, 1 s into the gait,
+# and the IMU drops out every 1 s of it (trial.faults' defaults).
 name: faults
 trials: 20
 first_seed: 1001

@@ -25,10 +25,14 @@ enum class TaskKind { Rolling, Walking };
 /// the controller's robustness (issue "scarab paper"). IMU noise is
 /// trial.imu_noise_deg.
 struct FaultParams {
-  /// IMU dropout: every imu_dropout_period_s of the trial the controller
+  /// IMU dropout: every imu_dropout_period_s of the gait the controller
   /// gets the last IMU reading again for this many control steps (0: none).
+  /// The period and the push's time are our choice: 1 s, nearly two gait
+  /// cycles (0.57 s each) into the gait, while the robot still rolls; on
+  /// the lab's ALPHA the default condition falls at a median 1.8 s (seeds
+  /// 1001-1020), so at the 5 s used until 2026-12-18 no trial still ran.
   int imu_dropout_steps = 0;          ///< Range [0, 600].
-  double imu_dropout_period_s = 5.0;  ///< s. Range (0, 3600].
+  double imu_dropout_period_s = 1.0;  ///< s. Range (0, 3600].
   /// Control latency: the servos get each target this many control steps
   /// late (the rolling posture until the first arrives). Range [0, 30].
   int control_latency_steps = 0;
@@ -38,9 +42,9 @@ struct FaultParams {
   std::string servo;
   double servo_torque_factor = 1.0;  ///< Range [0, 1].
   /// A lateral push on the torso along world +y (negative: -y), N, from
-  /// push_time_s for push_duration_s of the trial (0: none).
+  /// push_time_s for push_duration_s of the gait (0: none).
   double push_force_n = 0.0;      ///< Range [-500, 500].
-  double push_time_s = 5.0;       ///< s. Range [0, 3600].
+  double push_time_s = 1.0;       ///< s. Range [0, 3600].
   double push_duration_s = 0.2;   ///< s. Range (0, 10].
 };
 
