@@ -40,23 +40,24 @@ std::string describe_hardware_error(std::uint8_t bits) {
 std::vector<HealthProblem> health_problems(const std::vector<ServoHealth>& health, const SafetyLimits& limits) {
   std::vector<HealthProblem> problems;
   for (const ServoHealth& h : health) {
-    const std::string who = servo_label(h.id, h.joint);
+    // The label only for a problem: a healthy check allocates nothing.
+    const auto who = [&h] { return servo_label(h.id, h.joint); };
     if (!h.answered) {
-      problems.push_back({h.id, who + ": no reply", false});
+      problems.push_back({h.id, who() + ": no reply", false});
       continue;
     }
     if (h.hardware_error != 0) {
-      problems.push_back({h.id, who + ": hardware error (" + describe_hardware_error(h.hardware_error) + ")", true});
+      problems.push_back({h.id, who() + ": hardware error (" + describe_hardware_error(h.hardware_error) + ")", true});
     }
     if (h.temperature_c > limits.temperature_limit_c) {
-      problems.push_back({h.id, who + ": temperature " + std::to_string(static_cast<int>(h.temperature_c)) +
+      problems.push_back({h.id, who() + ": temperature " + std::to_string(static_cast<int>(h.temperature_c)) +
                                     " degC above " + std::to_string(static_cast<int>(limits.temperature_limit_c)), false});
     }
     if (h.voltage_v < limits.min_voltage_v || h.voltage_v > limits.max_voltage_v) {
       char text[96];
       std::snprintf(text, sizeof text, ": input voltage %.1f V outside %.1f-%.1f V", h.voltage_v,
                     limits.min_voltage_v, limits.max_voltage_v);
-      problems.push_back({h.id, who + text, false});
+      problems.push_back({h.id, who() + text, false});
     }
   }
   return problems;
@@ -88,6 +89,15 @@ DynamixelRobot::DynamixelRobot(DynamixelBus& bus, const RobotDescription& robot,
   leg_counts_.resize(leg_ids_.size());
   leg_answered_ = std::make_unique<bool[]>(leg_ids_.size());
   goal_counts_.resize(all_ids_.size());
+  health_.resize(all_ids_.size());
+  for (std::size_t k = 0; k < all_ids_.size(); ++k) {
+    health_[k].id = all_ids_[k];
+    joint_of_id(all_ids_[k], &health_[k].joint);
+  }
+  power_counts_.resize(all_ids_.size());
+  error_counts_.resize(all_ids_.size());
+  power_answered_ = std::make_unique<bool[]>(all_ids_.size());
+  error_answered_ = std::make_unique<bool[]>(all_ids_.size());
 }
 
 const ServoJoint& DynamixelRobot::joint_of_id(int id, std::string* label) const {
@@ -137,25 +147,19 @@ std::array<double, kBodyJointCount> DynamixelRobot::read_body_angles() {
   return angles;
 }
 
-std::vector<ServoHealth> DynamixelRobot::read_health() {
-  const auto power = bus_.sync_read(kVoltageAndTemperature, all_ids_);
-  const auto errors = bus_.sync_read(xm430::kHardwareErrorStatus, all_ids_);
-  std::vector<ServoHealth> health;
-  for (std::uint8_t id : all_ids_) {
-    ServoHealth h;
-    h.id = id;
-    joint_of_id(id, &h.joint);
-    auto p = power.find(id);
-    auto e = errors.find(id);
-    h.answered = p != power.end() && e != errors.end();
-    if (h.answered) {
-      h.voltage_v = xm430::kVoltsPerCount * static_cast<double>(p->second & 0xFFFF);
-      h.temperature_c = static_cast<double>(p->second >> kTemperatureShift);
-      h.hardware_error = static_cast<std::uint8_t>(e->second);
-    }
-    health.push_back(h);
+const std::vector<ServoHealth>& DynamixelRobot::read_health() {
+  const std::size_t n = all_ids_.size();
+  const std::span<bool> power_answered(power_answered_.get(), n), error_answered(error_answered_.get(), n);
+  bus_.sync_read_into(kVoltageAndTemperature, all_ids_, power_counts_, power_answered);
+  bus_.sync_read_into(xm430::kHardwareErrorStatus, all_ids_, error_counts_, error_answered);
+  for (std::size_t k = 0; k < n; ++k) {
+    ServoHealth& h = health_[k];
+    h.answered = power_answered[k] && error_answered[k];
+    h.voltage_v = h.answered ? xm430::kVoltsPerCount * static_cast<double>(power_counts_[k] & 0xFFFF) : 0.0;
+    h.temperature_c = h.answered ? static_cast<double>(power_counts_[k] >> kTemperatureShift) : 0.0;
+    h.hardware_error = h.answered ? static_cast<std::uint8_t>(error_counts_[k]) : 0;
   }
-  return health;
+  return health_;
 }
 
 std::vector<DynamixelRobot::Setting> DynamixelRobot::settings_of(int id) const {

@@ -62,7 +62,10 @@ class DynamixelRobot final : public Plant {
   std::vector<int> missing_servos(std::vector<std::string>* wrong_model = nullptr);
   JointArray read_leg_angles();
   std::array<double, kBodyJointCount> read_body_angles();
-  std::vector<ServoHealth> read_health();
+  /// Every servo's voltage, temperature and error bits (two SYNC_READs),
+  /// in the robot file's order, legs then body: the gait's periodic check,
+  /// which allocates nothing (tests/hw/test_bus_allocation.cpp).
+  const std::vector<ServoHealth>& read_health();
   /// The settings every servo gets before torque on, from the robot file:
   /// Operating Mode, Return Delay Time, the position limits (the joint's,
   /// in counts), then Profile Acceleration and Profile Velocity (after the
@@ -105,6 +108,11 @@ class DynamixelRobot final : public Plant {
   // nothing (tests/hw/test_bus_allocation.cpp).
   std::vector<std::uint32_t> leg_counts_, goal_counts_;
   std::unique_ptr<bool[]> leg_answered_;
+  // The health check's, sized once: each servo's ID and joint set at
+  // construction, its readings by read_health().
+  std::vector<ServoHealth> health_;
+  std::vector<std::uint32_t> power_counts_, error_counts_;
+  std::unique_ptr<bool[]> power_answered_, error_answered_;
   std::array<double, kBodyJointCount> body_goals_{};
   Observation last_imu_{};
   std::optional<double> last_imu_time_s_;  // none before the first sample

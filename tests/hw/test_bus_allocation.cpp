@@ -20,26 +20,35 @@
 namespace scarab::hw {
 namespace {
 
-/// Answers every SYNC_READ of the present position with each asked
-/// servo's status packet (built at construction), accepts writes.
+/// Answers every SYNC_READ with each asked servo's status packet for the
+/// register read (built at construction): the present position, and the
+/// health check's voltage and temperature (12.0 V, 40 degC) and hardware
+/// error status (none). Accepts writes.
 class CannedServos final : public ByteLink {
  public:
   explicit CannedServos(const RobotDescription& robot) {
-    for (std::size_t k = 0; k < robot.leg_joint_count(); ++k) {
-      const auto id = static_cast<std::uint8_t>(robot.leg_servos[k].id);
-      std::array<std::uint8_t, 4> position{};
-      const std::uint32_t count = 2048 + 10 * static_cast<std::uint32_t>(k);
-      for (int b = 0; b < 4; ++b) position[b] = static_cast<std::uint8_t>(count >> (8 * b));
-      replies_[id] = protocol2::status_packet(id, 0, position);
+    std::vector<int> ids;
+    for (std::size_t k = 0; k < robot.leg_joint_count(); ++k) ids.push_back(robot.leg_servos[k].id);
+    for (const auto& body : robot.body) ids.push_back(body.servo.id);
+    for (std::size_t n = 0; n < ids.size(); ++n) {
+      const auto id = static_cast<std::uint8_t>(ids[n]);
+      const std::uint32_t count = 2048 + 10 * static_cast<std::uint32_t>(n);
+      position_[id] = protocol2::status_packet(id, 0, le_bytes(count, xm430::kPresentPosition.size));
+      power_[id] = protocol2::status_packet(id, 0, le_bytes(kVoltageCounts | kTemperatureC << 16, 3));
+      error_[id] = protocol2::status_packet(id, 0, le_bytes(0, xm430::kHardwareErrorStatus.size));
     }
     incoming_.reserve(4096);
   }
   void write(std::span<const std::uint8_t> bytes) override {
     ++writes;
-    constexpr std::size_t kInstructionAt = 7, kIdsAt = 12;
+    constexpr std::size_t kInstructionAt = 7, kAddressAt = 8, kIdsAt = 12;
     if (bytes[kInstructionAt] != static_cast<std::uint8_t>(protocol2::Instruction::SyncRead)) return;
+    const int address = bytes[kAddressAt] | bytes[kAddressAt + 1] << 8;
+    const auto& replies = address == xm430::kPresentPosition.address      ? position_
+                          : address == xm430::kHardwareErrorStatus.address ? error_
+                                                                           : power_;
     for (std::size_t k = kIdsAt; k + protocol2::kCrcSize < bytes.size(); ++k) {
-      const protocol2::Bytes& reply = replies_[bytes[k]];
+      const protocol2::Bytes& reply = replies[bytes[k]];
       incoming_.insert(incoming_.end(), reply.begin(), reply.end());
     }
   }
@@ -55,9 +64,16 @@ class CannedServos final : public ByteLink {
     read_at_ = 0;
   }
   long writes = 0;
+  static constexpr std::uint32_t kVoltageCounts = 120;  // 12.0 V at 0.1 V per count
+  static constexpr std::uint32_t kTemperatureC = 40;
 
  private:
-  std::array<protocol2::Bytes, 256> replies_{};
+  static std::vector<std::uint8_t> le_bytes(std::uint32_t value, std::size_t size) {
+    std::vector<std::uint8_t> out(size);
+    for (std::size_t b = 0; b < size; ++b) out[b] = static_cast<std::uint8_t>(value >> (8 * b));
+    return out;
+  }
+  std::array<protocol2::Bytes, 256> position_{}, power_{}, error_{};
   protocol2::Bytes incoming_;
   std::size_t read_at_ = 0;
 };
@@ -97,6 +113,33 @@ TEST(BusAllocation, TheRobotsReadAndWriteMakeNoHeapAllocation) {
     EXPECT_EQ(link.writes, 2 * 2003);
     const JointArray q = plant.read().joint_angles_rad;
     EXPECT_NEAR(q[1], joint_rad_of_count(robot.leg_servos[1], 2058), 1e-12);
+  }
+}
+
+TEST(BusAllocation, TheGaitsHealthCheckMakesNoHeapAllocation) {
+  const RobotDescription robot = alpha_robot_description();
+  CannedServos link(robot);
+  SimulatedClock clock;
+  DynamixelBus bus(link, BusOptions{std::chrono::milliseconds(5), 1, {}}, clock);
+  DynamixelRobot plant(bus, robot, nullptr, /*dry_run=*/false, clock);
+  ASSERT_TRUE(health_problems(plant.read_health(), robot.safety).empty());  // the first sizes the bus's buffers
+  const long before = scarab::testing::allocation_count();
+  std::size_t problems = 0;
+  for (int t = 0; t < 200; ++t) problems += health_problems(plant.read_health(), robot.safety).size();
+  EXPECT_EQ(scarab::testing::allocation_count() - before, 0);
+  EXPECT_EQ(problems, 0u);
+  EXPECT_EQ(bus.stats().timeouts, 0);
+  // It read what the servos answered, every servo, in the robot file's order.
+  const std::vector<ServoHealth>& health = plant.read_health();
+  ASSERT_EQ(health.size(), robot.leg_joint_count() + kBodyJointCount);
+  EXPECT_EQ(health.front().id, robot.leg_servos[0].id);
+  EXPECT_EQ(health.back().id, robot.body[kBodyJointCount - 1].servo.id);
+  for (const ServoHealth& h : health) {
+    EXPECT_TRUE(h.answered) << h.id;
+    EXPECT_DOUBLE_EQ(h.voltage_v, 12.0);
+    EXPECT_DOUBLE_EQ(h.temperature_c, 40.0);
+    EXPECT_EQ(h.hardware_error, 0);
+    EXPECT_FALSE(h.joint.empty());
   }
 }
 
