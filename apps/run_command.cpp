@@ -130,10 +130,8 @@ int run_trial_command(const RunOptions& o) {
   std::filesystem::create_directories(o.out, ec);
   if (ec) throw UsageError(o.out + ": cannot create the output directory: " + ec.message());
   if (!o.save_model.empty()) {
-    // The model's directory as the outputs' (e.g. out/run/model.xml before out/run exists).
-    const std::filesystem::path model_dir = std::filesystem::path(o.save_model).parent_path();
-    if (!model_dir.empty()) std::filesystem::create_directories(model_dir, ec);
-    if (ec) throw UsageError(o.save_model + ": cannot create its directory: " + ec.message());
+    // After the output directory, so that the model may go into it (as
+    // --video may); a directory elsewhere must exist, as for --video.
     experiments::make_world(scenario)->save_model(o.save_model);
     std::printf("model written to %s\n", o.save_model.c_str());
   }

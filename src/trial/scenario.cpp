@@ -241,7 +241,8 @@ void check_scenario(const Scenario& s, const std::string& source) {
   if (s.trial.faults.imu_dropout_steps > 0 && s.trial.faults.imu_dropout_steps >= period_steps) {
     throw ConfigError(source + ": trial.faults.imu_dropout_steps: " + std::to_string(s.trial.faults.imu_dropout_steps) +
                       " must be below the period's " + std::to_string(period_steps) +
-                      " control steps (trial.faults.imu_dropout_period_s x controller.control_rate_hz)");
+                      " control steps (trial.faults.imu_dropout_period_s x controller.control_rate_hz; a longer "
+                      "period allows longer dropouts)");
   }
   if (!s.trial.faults.servo.empty() && !faulty_servo_index(s.trial.faults, s.robot)) {
     throw ConfigError(source + ": trial.faults.servo: unknown joint '" + s.trial.faults.servo +

@@ -31,7 +31,10 @@ struct FaultParams {
   /// cycles (0.57 s each) into the gait, while the robot still rolls; on
   /// the lab's ALPHA the default condition falls at a median 1.8 s (seeds
   /// 1001-1020), so at the 5 s used until 2026-12-18 no trial still ran.
-  int imu_dropout_steps = 0;          ///< Range [0, 600].
+  /// A dropout must be shorter than its period; one that outlasts the
+  /// robot file's safety.imu_lost_s (1 s) ends the trial as imu_lost, so
+  /// it needs a period above that (e.g. 5 s and 90 steps).
+  int imu_dropout_steps = 0;          ///< Range [0, 600], below the period's steps.
   double imu_dropout_period_s = 1.0;  ///< s. Range (0, 3600].
   /// Control latency: the servos get each target this many control steps
   /// late (the rolling posture until the first arrives). Range [0, 30].

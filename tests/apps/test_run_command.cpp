@@ -104,8 +104,7 @@ TEST(RunCommand, TheWalkingTaskWalksWithoutABallAndSaysSo) {
 
 TEST(RunCommand, SaveModelWritesALoadableModel) {
   const auto dir = make_temp_dir();
-  // Into the output directory before it exists, as the README's
-  // `--save-model out/run/model.xml` does.
+  // Into the output directory before it exists (scarab creates that one).
   const auto model = dir / "o" / "model.xml";
   const Result r = scarab_cmd("run --set trial.time_limit_s=0.2 --save-model " + model.string() +
                                   " --out " + (dir / "o").string(),
@@ -135,6 +134,12 @@ TEST(RunCommand, SaveModelWritesALoadableModel) {
     EXPECT_NEAR(saved->qpos0[built->jnt_qposadr[j]], built->qpos0[built->jnt_qposadr[j]], 1e-5) << j;
   }
   mj_deleteModel(saved);
+  // A directory elsewhere that does not exist: one line, exit 2, as --video.
+  const Result missing = scarab_cmd("run --set trial.time_limit_s=0.2 --save-model " + (dir / "none" / "m.xml").string() +
+                                        " --out " + (dir / "o2").string(),
+                                    dir);
+  EXPECT_EQ(missing.exit_code, 2);
+  EXPECT_NE(missing.err.find("m.xml: cannot save the model"), std::string::npos) << missing.err;
 }
 
 TEST(RunCommand, BadInputGivesOneLineAndExitCodeTwo) {

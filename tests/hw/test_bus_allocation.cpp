@@ -5,6 +5,7 @@
 // built before the count starts (the emulator would allocate itself).
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cmath>
 #include <cstring>
 
@@ -22,11 +23,14 @@ namespace {
 
 /// Answers every SYNC_READ with each asked servo's status packet for the
 /// register read (built at construction): the present position, and the
-/// health check's voltage and temperature (12.0 V, 40 degC) and hardware
-/// error status (none). Accepts writes.
+/// health check's voltage and temperature (the n-th servo of the robot
+/// file: 12.0 + 0.1 n V, 40 + n degC) and hardware error status (none;
+/// `mute_errors_of`: that servo does not answer its read). Accepts writes.
+/// A read with nothing to read waits out its timeout on the simulated clock,
+/// as a silent wire does.
 class CannedServos final : public ByteLink {
  public:
-  explicit CannedServos(const RobotDescription& robot) {
+  CannedServos(const RobotDescription& robot, SimulatedClock& clock, int mute_errors_of = -1) : clock_(clock) {
     std::vector<int> ids;
     for (std::size_t k = 0; k < robot.leg_joint_count(); ++k) ids.push_back(robot.leg_servos[k].id);
     for (const auto& body : robot.body) ids.push_back(body.servo.id);
@@ -34,8 +38,9 @@ class CannedServos final : public ByteLink {
       const auto id = static_cast<std::uint8_t>(ids[n]);
       const std::uint32_t count = 2048 + 10 * static_cast<std::uint32_t>(n);
       position_[id] = protocol2::status_packet(id, 0, le_bytes(count, xm430::kPresentPosition.size));
-      power_[id] = protocol2::status_packet(id, 0, le_bytes(kVoltageCounts | kTemperatureC << 16, 3));
-      error_[id] = protocol2::status_packet(id, 0, le_bytes(0, xm430::kHardwareErrorStatus.size));
+      const auto step = static_cast<std::uint32_t>(n);
+      power_[id] = protocol2::status_packet(id, 0, le_bytes((kVoltageCounts + step) | (kTemperatureC + step) << 16, 3));
+      if (ids[n] != mute_errors_of) error_[id] = protocol2::status_packet(id, 0, le_bytes(0, xm430::kHardwareErrorStatus.size));
     }
     incoming_.reserve(4096);
   }
@@ -52,8 +57,9 @@ class CannedServos final : public ByteLink {
       incoming_.insert(incoming_.end(), reply.begin(), reply.end());
     }
   }
-  std::size_t read(std::span<std::uint8_t> out, std::chrono::microseconds) override {
+  std::size_t read(std::span<std::uint8_t> out, std::chrono::microseconds timeout) override {
     const std::size_t n = std::min(out.size(), incoming_.size() - read_at_);
+    if (n == 0) clock_.advance(std::chrono::duration<double>(timeout).count());
     std::memcpy(out.data(), incoming_.data() + read_at_, n);
     read_at_ += n;
     if (read_at_ == incoming_.size()) discard_input();
@@ -64,8 +70,8 @@ class CannedServos final : public ByteLink {
     read_at_ = 0;
   }
   long writes = 0;
-  static constexpr std::uint32_t kVoltageCounts = 120;  // 12.0 V at 0.1 V per count
-  static constexpr std::uint32_t kTemperatureC = 40;
+  static constexpr std::uint32_t kVoltageCounts = 120;  // 12.0 V at 0.1 V per count, the first servo's
+  static constexpr std::uint32_t kTemperatureC = 40;    // the first servo's
 
  private:
   static std::vector<std::uint8_t> le_bytes(std::uint32_t value, std::size_t size) {
@@ -73,6 +79,7 @@ class CannedServos final : public ByteLink {
     for (std::size_t b = 0; b < size; ++b) out[b] = static_cast<std::uint8_t>(value >> (8 * b));
     return out;
   }
+  SimulatedClock& clock_;
   std::array<protocol2::Bytes, 256> position_{}, power_{}, error_{};
   protocol2::Bytes incoming_;
   std::size_t read_at_ = 0;
@@ -83,8 +90,8 @@ TEST(BusAllocation, TheRobotsReadAndWriteMakeNoHeapAllocation) {
     SCOPED_TRACE(*file ? file : "ALPHA");
     const RobotDescription robot =
         *file ? config::load_robot_file(std::string(SCARAB_SOURCE_DIR) + file) : alpha_robot_description();
-    CannedServos link(robot);
     SimulatedClock clock;
+    CannedServos link(robot, clock);
     DynamixelBus bus(link, BusOptions{std::chrono::milliseconds(5), 1, {}}, clock);
     DynamixelRobot plant(bus, robot, nullptr, /*dry_run=*/false, clock);
     JointArray goals{};
@@ -117,30 +124,53 @@ TEST(BusAllocation, TheRobotsReadAndWriteMakeNoHeapAllocation) {
 }
 
 TEST(BusAllocation, TheGaitsHealthCheckMakesNoHeapAllocation) {
+  for (const char* file : {"", "/configs/robots/alpha-quadruped.yaml"}) {
+    SCOPED_TRACE(*file ? file : "ALPHA");
+    const RobotDescription robot =
+        *file ? config::load_robot_file(std::string(SCARAB_SOURCE_DIR) + file) : alpha_robot_description();
+    SimulatedClock clock;
+    CannedServos link(robot, clock);
+    DynamixelBus bus(link, BusOptions{std::chrono::milliseconds(5), 1, {}}, clock);
+    DynamixelRobot plant(bus, robot, nullptr, /*dry_run=*/false, clock);
+    ASSERT_TRUE(health_problems(plant.read_health(), robot.safety).empty());  // the first sizes the bus's buffers
+    const long before = scarab::testing::allocation_count();
+    std::size_t problems = 0;
+    for (int t = 0; t < 200; ++t) problems += health_problems(plant.read_health(), robot.safety).size();
+    EXPECT_EQ(scarab::testing::allocation_count() - before, 0);
+    EXPECT_EQ(problems, 0u);
+    EXPECT_EQ(bus.stats().timeouts, 0);
+    // Each servo's own readings, in the robot file's order (legs, then body).
+    const std::vector<ServoHealth>& health = plant.read_health();
+    ASSERT_EQ(health.size(), robot.leg_joint_count() + kBodyJointCount);
+    for (std::size_t n = 0; n < health.size(); ++n) {
+      const ServoHealth& h = health[n];
+      const int id = n < robot.leg_joint_count() ? robot.leg_servos[n].id
+                                                 : robot.body[n - robot.leg_joint_count()].servo.id;
+      EXPECT_EQ(h.id, id);
+      EXPECT_TRUE(h.answered) << h.id;
+      EXPECT_NEAR(h.voltage_v, 12.0 + 0.1 * static_cast<double>(n), 1e-9) << h.id;
+      EXPECT_EQ(h.temperature_c, 40.0 + static_cast<double>(n)) << h.id;
+      EXPECT_EQ(h.hardware_error, 0);
+      EXPECT_FALSE(h.joint.empty());
+    }
+  }
+}
+
+TEST(BusAllocation, AServoThatAnswersOnlyOneHealthReadHasNotAnswered) {
   const RobotDescription robot = alpha_robot_description();
-  CannedServos link(robot);
+  const int mute = robot.leg_servos[4].id;
   SimulatedClock clock;
+  CannedServos link(robot, clock, mute);
   DynamixelBus bus(link, BusOptions{std::chrono::milliseconds(5), 1, {}}, clock);
   DynamixelRobot plant(bus, robot, nullptr, /*dry_run=*/false, clock);
-  ASSERT_TRUE(health_problems(plant.read_health(), robot.safety).empty());  // the first sizes the bus's buffers
-  const long before = scarab::testing::allocation_count();
-  std::size_t problems = 0;
-  for (int t = 0; t < 200; ++t) problems += health_problems(plant.read_health(), robot.safety).size();
-  EXPECT_EQ(scarab::testing::allocation_count() - before, 0);
-  EXPECT_EQ(problems, 0u);
-  EXPECT_EQ(bus.stats().timeouts, 0);
-  // It read what the servos answered, every servo, in the robot file's order.
-  const std::vector<ServoHealth>& health = plant.read_health();
-  ASSERT_EQ(health.size(), robot.leg_joint_count() + kBodyJointCount);
-  EXPECT_EQ(health.front().id, robot.leg_servos[0].id);
-  EXPECT_EQ(health.back().id, robot.body[kBodyJointCount - 1].servo.id);
-  for (const ServoHealth& h : health) {
-    EXPECT_TRUE(h.answered) << h.id;
-    EXPECT_DOUBLE_EQ(h.voltage_v, 12.0);
-    EXPECT_DOUBLE_EQ(h.temperature_c, 40.0);
-    EXPECT_EQ(h.hardware_error, 0);
-    EXPECT_FALSE(h.joint.empty());
-  }
+  const std::vector<HealthProblem> problems = health_problems(plant.read_health(), robot.safety);
+  ASSERT_EQ(problems.size(), 1u);
+  EXPECT_EQ(problems[0].id, mute);
+  EXPECT_NE(problems[0].text.find(": no reply"), std::string::npos) << problems[0].text;
+  EXPECT_FALSE(problems[0].hardware_error);
+  EXPECT_FALSE(plant.read_health()[4].answered);
+  EXPECT_EQ(plant.read_health()[4].voltage_v, 0.0);
+  EXPECT_TRUE(plant.read_health()[3].answered);
 }
 
 TEST(BusAllocation, TheCounterSeesAllocations) {
