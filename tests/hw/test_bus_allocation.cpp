@@ -5,6 +5,7 @@
 // built before the count starts (the emulator would allocate itself).
 #include <gtest/gtest.h>
 
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstring>
@@ -85,15 +86,31 @@ class CannedServos final : public ByteLink {
   std::size_t read_at_ = 0;
 };
 
+/// The robot's plant over the canned servos, on simulated time.
+struct CannedRobot {
+  SimulatedClock clock;
+  CannedServos link;
+  DynamixelBus bus;
+  DynamixelRobot plant;
+  explicit CannedRobot(const RobotDescription& robot, int mute_errors_of = -1)
+      : link(robot, clock, mute_errors_of),
+        bus(link, BusOptions{std::chrono::milliseconds(5), 1, {}}, clock),
+        plant(bus, robot, nullptr, /*dry_run=*/false, clock) {}
+};
+
+/// ALPHA and the quadruped (the file's path under the source tree; "" for ALPHA).
+constexpr std::array<const char*, 2> kRobotFiles = {"", "/configs/robots/alpha-quadruped.yaml"};
+RobotDescription robot_of(const char* file) {
+  return *file ? config::load_robot_file(std::string(SCARAB_SOURCE_DIR) + file) : alpha_robot_description();
+}
+
 TEST(BusAllocation, TheRobotsReadAndWriteMakeNoHeapAllocation) {
-  for (const char* file : {"", "/configs/robots/alpha-quadruped.yaml"}) {
+  for (const char* file : kRobotFiles) {
     SCOPED_TRACE(*file ? file : "ALPHA");
-    const RobotDescription robot =
-        *file ? config::load_robot_file(std::string(SCARAB_SOURCE_DIR) + file) : alpha_robot_description();
-    SimulatedClock clock;
-    CannedServos link(robot, clock);
-    DynamixelBus bus(link, BusOptions{std::chrono::milliseconds(5), 1, {}}, clock);
-    DynamixelRobot plant(bus, robot, nullptr, /*dry_run=*/false, clock);
+    const RobotDescription robot = robot_of(file);
+    CannedRobot canned(robot);
+    DynamixelBus& bus = canned.bus;
+    DynamixelRobot& plant = canned.plant;
     JointArray goals{};
     for (std::size_t k = 0; k < robot.leg_joint_count(); ++k) {
       goals[k] = 0.5 * (robot.leg_servos[k].min_rad + robot.leg_servos[k].max_rad);
@@ -117,21 +134,19 @@ TEST(BusAllocation, TheRobotsReadAndWriteMakeNoHeapAllocation) {
     // It did talk to the servos: every read answered, every write sent.
     EXPECT_EQ(bus.stats().timeouts, 0);
     EXPECT_EQ(bus.stats().replies, static_cast<long>(2003 * robot.leg_joint_count()));
-    EXPECT_EQ(link.writes, 2 * 2003);
+    EXPECT_EQ(canned.link.writes, 2 * 2003);
     const JointArray q = plant.read().joint_angles_rad;
     EXPECT_NEAR(q[1], joint_rad_of_count(robot.leg_servos[1], 2058), 1e-12);
   }
 }
 
 TEST(BusAllocation, TheGaitsHealthCheckMakesNoHeapAllocation) {
-  for (const char* file : {"", "/configs/robots/alpha-quadruped.yaml"}) {
+  for (const char* file : kRobotFiles) {
     SCOPED_TRACE(*file ? file : "ALPHA");
-    const RobotDescription robot =
-        *file ? config::load_robot_file(std::string(SCARAB_SOURCE_DIR) + file) : alpha_robot_description();
-    SimulatedClock clock;
-    CannedServos link(robot, clock);
-    DynamixelBus bus(link, BusOptions{std::chrono::milliseconds(5), 1, {}}, clock);
-    DynamixelRobot plant(bus, robot, nullptr, /*dry_run=*/false, clock);
+    const RobotDescription robot = robot_of(file);
+    CannedRobot canned(robot);
+    DynamixelBus& bus = canned.bus;
+    DynamixelRobot& plant = canned.plant;
     ASSERT_TRUE(health_problems(plant.read_health(), robot.safety).empty());  // the first sizes the bus's buffers
     const long before = scarab::testing::allocation_count();
     std::size_t problems = 0;
@@ -159,10 +174,8 @@ TEST(BusAllocation, TheGaitsHealthCheckMakesNoHeapAllocation) {
 TEST(BusAllocation, AServoThatAnswersOnlyOneHealthReadHasNotAnswered) {
   const RobotDescription robot = alpha_robot_description();
   const int mute = robot.leg_servos[4].id;
-  SimulatedClock clock;
-  CannedServos link(robot, clock, mute);
-  DynamixelBus bus(link, BusOptions{std::chrono::milliseconds(5), 1, {}}, clock);
-  DynamixelRobot plant(bus, robot, nullptr, /*dry_run=*/false, clock);
+  CannedRobot canned(robot, mute);
+  DynamixelRobot& plant = canned.plant;
   const std::vector<HealthProblem> problems = health_problems(plant.read_health(), robot.safety);
   ASSERT_EQ(problems.size(), 1u);
   EXPECT_EQ(problems[0].id, mute);
