@@ -140,6 +140,9 @@ if(MPI_CXX_FOUND)
 endif()
 
 enable_testing()
+# Every test's time limit, s: the slowest takes about 27 s (sanitized, on
+# 2 cores), so a test that hangs fails within 5 min, not CTest's default 25.
+set(SCARAB_TEST_TIMEOUT_S 300)
 include(GoogleTest)
 
 # Under the sanitizers, programs that load the GPU driver (rendering) or
@@ -162,9 +165,10 @@ function(scarab_test name)
     SCARAB_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
     SCARAB_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
   if(name STREQUAL "test_media" OR name STREQUAL "test_sweep")
-    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${SCARAB_THIRD_PARTY_PLUGIN_ENV}")
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
+      PROPERTIES TIMEOUT ${SCARAB_TEST_TIMEOUT_S} ENVIRONMENT "${SCARAB_THIRD_PARTY_PLUGIN_ENV}")
   else()
-    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT ${SCARAB_TEST_TIMEOUT_S})
   endif()
 endfunction()
 
@@ -250,6 +254,12 @@ add_test(NAME Scripts.QuadrupedFileIsDerivedFromAlpha
 # trial's result.json as scarab writes it.
 add_test(NAME Scripts.ReportReadsTheKeysScarabWrites
   COMMAND sh -c "$<TARGET_FILE:scarab> run --terrain wall --set trial.time_limit_s=0.5 --out \"$1\" >/dev/null && /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/scripts/test_report_records.py \"$1/result.json\" -v" sh ${CMAKE_BINARY_DIR}/report_records_trial)
+
+set_tests_properties(Scripts.ImportLabUsdReproducesTheRobotFile Scripts.QuadrupedFileIsDerivedFromAlpha
+  Scripts.ReportReadsTheKeysScarabWrites PROPERTIES TIMEOUT ${SCARAB_TEST_TIMEOUT_S})
+if(TARGET scarab_python)
+  set_tests_properties(Python.Module Python.Install PROPERTIES TIMEOUT ${SCARAB_TEST_TIMEOUT_S})
+endif()
 
 if(SCARAB_FUZZ)
   add_executable(fuzz_protocol2 fuzz/fuzz_protocol2.cpp)
