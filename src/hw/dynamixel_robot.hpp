@@ -64,7 +64,8 @@ class DynamixelRobot final : public Plant {
   std::array<double, kBodyJointCount> read_body_angles();
   /// Every servo's voltage, temperature and error bits (two SYNC_READs),
   /// in the robot file's order, legs then body: the gait's periodic check,
-  /// which allocates nothing (tests/hw/test_bus_allocation.cpp).
+  /// which allocates nothing (tests/hw/test_bus_allocation.cpp). The
+  /// next call overwrites what it returns.
   const std::vector<ServoHealth>& read_health();
   /// The settings every servo gets before torque on, from the robot file:
   /// Operating Mode, Return Delay Time, the position limits (the joint's,
