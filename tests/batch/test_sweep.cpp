@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <stdexcept>
+
 #include "config/yaml_io.hpp"
 #include "support/temp_dir.hpp"
 
@@ -88,6 +90,36 @@ TEST(RunSweep, AStopBeforeTheFirstTrialRunsNoneAndKeepsThePlan) {
   EXPECT_EQ(report.skipped, 0);
   EXPECT_EQ(report.ran, 0);
   EXPECT_TRUE(TrialLog(dir.string() + "/trials.jsonl").read().records.empty());
+}
+
+// The faults experiment must test what it names: its push and its IMU
+// dropouts come while the robot still rolls (until 2026-12-18 they came at
+// 5 s of gait, after every trial of the lab's ALPHA had ended, so those
+// trials equalled the fault-free ones). On the two seeds of
+// `scarab paper --robustness --robustness-trials 2`, the fault-free trial
+// outlasts the push and the first dropout, and the faulty one differs.
+TEST(FaultsExperiment, ThePushAndTheDropoutMeetARunningTrial) {
+  const Experiment e = load_experiment(std::string(SCARAB_SOURCE_DIR) + "/configs/experiments/faults.yaml");
+  const auto condition = [&](const std::string& name) {
+    for (std::size_t c = 0; c < e.conditions.size(); ++c) {
+      if (e.conditions[c].name == name) return c;
+    }
+    throw std::runtime_error("no condition " + name);
+  };
+  for (long seed : {e.first_seed, e.first_seed + 1}) {
+    SCOPED_TRACE(seed);
+    const TrialOutcome none = run_trial(scenario_for(e, {condition("LCPG+ROC/none"), seed}));
+    for (const char* fault : {"LCPG+ROC/push_40n", "LCPG+ROC/imu_dropout_15"}) {
+      SCOPED_TRACE(fault);
+      const Scenario s = scenario_for(e, {condition(fault), seed});
+      const FaultParams& f = s.trial.faults;
+      const double dropout_ends_s = f.imu_dropout_period_s + f.imu_dropout_steps / s.controller.control_rate_hz;
+      const double fault_ends_s = f.push_force_n != 0.0 ? f.push_time_s + f.push_duration_s : dropout_ends_s;
+      EXPECT_GT(none.result.duration_s, fault_ends_s);
+      const TrialOutcome faulty = run_trial(s);
+      EXPECT_NE(faulty.result.ball_distance_m, none.result.ball_distance_m);
+    }
+  }
 }
 
 }  // namespace
