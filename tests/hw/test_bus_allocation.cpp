@@ -104,11 +104,19 @@ RobotDescription robot_of(const char* file) {
   return *file ? config::load_robot_file(std::string(SCARAB_SOURCE_DIR) + file) : alpha_robot_description();
 }
 
-TEST(BusAllocation, TheRobotsReadAndWriteMakeNoHeapAllocation) {
+/// `test(robot, canned)` for ALPHA and for the quadruped.
+template <class Test>
+void for_each_robot(Test&& test) {
   for (const char* file : kRobotFiles) {
     SCOPED_TRACE(*file ? file : "ALPHA");
     const RobotDescription robot = robot_of(file);
     CannedRobot canned(robot);
+    test(robot, canned);
+  }
+}
+
+TEST(BusAllocation, TheRobotsReadAndWriteMakeNoHeapAllocation) {
+  for_each_robot([](const RobotDescription& robot, CannedRobot& canned) {
     DynamixelBus& bus = canned.bus;
     DynamixelRobot& plant = canned.plant;
     JointArray goals{};
@@ -137,14 +145,11 @@ TEST(BusAllocation, TheRobotsReadAndWriteMakeNoHeapAllocation) {
     EXPECT_EQ(canned.link.writes, 2 * 2003);
     const JointArray q = plant.read().joint_angles_rad;
     EXPECT_NEAR(q[1], joint_rad_of_count(robot.leg_servos[1], 2058), 1e-12);
-  }
+  });
 }
 
 TEST(BusAllocation, TheGaitsHealthCheckMakesNoHeapAllocation) {
-  for (const char* file : kRobotFiles) {
-    SCOPED_TRACE(*file ? file : "ALPHA");
-    const RobotDescription robot = robot_of(file);
-    CannedRobot canned(robot);
+  for_each_robot([](const RobotDescription& robot, CannedRobot& canned) {
     DynamixelBus& bus = canned.bus;
     DynamixelRobot& plant = canned.plant;
     ASSERT_TRUE(health_problems(plant.read_health(), robot.safety).empty());  // the first sizes the bus's buffers
@@ -168,7 +173,7 @@ TEST(BusAllocation, TheGaitsHealthCheckMakesNoHeapAllocation) {
       EXPECT_EQ(h.hardware_error, 0);
       EXPECT_FALSE(h.joint.empty());
     }
-  }
+  });
 }
 
 TEST(BusAllocation, AServoThatAnswersOnlyOneHealthReadHasNotAnswered) {
