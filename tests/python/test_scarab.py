@@ -212,11 +212,20 @@ def test_offsets_and_goals_act_through_the_guard():
     s["trial.time_limit_s"] = 1.0
     env = scarab.Env(s, action="offsets")
     env.reset(seed=1001)
-    plain = scarab.run(s, seed=1001).record
+    plain = scarab.run(s, seed=1001)
     offsets = np.zeros(env.action_size)
     offsets[1::3] = 0.3  # every CF down by 0.3 rad
     step_to_the_end(env, offsets)
-    assert env.outcome().record != plain
+    # The first gait step starts from the same state as the plain trial's:
+    # every CF goal is the plain one plus the offset, up to the joint's
+    # upper limit (the guard's clamp), and BC and FT are the plain ones.
+    shifted = env.outcome()
+    joints = s.to_dict()["robot"]["joints"]
+    for leg in s.legs:
+        for joint in ("BC", "CF", "FT"):
+            first, plain_first = (r.series(f"target.{leg}.{joint}")[0] for r in (shifted, plain))
+            expected = min(plain_first + 0.3, joints[leg][joint]["max_rad"]) if joint == "CF" else plain_first
+            assert first == pytest.approx(expected, abs=1e-9), (leg, joint)
     # Goals far outside the limits, alternately above and below: every goal
     # sent (the target columns) lies within the joint's limits and moves
     # at most the rate limit per step.
@@ -227,7 +236,6 @@ def test_offsets_and_goals_act_through_the_guard():
         if terminated or truncated:
             break
     t = env.outcome()
-    joints = s.to_dict()["robot"]["joints"]
     max_step = s["robot.safety.max_step_rad"]
     for leg in s.legs:
         for joint in ("BC", "CF", "FT"):

@@ -281,6 +281,34 @@ TEST(WorldModel, TheWallStandsWhereItsParametersPutIt) {
   EXPECT_EQ(mj_name2id(flat.model(), mjOBJ_GEOM, kWallGeom), -1);
 }
 
+TEST(WorldModel, TheBallTouchesTheWallOnlyWhenItMeetsIt) {
+  // The ball on the ground, moved along the wall face's normal: pressed
+  // 2 mm into the face it touches the wall, 5 cm off it (and wherever it
+  // starts) it does not; the robot parked far away. The wall trials'
+  // contact time and so their success rest on this.
+  World w = make(BallKind::Soft, TerrainKind::Wall, LegSetup::FL);
+  const mjModel* m = w.model();
+  mjData* d = w.data();
+  const int wall = mj_name2id(m, mjOBJ_GEOM, kWallGeom);
+  ASSERT_GE(wall, 0);
+  const mjtNum* q = m->geom_quat + 4 * wall;  // the face's normal: the box's local x axis
+  const double normal[2] = {1.0 - 2.0 * (q[2] * q[2] + q[3] * q[3]), 2.0 * (q[1] * q[2] + q[0] * q[3])};
+  const double thickness = m->geom_size[3 * wall];
+  const double r = w.ball_radius();
+  d->qpos[w.torso_qpos()] = 50.0;
+  mj_forward(m, d);
+  EXPECT_FALSE(w.ball_touches_wall());
+  for (double gap_m : {-0.002, 0.05}) {
+    mjtNum* ball = d->qpos + w.ball_qpos();
+    for (int axis = 0; axis < 2; ++axis) ball[axis] = m->geom_pos[3 * wall + axis] + (thickness + r + gap_m) * normal[axis];
+    ball[2] = r;
+    mj_forward(m, d);
+    EXPECT_EQ(w.ball_touches_wall(), gap_m < 0.0) << gap_m;
+  }
+  World flat = make(BallKind::Soft, TerrainKind::Flat, LegSetup::FL);
+  EXPECT_FALSE(flat.ball_touches_wall());
+}
+
 /// The robot standing in its drawn (walking) pose, facing +x, moved back
 /// 5 mm at a time towards the wall behind it until `touching` holds; false
 /// if it never does within 1 m.

@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <string>
 #include <utility>
@@ -203,20 +204,35 @@ namespace scarab::experiments {
 namespace {
 
 TEST(Trial, WallTrialsSucceedExactlyWhenTheRobotBecameParallelAfterTheBallMetTheWall) {
+  // The wall 0.35 m from the ball (the nearest allowed) and a 0.5 s window,
+  // so that within 3 s the ball meets the wall and whole windows pass
+  // after it: the contact, the windows and the verdict are the trial's.
   for (long seed : {2L, 3L}) {
     Scenario s = short_scenario(sim::BallKind::Soft, sim::TerrainKind::Wall, sim::LegSetup::FLSM,
                                 ControllerVariant::LcpgRoc, 3.0);
+    s.world.terrain.wall_distance_m = 0.35;
+    s.trial.parallel_window_s = 0.5;
     s.seed = seed;
     const TrialOutcome o = run_trial(s);
+    SCOPED_TRACE(seed);
     ASSERT_TRUE(o.result.wall.has_value());
     const WallResult& w = *o.result.wall;
+    ASSERT_TRUE(w.contact_time_s.has_value());
+    EXPECT_GT(*w.contact_time_s, 0.0);
+    EXPECT_LE(*w.contact_time_s, o.result.duration_s);
+    EXPECT_TRUE(w.activity.has_value());
+    ASSERT_GE(o.result.duration_s - *w.contact_time_s, w.window_s);
+    ASSERT_TRUE(w.last_window_mean_deg.has_value());
+    ASSERT_TRUE(w.last_window_spread_deg.has_value());
+    // The verdict is the rule's: a trial that never turned parallel fails,
+    // and its last window is outside the tolerance or too spread.
     EXPECT_EQ(o.result.success, w.parallel);
+    if (!w.parallel) {
+      EXPECT_TRUE(std::abs(*w.last_window_mean_deg) > w.tolerance_deg || *w.last_window_spread_deg > w.max_spread_deg);
+    }
     EXPECT_EQ(w.parallel_time_s.has_value(), w.parallel);
     EXPECT_EQ(w.parallel_by_hold_time_s.has_value(), w.parallel_by_hold);
-    if (w.parallel_time_s) {
-      ASSERT_TRUE(w.contact_time_s.has_value());
-      EXPECT_GE(*w.parallel_time_s - *w.contact_time_s, s.trial.parallel_window_s - 0.02);
-    }
+    if (w.parallel_time_s) EXPECT_GE(*w.parallel_time_s - *w.contact_time_s, s.trial.parallel_window_s - 0.02);
     EXPECT_EQ(w.window_s, s.trial.parallel_window_s);
     EXPECT_EQ(w.hold_s, s.trial.parallel_hold_s);
     EXPECT_EQ(w.yaw_to_wall_trace_deg.size(), static_cast<std::size_t>(o.samples.size() + 29) / 30);
