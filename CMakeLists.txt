@@ -214,9 +214,17 @@ add_dependencies(test_sweep scarab)
 # in SCARAB_PYTHON_INSTALL_DIR, /usr/bin/python3's site directory unless set.
 # For the system Python (/usr/bin/python3, which the module's tests and the
 # report run), whatever python3 comes first on the PATH.
+# Without pybind11 the configuration stops (its tests would vanish from
+# CTest unseen) unless the module is switched off by name.
+option(SCARAB_PYTHON "Build the Python module (pybind11)" ON)
 set(PYTHON_EXECUTABLE /usr/bin/python3)
-find_package(pybind11 CONFIG QUIET)
-if(pybind11_FOUND AND NOT SCARAB_SANITIZE)
+if(SCARAB_PYTHON AND NOT SCARAB_SANITIZE)
+  find_package(pybind11 CONFIG QUIET)
+  if(NOT pybind11_FOUND)
+    message(FATAL_ERROR "pybind11 not found: apt install pybind11-dev (scripts/install-deps), or configure with -DSCARAB_PYTHON=OFF to build without the Python module and its tests")
+  endif()
+endif()
+if(SCARAB_PYTHON AND NOT SCARAB_SANITIZE)
   set(SCARAB_PYTHON_PACKAGE ${CMAKE_BINARY_DIR}/python/scarab)
   # NO_EXTRAS: no link-time optimisation (minutes of a serial link on 2 cores for nothing the trial needs).
   pybind11_add_module(scarab_python NO_EXTRAS apps/python/scarab_module.cpp apps/python/py_scenario.cpp
@@ -239,8 +247,6 @@ if(pybind11_FOUND AND NOT SCARAB_SANITIZE)
   # The installed package, imported from outside the source and build trees.
   add_test(NAME Python.Install COMMAND sh ${CMAKE_SOURCE_DIR}/tests/python/install_check.sh ${CMAKE_COMMAND} ${CMAKE_BINARY_DIR}
     ${CMAKE_BINARY_DIR}/python-install-check ${SCARAB_PYTHON_INSTALL_DIR})
-elseif(NOT SCARAB_SANITIZE)
-  message(WARNING "pybind11 not found (apt install pybind11-dev): the Python module is not built")
 endif()
 
 # The importer of the lab's model (scripts/import_lab_usd.py) on an excerpt.

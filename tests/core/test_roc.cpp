@@ -125,6 +125,26 @@ TEST(Roc, DisabledPathwaysAreNeutral) {
   EXPECT_EQ(out.sf_back, 1.0);
 }
 
+TEST(Roc, TheHoldRunsWithoutTheRollPathwayWhenItIsAlwaysOn) {
+  // The authors' real-robot code: the middle and hind legs' hold at
+  // |e_phi| > 10 whatever the roll switch, while the front legs' push
+  // (m_L, m_R) stays off with the roll pathway.
+  RocParams p = unfiltered();
+  p.inhibition_always = true;
+  for (double roll : {-15.0, 15.0}) {
+    RocState s = roc_initial_state();
+    const RocOutput out = roc_step(p, false, true, roll, 0.0, s);
+    EXPECT_TRUE(out.roll_inhibition) << roll;
+    EXPECT_EQ(out.m_left, 0.0) << roll;
+    EXPECT_EQ(out.m_right, 0.0) << roll;
+  }
+  RocState s = roc_initial_state();
+  EXPECT_FALSE(roc_step(p, false, true, 5.0, 0.0, s).roll_inhibition);  // within the threshold
+  p.inhibition_always = false;
+  s = roc_initial_state();
+  EXPECT_FALSE(roc_step(p, false, true, 15.0, 0.0, s).roll_inhibition);  // the paper's: off with the roll pathway
+}
+
 TEST(Roc, LowPassFilterStartsOnTheFirstSample) {
   RocParams p;
   p.imu_filter_alpha = 0.25;

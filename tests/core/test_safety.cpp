@@ -243,6 +243,7 @@ TEST(ControlStep, AnActionActsThroughTheGuardAndOnlyInTheGait) {
   goals.set_action(beyond);
   TargetGuard guard(legs, max_step);
   guard.start_from(plain.posture());
+  JointArray goal_before = goals.posture();
   for (int t = 0; t < 200; ++t) {
     reading.imu = {5.0 * std::sin(0.05 * t), -40.0};
     const JointArray expected = guard.apply(reference.step(reading.imu));
@@ -252,8 +253,15 @@ TEST(ControlStep, AnActionActsThroughTheGuardAndOnlyInTheGait) {
     const std::size_t cf = joint_index(Leg::L1, Joint::CF);
     EXPECT_NEAR(o[cf], std::min(q[cf] + 0.1, legs.joints[cf].max_rad), 1e-12) << t;
     EXPECT_EQ(o[joint_index(Leg::R1, Joint::CF)], q[joint_index(Leg::R1, Joint::CF)]) << t;
+    // Goals of 10 rad: each joint climbs to its upper limit at the rate
+    // limit (no range is wider than 3 steps of it) and stays there.
+    const JointArray before = goal_before;
     const JointArray& g = goals.step(reading);
-    for (std::size_t k = 0; k < legs.joint_count(); ++k) ASSERT_LE(g[k], legs.joints[k].max_rad) << k;
+    goal_before = g;
+    for (std::size_t k = 0; k < legs.joint_count(); ++k) {
+      ASSERT_LE(g[k] - before[k], max_step + 1e-12) << k << " at " << t;
+      if (t >= 3) ASSERT_EQ(g[k], legs.joints[k].max_rad) << k << " at " << t;
+    }
   }
   // Held (a silent IMU): the posture, whatever the action.
   for (int t = 0; t < 100; ++t) goals.step(reading, /*gait=*/false);

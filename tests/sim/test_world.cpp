@@ -309,6 +309,29 @@ TEST(WorldModel, TheBallTouchesTheWallOnlyWhenItMeetsIt) {
   EXPECT_FALSE(flat.ball_touches_wall());
 }
 
+TEST(WorldModel, ActuatorPowerCountsPositiveWorkOnly) {
+  // The cost of transport's power: the sum over joints of torque times
+  // joint speed where the servo does work, none where the joint drives
+  // it back. One joint pulled 0.1 rad from its goal (2.11 N m at the
+  // position gain 21.1 N m/rad), the others at their goals and at rest.
+  World w = make(BallKind::Soft, TerrainKind::Flat, LegSetup::FL);
+  const mjModel* m = w.model();
+  mjData* d = w.data();
+  const int actuator = mj_name2id(m, mjOBJ_ACTUATOR, "L1_BC");
+  ASSERT_GE(actuator, 0);
+  const int joint = m->actuator_trnid[2 * actuator];
+  for (int a = 0; a < m->nu; ++a) d->ctrl[a] = d->qpos[m->jnt_qposadr[m->actuator_trnid[2 * a]]];
+  const double gain = m->actuator_gainprm[mjNGAIN * actuator];
+  d->ctrl[actuator] = d->qpos[m->jnt_qposadr[joint]] + 0.1;
+  for (double speed : {0.5, -0.5}) {
+    mju_zero(d->qvel, m->nv);
+    d->qvel[m->jnt_dofadr[joint]] = speed;
+    mj_forward(m, d);
+    ASSERT_NEAR(d->actuator_force[actuator], 0.1 * gain, 1e-9);
+    EXPECT_NEAR(w.actuator_positive_power_w(), speed > 0 ? 0.1 * gain * speed : 0.0, 1e-9) << speed;
+  }
+}
+
 /// The robot standing in its drawn (walking) pose, facing +x, moved back
 /// 5 mm at a time towards the wall behind it until `touching` holds; false
 /// if it never does within 1 m.

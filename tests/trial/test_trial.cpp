@@ -95,9 +95,25 @@ TEST(Trial, ResultCarriesTheConditionAndTheMeasuredReference) {
   EXPECT_EQ(j["seed"], 1);
   EXPECT_NEAR(j["robot_mass_kg"].get<double>(), 4.7, 1e-9);
   EXPECT_NEAR(j["leg_length_m"].get<double>(), 0.35, 1e-12);
-  // theta_r is the settled static pitch, carried into the resolved config.
+  // Fig. 4's Froude number from the mean speed, and a cost of transport
+  // from positive work only: positive and finite once the ball moved.
+  const double v = o.result.ball_distance_m / o.result.duration_s;
+  EXPECT_NEAR(o.result.mean_speed_mps, v, 1e-12);
+  EXPECT_NEAR(o.result.froude, v * v / (s.world.gravity_mps2 * 0.35), 1e-12);
+  ASSERT_GT(o.result.ball_distance_m, 0.01);
+  EXPECT_GT(o.result.cost_of_transport, 0.0);
+  EXPECT_TRUE(std::isfinite(o.result.cost_of_transport));
+  // theta_r is the settled static pitch, carried into the resolved config:
+  // the robot starts the gait within 3 degrees of it, and the pitch
+  // pathway, which compares the pitch with theta_r, scales no leg's BC
+  // much over the first steps (with theta_r = 0, the 40 degrees between
+  // them halve sf_F at every step of its 0.5 low-pass: 0.03 at the 5th).
   EXPECT_EQ(o.resolved.controller.roc.pitch_reference_deg, o.result.pitch_reference_deg);
   EXPECT_LT(o.result.pitch_reference_deg, -10.0);  // head down
+  ASSERT_GT(o.samples.size(), 5u);
+  EXPECT_NEAR(o.samples.front().pitch_deg, o.result.pitch_reference_deg, 3.0);
+  EXPECT_GT(o.samples[4].sf_front, 0.5);
+  EXPECT_GT(o.samples[4].sf_back, 0.5);
 }
 
 TEST(Trial, FeetLoadsAreUpwardAndCarryAtMostTheRobotsWeight) {
