@@ -1,5 +1,7 @@
 // End-to-end checks of `scarab signals` through the built program.
 #include <gtest/gtest.h>
+#include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <sstream>
 #include <string>
@@ -58,10 +60,38 @@ TEST(SignalsCommand, WritesOneRowPerStepWithNamedColumns) {
 TEST(SignalsCommand, SineProfileAndConfigFileAreAccepted) {
   const auto dir = make_temp_dir();
   write_file(dir / "c.yaml", "controller:\n  variant: lcpg\n");
-  const CommandResult r = scarab_cmd("signals --steps 30 --roll 20 --profile sine --controller-config " +
+  const CommandResult r = scarab_cmd("signals --steps 30 --roll 20 --profile sine --profile-period-s 0.5 --controller-config " +
                                   (dir / "c.yaml").string() + " --out " + (dir / "s.csv").string(),
                               dir);
-  EXPECT_EQ(r.exit_code, 0) << r.err;
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  // The roll follows 20 sin(2 pi t / 0.5 s) over one whole period (as
+  // written: 8 significant digits), and the
+  // file's LCPG has no ROC: m_L and m_R stay 0 (the default LCPG+ROC
+  // drives m_R to 2.8 on this profile).
+  std::stringstream in(read_file((dir / "s.csv").string()));
+  std::string header;
+  std::getline(in, header);
+  const auto cols = split(header);
+  const auto column = [&](const char* name) {
+    const auto at = std::find(cols.begin(), cols.end(), name);
+    EXPECT_NE(at, cols.end()) << name;
+    return static_cast<std::size_t>(at - cols.begin());
+  };
+  const std::size_t step = column("step"), roll = column("roll_deg"), m_l = column("m_L"), m_r = column("m_R");
+  double lowest = 0.0, highest = 0.0;
+  int rows = 0;
+  for (std::string line; std::getline(in, line); ++rows) {
+    const auto cells = split(line);
+    const double t = std::stod(cells[step]) / 60.0, phi = std::stod(cells[roll]);  // the 60 Hz control step
+    EXPECT_NEAR(phi, 20.0 * std::sin(2.0 * std::acos(-1.0) * t / 0.5), 1e-6) << t;  // within the digits written
+    lowest = std::min(lowest, phi);
+    highest = std::max(highest, phi);
+    EXPECT_EQ(std::stod(cells[m_l]), 0.0) << t;
+    EXPECT_EQ(std::stod(cells[m_r]), 0.0) << t;
+  }
+  EXPECT_EQ(rows, 30);
+  EXPECT_GT(highest, 19.0);
+  EXPECT_LT(lowest, -19.0);
 }
 
 TEST(SignalsCommand, BadInputGivesOneLineAndExitCodeTwo) {
