@@ -1,0 +1,88 @@
+"""scripts/ball_footing.py: where the feet stand in a rolling trial, on a
+trial made up step by step (every figure known) and on a real one."""
+import math
+import os
+import sys
+
+import numpy as np
+import pytest
+
+import scarab
+
+SOURCE = os.path.abspath(os.environ.get("SCARAB_SOURCE_DIR", "."))
+sys.path.insert(0, os.path.join(SOURCE, "scripts"))
+import ball_footing  # noqa: E402  (the script, imported as a module)
+
+CODE = {name: k for k, name in enumerate(scarab.foot_contacts)}
+G, B, N = CODE["ground"], CODE["ball"], CODE["none"]
+R = 0.3  # m: the made-up ball's radius, its centre at (0, 0, R)
+
+
+class MadeUpTrial:
+    """Four control steps of a six-legged robot of 1 kg: the front feet on
+    the ground in turn, L2 on the ball's top and R2 at its equator, L3 at
+    45 degrees from the top all along, R3 never on the ball."""
+
+    record = {"seed": 7, "failure": None, "duration_s": 4.0, "robot_mass_kg": 1.0,
+              "legs": [{"name": n, "role": r} for n, r in
+                       (("L1", "front"), ("R1", "front"), ("L2", "middle"), ("R2", "middle"),
+                        ("L3", "hind"), ("R3", "hind"))]}
+    columns = {
+        "contact.L1": [G, G, N, N], "contact.R1": [G, N, N, G],
+        "contact.L2": [B, B, N, N], "contact.R2": [B, N, N, N],
+        "contact.L3": [B, B, B, B], "contact.R3": [N, N, N, N],
+        "ground_load_n.L1": [10, 10, 0, 0], "ground_load_n.R1": [10, 0, 0, 10],
+        "ball_load_n.L2": [1, 1, 1, 1],
+        "ball_x": [0] * 4, "ball_y": [0] * 4, "ball_z": [R] * 4,
+        "foot_x.L2": [0] * 4, "foot_z.L2": [2 * R] * 4,
+        "foot_x.R2": [R] * 4, "foot_z.R2": [R] * 4,
+        "foot_x.L3": [R * math.sin(math.pi / 4)] * 4, "foot_z.L3": [R + R * math.cos(math.pi / 4)] * 4,
+    }
+
+    def series(self, name):
+        if name in self.columns:
+            return np.array(self.columns[name], dtype=float)
+        if name.startswith(("ball_load_n.", "ground_load_n.", "foot_")):
+            return np.zeros(4)  # nothing where a made-up column is not given
+        raise KeyError(name)
+
+
+def test_every_figure_of_a_made_up_trial():
+    row = ball_footing.measure(MadeUpTrial(), gravity_mps2=10.0)
+    assert row["how"] == "success" and row["end_s"] == 4.0
+    # Front feet down: 2, 1, 0, 1.
+    assert row["one_front"] == 0.5 and row["no_front"] == 0.25
+    # The front feet carry 20, 10, 0, 10 N, a mean of the 10 N weight.
+    assert row["front_weight_share"] == pytest.approx(1.0)
+    assert row["on_ball_n"] == pytest.approx(1.0)
+    # Middle: 3 of 8 leg-steps on the ball, at 0, 0 and 90 degrees.
+    assert row["middle_on_ball"] == pytest.approx(3 / 8) and row["middle_angle_deg"] == pytest.approx(0.0)
+    # At the first step both middle feet are on it, at 0 and 90: the median 45.
+    assert row["middle_start_deg"] == pytest.approx(45.0) and row["hind_start_deg"] == pytest.approx(45.0)
+    # Hind: 4 of 8, every one at 45 degrees.
+    assert row["hind_on_ball"] == pytest.approx(0.5) and row["hind_angle_deg"] == pytest.approx(45.0)
+
+
+def test_a_role_never_on_the_ball_has_no_angle():
+    trial = MadeUpTrial()
+    trial.columns = dict(trial.columns, **{"contact.L3": [N] * 4})
+    row = ball_footing.measure(trial, gravity_mps2=10.0)
+    assert row["hind_on_ball"] == 0.0 and math.isnan(row["hind_angle_deg"]) and math.isnan(row["hind_start_deg"])
+
+
+def test_a_real_trial_agrees_with_its_record():
+    scenario = ball_footing.scenario_of(ball_footing.parse(["--set", "trial.time_limit_s=1"]))
+    trial = scarab.run(scenario, seed=1001)
+    row = ball_footing.measure(trial, scenario["world.gravity_mps2"])
+    assert row["seed"] == 1001 and row["end_s"] == trial.record["duration_s"]
+    assert 0.0 <= row["one_front"] + row["no_front"] <= 1.0
+    assert 0.0 < row["front_weight_share"] < 1.5
+    for role in ("middle", "hind"):
+        assert 0.0 < row[f"{role}_on_ball"] <= 1.0
+        assert 0.0 <= row[f"{role}_angle_deg"] <= 180.0
+
+
+def test_bad_input_is_refused_in_one_line(capsys):
+    assert ball_footing.main(["--seeds", "1-2", "--set", "trial.no_such_field=1"]) == 2
+    err = capsys.readouterr().err
+    assert err.startswith("ball_footing: ") and err.count("\n") == 1
