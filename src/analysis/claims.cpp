@@ -19,7 +19,6 @@ using nlohmann::json;
 using Records = std::vector<const TrialRecord*>;
 using config::ConfigError;
 constexpr double kInf = std::numeric_limits<double>::infinity();
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kCmPerM = 100.0;
 constexpr double kPercent = 100.0;
 /// The bootstrap seed of each part: the rules' seed plus the part's place,

@@ -10,7 +10,6 @@
 namespace scarab::experiments {
 namespace {
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kLowerPercentile = 0.025;  // a two-sided 95 % interval
 constexpr double kUpperPercentile = 0.975;
 

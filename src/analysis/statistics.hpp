@@ -7,9 +7,13 @@
 // own). Pure functions; the bootstrap's randomness is an explicit seed, so
 // every interval replays bit for bit.
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 namespace scarab::experiments {
+
+/// A value that is not there (no trials, no such legs): not 0.
+inline constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 /// A point estimate and its two-sided interval (lower <= estimate <= upper).
 struct Interval {

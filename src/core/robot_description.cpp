@@ -34,8 +34,6 @@ constexpr double kRevPerMinToRadPerS = 2.0 * kPi / 60.0;
 constexpr double kProfileVelocityUnitRevPerMin = 0.229;
 constexpr double kProfileAccelerationUnitRevPerMin2 = 214.577;
 
-double norm(const Vec3d& v) { return std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]); }
-
 /// The legs themselves: 1..kMaxLegs of them, distinct names (not "body",
 /// the body joints' key), phase groups 0, 1, .. without a gap.
 std::string check_legs(const RobotDescription& r) {

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "core/legs.hpp"
+#include "core/vec3.hpp"
 
 namespace scarab {
 
@@ -40,7 +41,6 @@ struct HeldJoint {
   std::string model_joint;
 };
 
-using Vec3d = std::array<double, 3>;
 using Quatd = std::array<double, 4>;  // w, x, y, z
 
 enum class ShapeKind { Box, Sphere, Capsule, Cylinder };

@@ -32,12 +32,11 @@ constexpr std::uint8_t kIdleTemperatureC = 35;
 constexpr std::uint16_t kFirstWritableEeprom = 7;
 constexpr std::uint16_t kFirstRam = 64;
 constexpr std::uint16_t kFirstReadOnlyRam = 120;
-constexpr double kBitsPerByte = 10.0;        // start + 8 data + stop
 constexpr double kReturnDelayUnitUs = 2.0;   // Return Delay Time: 2 us per unit
 constexpr int kPollIntervalMs = 5;
 constexpr double kMicrosPerSecond = 1e6;
 /// An instruction's bytes beyond its prefix and parameters: INST and CRC.
-constexpr double kInstructionOverheadBytes = 3.0;
+constexpr long kInstructionOverheadBytes = 3;
 
 /// Seconds an instruction and its reply of `reply_bytes` take on a wire at
 /// `baud`, with the addressed servo's Return Delay Time.
@@ -47,10 +46,9 @@ double transaction_wire_time_s(BusEmulator& emulator, const protocol2::Packet& r
   if (const EmulatedServo* s = emulator.servo(request.id)) {
     return_delay_us = kReturnDelayUnitUs * s->get(xm430::kReturnDelayTime);
   }
-  const double request_bytes =
-      static_cast<double>(protocol2::kPrefixSize + request.params.size()) + kInstructionOverheadBytes;
-  return kBitsPerByte * (request_bytes + static_cast<double>(reply_bytes)) / static_cast<double>(baud) +
-         return_delay_us / kMicrosPerSecond;
+  const auto request_bytes =
+      static_cast<long>(protocol2::kPrefixSize + request.params.size()) + kInstructionOverheadBytes;
+  return wire_time_s(request_bytes + static_cast<long>(reply_bytes), baud) + return_delay_us / kMicrosPerSecond;
 }
 
 bool overlaps(std::uint16_t address, std::size_t length, const xm430::Entry& entry) {

@@ -10,8 +10,6 @@ namespace scarab::hw {
 namespace {
 
 using protocol2::Bytes;
-constexpr double kBitsPerByte = 10.0;
-constexpr double kMicrosPerSecond = 1e6;
 
 Bytes little_endian(std::uint32_t value, std::size_t size) {
   Bytes out;
@@ -23,10 +21,6 @@ std::string servo_text(std::uint8_t id) { return "servo " + std::to_string(id); 
 
 }  // namespace
 
-double wire_time_s(long bytes, long baud) {
-  return kBitsPerByte * static_cast<double>(bytes) / static_cast<double>(baud);
-}
-
 std::string model_name(std::uint16_t model) {
   return model == xm430::kModelXm430W350 ? "XM430-W350" : "model " + std::to_string(model);
 }
@@ -35,7 +29,7 @@ DynamixelBus::DynamixelBus(ByteLink& link, BusOptions options, Clock& clock)
     : link_(link), options_(std::move(options)), clock_(clock) {}
 
 double DynamixelBus::reply_deadline_s() {
-  return clock_.now_s() + static_cast<double>(options_.reply_timeout.count()) / kMicrosPerSecond;
+  return clock_.now_s() + std::chrono::duration<double>(options_.reply_timeout).count();
 }
 
 void DynamixelBus::note(const std::string& line) {
@@ -79,7 +73,7 @@ bool DynamixelBus::next_status(double deadline_s, protocol2::Packet& packet) {
     const double left_s = deadline_s - clock_.now_s();
     if (left_s <= 0.0) return false;
     // At least 1 us, so that every wait moves the clock on.
-    const std::chrono::microseconds left(static_cast<long>(std::ceil(left_s * kMicrosPerSecond)));
+    const auto left = std::chrono::ceil<std::chrono::microseconds>(std::chrono::duration<double>(left_s));
     const std::size_t n = link_.read(buffer, left);
     stats_.bytes_received += static_cast<long>(n);
     parser_.feed(std::span(buffer).first(n));

@@ -34,9 +34,6 @@ struct BusStats {
   long bytes_received = 0;
 };
 
-/// Seconds the bytes take on a wire at `baud` (8N1: 10 bits per byte).
-double wire_time_s(long bytes, long baud);
-
 struct PingInfo {
   std::uint8_t id = 0;
   std::uint16_t model = 0;

@@ -124,4 +124,9 @@ std::size_t SerialPort::read(std::span<std::uint8_t> out, std::chrono::microseco
 
 void SerialPort::discard_input() { tcflush(fd_, TCIFLUSH); }
 
+double wire_time_s(long bytes, long baud) {
+  constexpr double kBitsPerByte = 10.0;  // 8N1: start + 8 data + stop
+  return kBitsPerByte * static_cast<double>(bytes) / static_cast<double>(baud);
+}
+
 }  // namespace scarab::hw

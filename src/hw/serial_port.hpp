@@ -63,4 +63,7 @@ class SerialPort final : public ByteLink {
 /// remaining time). True if readable.
 bool wait_readable(int fd, std::chrono::microseconds timeout);
 
+/// Seconds the bytes take on a wire at `baud` (8N1: 10 bits per byte).
+double wire_time_s(long bytes, long baud);
+
 }  // namespace scarab::hw

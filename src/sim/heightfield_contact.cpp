@@ -6,6 +6,8 @@
 #include <mutex>
 #include <vector>
 
+#include "core/vec3.hpp"
+
 namespace scarab::sim {
 namespace {
 
@@ -16,14 +18,6 @@ constexpr double kSamePointM = 1e-9;
 /// A triangle is nearer than another only by more than this, m.
 constexpr double kNearerByM = 1e-12;
 
-Point3 sub(const Point3& a, const Point3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
-double dot(const Point3& a, const Point3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
-Point3 add_scaled(const Point3& a, const Point3& v, double s) {
-  return {a[0] + s * v[0], a[1] + s * v[1], a[2] + s * v[2]};
-}
-Point3 cross(const Point3& a, const Point3& b) {
-  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
-}
 
 using Triangle = std::array<Point3, 3>;
 

@@ -9,6 +9,8 @@
 #include <stdexcept>
 #include <vector>
 
+#include "core/vec3.hpp"
+
 namespace scarab::sim {
 namespace {
 
@@ -45,17 +47,8 @@ constexpr double kDrawnHeightM = 0.05;
 // Segments of a leg, for the pairs of robot geoms that can touch.
 constexpr int kBodySegment = 0, kCoxa = 1, kFemur = 2, kTibia = 3, kFoot = 4;
 
-using Vec = std::array<double, 3>;
+using Vec = Vec3d;
 using Quat = std::array<double, 4>;
-
-Vec add(const Vec& a, const Vec& b) { return {a[0] + b[0], a[1] + b[1], a[2] + b[2]}; }
-Vec sub(const Vec& a, const Vec& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
-Vec scale(const Vec& a, double s) { return {a[0] * s, a[1] * s, a[2] * s}; }
-double dot(const Vec& a, const Vec& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
-Vec cross(const Vec& a, const Vec& b) {
-  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
-}
-Vec unit(const Vec& a) { return scale(a, 1.0 / std::sqrt(dot(a, a))); }
 
 Quat normalized(const Quat& q) {
   const double n = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);

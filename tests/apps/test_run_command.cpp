@@ -16,14 +16,12 @@
 namespace {
 
 using scarab::testing::make_temp_dir;
+using scarab::testing::run_scarab;
 using scarab::testing::read_file;
 using scarab::testing::write_file;
 using scarab::testing::count_lines;
 using Result = scarab::testing::CommandResult;
 
-Result scarab_cmd(const std::string& args, const std::filesystem::path& dir) {
-  return scarab::testing::run_scarab(args, dir);
-}
 
 
 nlohmann::json without_wall_time(nlohmann::json j) {
@@ -34,7 +32,7 @@ nlohmann::json without_wall_time(nlohmann::json j) {
 TEST(RunCommand, WritesResultConfigAndTimeseriesAndReplays) {
   const auto dir = make_temp_dir();
   const auto a = dir / "a", b = dir / "b";
-  const Result r = scarab_cmd("run --seed 3 --set trial.time_limit_s=3 --out " + a.string(), dir);
+  const Result r = run_scarab("run --seed 3 --set trial.time_limit_s=3 --out " + a.string(), dir);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("condition: ball soft, terrain flat, legs FL, controller lcpg+roc, seed 3"),
             std::string::npos)
@@ -57,7 +55,7 @@ TEST(RunCommand, WritesResultConfigAndTimeseriesAndReplays) {
     EXPECT_NE(header.find(column), std::string::npos) << column;
   }
   // Replaying the saved configuration gives the same result.
-  const Result replay = scarab_cmd("run --scenario " + (a / "config.yaml").string() + " --out " + b.string(), dir);
+  const Result replay = run_scarab("run --scenario " + (a / "config.yaml").string() + " --out " + b.string(), dir);
   ASSERT_EQ(replay.exit_code, 0) << replay.err;
   EXPECT_EQ(without_wall_time(result), without_wall_time(nlohmann::json::parse(read_file(b / "result.json"))));
   EXPECT_EQ(read_file(a / "timeseries.csv"), read_file(b / "timeseries.csv"));
@@ -65,7 +63,7 @@ TEST(RunCommand, WritesResultConfigAndTimeseriesAndReplays) {
 
 TEST(RunCommand, ConditionOptionsReachTheResult) {
   const auto dir = make_temp_dir();
-  const Result r = scarab_cmd("run --ball rigid --terrain uneven --legs FL+SM --controller lcpg "
+  const Result r = run_scarab("run --ball rigid --terrain uneven --legs FL+SM --controller lcpg "
                               "--set trial.time_limit_s=1 --out " + (dir / "o").string(),
                               dir);
   ASSERT_EQ(r.exit_code, 0) << r.err;
@@ -79,7 +77,7 @@ TEST(RunCommand, ConditionOptionsReachTheResult) {
 
 TEST(RunCommand, TheWalkingTaskWalksWithoutABallAndSaysSo) {
   const auto dir = make_temp_dir();
-  const Result r = scarab_cmd("run --task walking --set trial.time_limit_s=1 --out " + (dir / "w").string(), dir);
+  const Result r = run_scarab("run --task walking --set trial.time_limit_s=1 --out " + (dir / "w").string(), dir);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("task:      walking, terrain flat, legs NL, controller lcpg, seed 1"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("body:      walked "), std::string::npos) << r.out;
@@ -88,12 +86,12 @@ TEST(RunCommand, TheWalkingTaskWalksWithoutABallAndSaysSo) {
   EXPECT_EQ(j["ball_mass_kg"], 0.0);
   // Its config.yaml replays it, and a scenario file read after --task keeps
   // its own values over the task's.
-  const Result replay = scarab_cmd("run --scenario " + (dir / "w" / "config.yaml").string() + " --out " +
+  const Result replay = run_scarab("run --scenario " + (dir / "w" / "config.yaml").string() + " --out " +
                                        (dir / "r").string(), dir);
   ASSERT_EQ(replay.exit_code, 0) << replay.err;
   EXPECT_EQ(without_wall_time(j), without_wall_time(nlohmann::json::parse(read_file(dir / "r" / "result.json"))));
   write_file(dir / "slower.yaml", "controller:\n  cpg: {modulatory_input: 0.02}\ntrial: {time_limit_s: 0.5}\n");
-  const Result over = scarab_cmd("run --task walking --scenario " + (dir / "slower.yaml").string() + " --out " +
+  const Result over = run_scarab("run --task walking --scenario " + (dir / "slower.yaml").string() + " --out " +
                                      (dir / "o").string(), dir);
   ASSERT_EQ(over.exit_code, 0) << over.err;
   const std::string config = read_file(dir / "o" / "config.yaml");
@@ -106,7 +104,7 @@ TEST(RunCommand, SaveModelWritesALoadableModel) {
   const auto dir = make_temp_dir();
   // Into the output directory before it exists (scarab creates that one).
   const auto model = dir / "o" / "model.xml";
-  const Result r = scarab_cmd("run --set trial.time_limit_s=0.2 --save-model " + model.string() +
+  const Result r = run_scarab("run --set trial.time_limit_s=0.2 --save-model " + model.string() +
                                   " --out " + (dir / "o").string(),
                               dir);
   ASSERT_EQ(r.exit_code, 0) << r.err;
@@ -135,7 +133,7 @@ TEST(RunCommand, SaveModelWritesALoadableModel) {
   }
   mj_deleteModel(saved);
   // A directory elsewhere that does not exist: one line, exit 2, as --video.
-  const Result missing = scarab_cmd("run --set trial.time_limit_s=0.2 --save-model " + (dir / "none" / "m.xml").string() +
+  const Result missing = run_scarab("run --set trial.time_limit_s=0.2 --save-model " + (dir / "none" / "m.xml").string() +
                                         " --out " + (dir / "o2").string(),
                                     dir);
   EXPECT_EQ(missing.exit_code, 2);
@@ -173,7 +171,7 @@ TEST(RunCommand, BadInputGivesOneLineAndExitCodeTwo) {
       {"run --out /proc/scarab_cannot_write", "/proc/scarab_cannot_write"},
   };
   for (const auto& c : cases) {
-    const Result r = scarab_cmd(c.args, dir);
+    const Result r = run_scarab(c.args, dir);
     EXPECT_EQ(r.exit_code, 2) << c.args << "\n" << r.err;
     EXPECT_EQ(count_lines(r.err), 1) << c.args << "\n" << r.err;
     EXPECT_NE(r.err.find(c.expected), std::string::npos) << c.args << "\n" << r.err;
@@ -187,9 +185,9 @@ namespace {
 TEST(RunCommand, ModelFileRunsTheSavedModelAndBadOnesAreReported) {
   const auto dir = make_temp_dir();
   const auto model = dir / "model.xml";
-  ASSERT_EQ(scarab_cmd("run --set trial.time_limit_s=1 --save-model " + model.string() + " --out " +
+  ASSERT_EQ(run_scarab("run --set trial.time_limit_s=1 --save-model " + model.string() + " --out " +
                            (dir / "a").string(), dir).exit_code, 0);
-  const Result r = scarab_cmd("run --set trial.time_limit_s=1 --set world.model_file=" + model.string() +
+  const Result r = run_scarab("run --set trial.time_limit_s=1 --set world.model_file=" + model.string() +
                                   " --out " + (dir / "b").string(), dir);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   // The saved file prints numbers with finite precision: close, not bit-equal.
@@ -198,7 +196,7 @@ TEST(RunCommand, ModelFileRunsTheSavedModelAndBadOnesAreReported) {
   EXPECT_NEAR(a["ball_distance_m"].get<double>(), b["ball_distance_m"].get<double>(), 1e-3);
   write_file(dir / "bad.xml", "<mujoco><worldbody><geom type='sphere'/></worldbody>\n");
   for (const std::string& file : {(dir / "missing.xml").string(), (dir / "bad.xml").string()}) {
-    const Result bad = scarab_cmd("run --set world.model_file=" + file + " --out " + (dir / "c").string(), dir);
+    const Result bad = run_scarab("run --set world.model_file=" + file + " --out " + (dir / "c").string(), dir);
     EXPECT_EQ(bad.exit_code, 2) << file;
     EXPECT_EQ(count_lines(bad.err), 1) << bad.err;
     EXPECT_NE(bad.err.find(file), std::string::npos) << bad.err;
@@ -211,7 +209,7 @@ namespace {
 
 TEST(StrokeCommand, PrintsAndWritesEveryLegForEveryJointKindAndRefusesBadInput) {
   const auto dir = make_temp_dir();
-  const Result r = scarab_cmd("stroke --ball rigid --json " + (dir / "s.json").string(), dir);
+  const Result r = run_scarab("stroke --ball rigid --json " + (dir / "s.json").string(), dir);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("kinematic stance stroke"), std::string::npos) << r.out;
   const auto j = nlohmann::json::parse(read_file(dir / "s.json"));
@@ -223,8 +221,8 @@ TEST(StrokeCommand, PrintsAndWritesEveryLegForEveryJointKindAndRefusesBadInput) 
   }
   // The two sides are mirror images (the posture noise aside).
   EXPECT_NEAR(j["all"]["L1"]["along_m"].get<double>(), j["all"]["R1"]["along_m"].get<double>(), 0.01);
-  EXPECT_EQ(scarab_cmd("stroke --set trial.initial_pitch_deg=nan", dir).exit_code, 2);
-  EXPECT_EQ(scarab_cmd("stroke --ball glass", dir).exit_code, 2);
+  EXPECT_EQ(run_scarab("stroke --set trial.initial_pitch_deg=nan", dir).exit_code, 2);
+  EXPECT_EQ(run_scarab("stroke --ball glass", dir).exit_code, 2);
 }
 
 }  // namespace

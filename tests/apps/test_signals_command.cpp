@@ -12,14 +12,12 @@
 namespace {
 
 using scarab::testing::make_temp_dir;
+using scarab::testing::run_scarab;
 using scarab::testing::read_file;
 using scarab::testing::write_file;
 using scarab::testing::count_lines;
 using scarab::testing::CommandResult;
 
-CommandResult scarab_cmd(const std::string& args, const std::filesystem::path& dir) {
-  return scarab::testing::run_scarab(args, dir);
-}
 
 
 std::vector<std::string> split(const std::string& line) {
@@ -32,7 +30,7 @@ std::vector<std::string> split(const std::string& line) {
 TEST(SignalsCommand, WritesOneRowPerStepWithNamedColumns) {
   const auto dir = make_temp_dir();
   const auto csv = (dir / "s.csv").string();
-  const CommandResult r = scarab_cmd("signals --steps 120 --roll -15 --pitch 3 --out " + csv, dir);
+  const CommandResult r = run_scarab("signals --steps 120 --roll -15 --pitch 3 --out " + csv, dir);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   std::stringstream in(read_file(csv));
   std::string header;
@@ -60,7 +58,7 @@ TEST(SignalsCommand, WritesOneRowPerStepWithNamedColumns) {
 TEST(SignalsCommand, SineProfileAndConfigFileAreAccepted) {
   const auto dir = make_temp_dir();
   write_file(dir / "c.yaml", "controller:\n  variant: lcpg\n");
-  const CommandResult r = scarab_cmd("signals --steps 30 --roll 20 --profile sine --profile-period-s 0.5 --controller-config " +
+  const CommandResult r = run_scarab("signals --steps 30 --roll 20 --profile sine --profile-period-s 0.5 --controller-config " +
                                   (dir / "c.yaml").string() + " --out " + (dir / "s.csv").string(),
                               dir);
   ASSERT_EQ(r.exit_code, 0) << r.err;
@@ -112,7 +110,7 @@ TEST(SignalsCommand, BadInputGivesOneLineAndExitCodeTwo) {
       {"launch", "launch"},
   };
   for (const auto& c : cases) {
-    const CommandResult r = scarab_cmd(c.args, dir);
+    const CommandResult r = run_scarab(c.args, dir);
     EXPECT_EQ(r.exit_code, 2) << c.args << "\n" << r.err;
     EXPECT_EQ(count_lines(r.err), 1) << c.args << "\n" << r.err;
     EXPECT_NE(r.err.find(c.expected), std::string::npos) << c.args << "\n" << r.err;

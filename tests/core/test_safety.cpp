@@ -260,7 +260,9 @@ TEST(ControlStep, AnActionActsThroughTheGuardAndOnlyInTheGait) {
     goal_before = g;
     for (std::size_t k = 0; k < legs.joint_count(); ++k) {
       ASSERT_LE(g[k] - before[k], max_step + 1e-12) << k << " at " << t;
-      if (t >= 3) ASSERT_EQ(g[k], legs.joints[k].max_rad) << k << " at " << t;
+      if (t >= 3) {
+        ASSERT_EQ(g[k], legs.joints[k].max_rad) << k << " at " << t;
+      }
     }
   }
   // Held (a silent IMU): the posture, whatever the action.

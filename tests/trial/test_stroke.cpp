@@ -234,7 +234,9 @@ TEST(RealizedStroke, EveryTrialReportsItPerLeg) {
     SCOPED_TRACE(std::string(name(leg)));
     // The front feet walk backward on the ground: a stroke of at least
     // 1 cm/s (7.1 and 7.4 cm/s on seed 1); a stroke reported as 0 fails.
-    if (supports[index(leg)] == sim::FootContact::Ground) EXPECT_GT(o.result.stance_speed_mps[index(leg)], 0.01);
+    if (supports[index(leg)] == sim::FootContact::Ground) {
+      EXPECT_GT(o.result.stance_speed_mps[index(leg)], 0.01);
+    }
     if (stance_steps[index(leg)] == 0) {
       EXPECT_EQ(o.result.stance_speed_mps[index(leg)], 0.0);
       EXPECT_EQ(o.result.slip_speed_mps[index(leg)], 0.0);

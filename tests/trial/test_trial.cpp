@@ -248,7 +248,9 @@ TEST(Trial, WallTrialsSucceedExactlyWhenTheRobotBecameParallelAfterTheBallMetThe
     }
     EXPECT_EQ(w.parallel_time_s.has_value(), w.parallel);
     EXPECT_EQ(w.parallel_by_hold_time_s.has_value(), w.parallel_by_hold);
-    if (w.parallel_time_s) EXPECT_GE(*w.parallel_time_s - *w.contact_time_s, s.trial.parallel_window_s - 0.02);
+    if (w.parallel_time_s) {
+      EXPECT_GE(*w.parallel_time_s - *w.contact_time_s, s.trial.parallel_window_s - 0.02);
+    }
     EXPECT_EQ(w.window_s, s.trial.parallel_window_s);
     EXPECT_EQ(w.hold_s, s.trial.parallel_hold_s);
     EXPECT_EQ(w.yaw_to_wall_trace_deg.size(), static_cast<std::size_t>(o.samples.size() + 29) / 30);
