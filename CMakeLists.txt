@@ -13,6 +13,20 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 
+# Unity build: a target's sources compiled SCARAB_UNITY_BATCH files at a
+# time, so that the heavy headers (CLI11, nlohmann/json, yaml-cpp,
+# GoogleTest) are parsed, and their inline code generated, once a batch
+# rather than once a file: a clean build on 2 cores took 3 min 1 s against
+# 5 min 15 s file by file (2026-12-18). -DSCARAB_UNITY_BUILD=OFF builds
+# file by file, which shows a file that does not include what it uses.
+option(SCARAB_UNITY_BUILD "Compile each target's sources in batches" ON)
+set(SCARAB_UNITY_BATCH 4 CACHE STRING "Source files per unity batch")
+function(scarab_unity)
+  if(SCARAB_UNITY_BUILD)
+    set_target_properties(${ARGV} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE ${SCARAB_UNITY_BATCH})
+  endif()
+endfunction()
+
 # `make sanitize`: everything built and tested with AddressSanitizer and
 # UndefinedBehaviorSanitizer. `make fuzz`: clang's libFuzzer on the packet
 # parser (coverage instrumentation everywhere, the fuzzer's main in
@@ -114,6 +128,8 @@ target_link_libraries(scarab_batch PUBLIC scarab_analysis scarab_trial scarab_hw
 # The robot path: a session on the real robot and hardware in the loop.
 add_library(scarab_robot src/robot/robot_session.cpp src/robot/hil_bridge.cpp)
 target_link_libraries(scarab_robot PUBLIC scarab_trial scarab_hw scarab_runtime)
+scarab_unity(scarab_core scarab_config scarab_sim scarab_runtime scarab_hw scarab_trial scarab_analysis scarab_batch
+  scarab_robot)
 # Everything above, for the command and the tests that need it all.
 add_library(scarab_experiments INTERFACE)
 target_link_libraries(scarab_experiments INTERFACE scarab_trial scarab_analysis scarab_batch scarab_robot)
@@ -135,6 +151,7 @@ target_compile_definitions(scarab PRIVATE SCARAB_SCRIPTS_DIR="${CMAKE_SOURCE_DIR
   SCARAB_CONFIGS_DIR="${CMAKE_SOURCE_DIR}/configs")
 target_include_directories(scarab PRIVATE ${CMAKE_SOURCE_DIR})
 target_link_libraries(scarab PRIVATE scarab_experiments scarab_reports CLI11::CLI11)
+scarab_unity(scarab)
 if(MPI_CXX_FOUND)
   target_link_libraries(scarab PRIVATE MPI::MPI_CXX)
 endif()
@@ -159,6 +176,7 @@ endif()
 function(scarab_test name)
   cmake_parse_arguments(T "" "" "LIBS;SOURCES" ${ARGN})
   add_executable(${name} ${T_SOURCES})
+  scarab_unity(${name})
   target_include_directories(${name} PRIVATE ${CMAKE_SOURCE_DIR}/tests)
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE
@@ -230,6 +248,7 @@ if(SCARAB_PYTHON AND NOT SCARAB_SANITIZE)
   pybind11_add_module(scarab_python NO_EXTRAS apps/python/scarab_module.cpp apps/python/py_scenario.cpp
     apps/python/py_trial.cpp apps/python/py_sweep.cpp apps/python/py_robot.cpp)
   set_target_properties(scarab_python PROPERTIES OUTPUT_NAME _scarab LIBRARY_OUTPUT_DIRECTORY ${SCARAB_PYTHON_PACKAGE})
+  scarab_unity(scarab_python)
   target_link_libraries(scarab_python PRIVATE scarab_trial scarab_batch scarab_robot scarab_reports)
   file(GLOB SCARAB_PYTHON_FILES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/apps/python/scarab/*.py)
   foreach(python_file ${SCARAB_PYTHON_FILES})
