@@ -17,8 +17,9 @@ Per trial it prints:
   the middle and hind feet's load on the ball, N (means over the trial;
   vertical components, negative where a foot bears on the ball's lower
   half);
-- per role of the legs on the ball (middle, hind): the share of steps a
-  foot of that role touches the ball, and the median over those steps of
+- per role of the legs on the ball (middle, hind; NaN for a role the
+  robot has no legs of): the share of steps a foot of that role touches
+  the ball, and the median over those steps of
   the foot centre's angle from the ball's top, degrees (0: on top, 90: at
   its equator, above 90: on its lower half), and the median over that
   role's feet on the ball at the gait's first step of that angle then
@@ -80,11 +81,16 @@ def measure(trial, gravity_mps2):
         "one_front": float(np.mean(fronts_down == 1)),
         "no_front": float(np.mean(fronts_down == 0)),
         "front_weight_share": float(sum(series(f"ground_load_n.{leg}") for leg in roles["front"]).mean() / weight_n),
-        "on_ball_n": float(sum(series(f"ball_load_n.{leg}") for role in BALL_ROLES for leg in roles[role]).mean()),
+        "on_ball_n": float(np.mean(sum((series(f"ball_load_n.{leg}") for role in BALL_ROLES
+                                        for leg in roles.get(role, [])), np.zeros(len(series("time_s")))))),
     }
     for role in BALL_ROLES:
-        on = [contact[leg] == code["ball"] for leg in roles[role]]
-        angle = [angle_from_top_deg(series, leg) for leg in roles[role]]
+        legs = roles.get(role, [])  # a robot may have no legs of a role (the quadruped: no middle legs)
+        if not legs:
+            row[f"{role}_on_ball"] = row[f"{role}_start_deg"] = row[f"{role}_angle_deg"] = math.nan
+            continue
+        on = [contact[leg] == code["ball"] for leg in legs]
+        angle = [angle_from_top_deg(series, leg) for leg in legs]
         during = np.concatenate([a[mask] for a, mask in zip(angle, on)])
         at_start = np.array([a[0] for a, mask in zip(angle, on) if mask[0]])
         row[f"{role}_on_ball"] = float(np.mean(on))
@@ -106,12 +112,18 @@ def print_table(rows, out):
         print(" ".join(fmt.format(row[name]) for name, fmt in COLUMNS), file=out)
 
 
+def median_of(rows, name):
+    """The median over the trials that have the figure (NaN if none has)."""
+    values = [r[name] for r in rows if not math.isnan(r[name])]
+    return float(np.median(values)) if values else math.nan
+
+
 def print_summary(rows, out):
     kinds = {}
     for row in rows:
         kinds[row["how"]] = kinds.get(row["how"], 0) + 1
     print(f"{len(rows)} trials: " + ", ".join(f"{n} {kind}" for kind, n in sorted(kinds.items())), file=out)
-    medians = ", ".join(f"{name} {np.nanmedian([r[name] for r in rows]):.2f}" for name, _ in MEASURED)
+    medians = ", ".join(f"{name} {median_of(rows, name):.2f}" for name, _ in MEASURED)
     print(f"medians: {medians}", file=out)
 
 

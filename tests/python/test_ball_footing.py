@@ -20,8 +20,9 @@ R = 0.3  # m: the made-up ball's radius, its centre at (0, 0, R)
 
 class MadeUpTrial:
     """Four control steps of a six-legged robot of 1 kg: the front feet on
-    the ground in turn, L2 on the ball's top and R2 at its equator, L3 at
-    45 degrees from the top all along, R3 never on the ball."""
+    the ground in turn, L2 on the ball's top and R2 at its equator, L3 on
+    it all along at 45, 30, 45 and 60 degrees from the top, R3 never on
+    the ball."""
 
     record = {"seed": 7, "failure": None, "duration_s": 4.0, "robot_mass_kg": 1.0,
               "legs": [{"name": n, "role": r} for n, r in
@@ -33,10 +34,13 @@ class MadeUpTrial:
         "contact.L3": [B, B, B, B], "contact.R3": [N, N, N, N],
         "ground_load_n.L1": [10, 10, 0, 0], "ground_load_n.R1": [10, 0, 0, 10],
         "ball_load_n.L2": [1, 1, 1, 1],
+        "time_s": [0.0, 0.017, 0.033, 0.05],
         "ball_x": [0] * 4, "ball_y": [0] * 4, "ball_z": [R] * 4,
         "foot_x.L2": [0] * 4, "foot_z.L2": [2 * R] * 4,
         "foot_x.R2": [R] * 4, "foot_z.R2": [R] * 4,
-        "foot_x.L3": [R * math.sin(math.pi / 4)] * 4, "foot_z.L3": [R + R * math.cos(math.pi / 4)] * 4,
+        # L3 at 45 degrees from the top, then 30, 45 and 60 (the start: 45).
+        "foot_x.L3": [R * math.sin(math.radians(a)) for a in (45, 30, 45, 60)],
+        "foot_z.L3": [R + R * math.cos(math.radians(a)) for a in (45, 30, 45, 60)],
     }
 
     def series(self, name):
@@ -59,7 +63,7 @@ def test_every_figure_of_a_made_up_trial():
     assert row["middle_on_ball"] == pytest.approx(3 / 8) and row["middle_angle_deg"] == pytest.approx(0.0)
     # At the first step both middle feet are on it, at 0 and 90: the median 45.
     assert row["middle_start_deg"] == pytest.approx(45.0) and row["hind_start_deg"] == pytest.approx(45.0)
-    # Hind: 4 of 8, every one at 45 degrees.
+    # Hind: 4 of 8, at 45, 30, 45 and 60 degrees: the median 45.
     assert row["hind_on_ball"] == pytest.approx(0.5) and row["hind_angle_deg"] == pytest.approx(45.0)
 
 
@@ -73,13 +77,27 @@ def test_a_role_never_on_the_ball_has_no_angle():
 def test_a_real_trial_agrees_with_its_record():
     scenario = ball_footing.scenario_of(ball_footing.parse(["--set", "trial.time_limit_s=1"]))
     trial = scarab.run(scenario, seed=1001)
+    record = trial.record
     row = ball_footing.measure(trial, scenario["world.gravity_mps2"])
-    assert row["seed"] == 1001 and row["end_s"] == trial.record["duration_s"]
-    assert 0.0 <= row["one_front"] + row["no_front"] <= 1.0
-    assert 0.0 < row["front_weight_share"] < 1.5
+    assert row["seed"] == 1001 and row["end_s"] == record["duration_s"]
+    # The loads are the record's means over the same steps (measures.cpp).
+    by_role = ball_footing.legs_by_role(record)
+    on_ball = sum(record["ball_load_n"][leg] for role in ("middle", "hind") for leg in by_role[role])
+    assert row["on_ball_n"] == pytest.approx(on_ball, abs=1e-9)
+    front = sum(record["ground_load_n"][leg] for leg in by_role["front"])
+    assert row["front_weight_share"] == pytest.approx(front / (record["robot_mass_kg"] * scenario["world.gravity_mps2"]), abs=1e-9)
+    # On seed 1001 the middle and hind feet touch the ball on its side (60-90 degrees from the top).
     for role in ("middle", "hind"):
         assert 0.0 < row[f"{role}_on_ball"] <= 1.0
-        assert 0.0 <= row[f"{role}_angle_deg"] <= 180.0
+        assert 60.0 < row[f"{role}_angle_deg"] < 90.0
+
+
+def test_a_robot_without_middle_legs_has_no_middle_figures():
+    scenario = ball_footing.scenario_of(ball_footing.parse(
+        ["--robot", os.path.join(SOURCE, "configs", "robots", "alpha-quadruped.yaml"), "--set", "trial.time_limit_s=0.5"]))
+    row = ball_footing.measure(scarab.run(scenario, seed=1001), scenario["world.gravity_mps2"])
+    assert all(math.isnan(row[f"middle_{k}"]) for k in ("on_ball", "start_deg", "angle_deg"))
+    assert not math.isnan(row["hind_on_ball"])
 
 
 def test_bad_input_is_refused_in_one_line(capsys):
