@@ -16,8 +16,8 @@ add_compile_options(-Wall -Wextra -Wpedantic)
 # Unity build: a target's sources compiled SCARAB_UNITY_BATCH files at a
 # time, so that the heavy headers (CLI11, nlohmann/json, yaml-cpp,
 # GoogleTest) are parsed, and their inline code generated, once a batch
-# rather than once a file: a clean build on 2 cores took 3 min 1 s against
-# 5 min 15 s file by file (2026-12-18). -DSCARAB_UNITY_BUILD=OFF builds
+# rather than once a file: a clean build on 2 cores took 2 min 58 s against
+# 4 min 7 s file by file (2026-12-18). -DSCARAB_UNITY_BUILD=OFF builds
 # file by file, which shows a file that does not include what it uses.
 option(SCARAB_UNITY_BUILD "Compile each target's sources in batches" ON)
 set(SCARAB_UNITY_BATCH 4 CACHE STRING "Source files per unity batch")
@@ -225,7 +225,7 @@ add_dependencies(test_media scarab)
 add_dependencies(test_sweep scarab)
 # The Python package `scarab` (pybind11: Debian's pybind11-dev) in
 # build/python/scarab: the extension _scarab and the package's Python files
-# (apps/python/scarab). Built where pybind11 is found, not under the
+# (apps/python/scarab). Built unless SCARAB_PYTHON is OFF, and not under the
 # sanitizers (a sanitized module would need the sanitizer preloaded into
 # python3). Its tests (tests/python, python3-pytest) run through CTest.
 # `make install-python` (cmake --install build --component python) puts it

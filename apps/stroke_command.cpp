@@ -47,7 +47,7 @@ void print_strokes(const experiments::StrokeReport& report) {
 /// {"all": {"L1": {"along_m", "normal_m", "speed_mps", "clearance_m"}, ...}, "BC", "CF", "FT": the same,
 /// "posture": {"contact", "normal_force_n": per leg, "body_on_ball", "pitch_deg", "front_load_share", "ball_drift_m",
 /// "statics": {"com_from_ball_contact_m", "front_feet_from_ball_contact_m", "front_share"}}}
-void write_json(const experiments::StrokeReport& report, const std::string& path) {
+void write_stroke_json(const experiments::StrokeReport& report, const std::string& path) {
   const experiments::StrokeTable& rows = report.strokes;
   static constexpr std::array<const char*, std::tuple_size_v<experiments::StrokeTable>> kRowNames = {
       "all", "BC", "CF", "FT"};
@@ -97,7 +97,7 @@ Command add_stroke_command(CLI::App& app) {
             }
             const auto report = experiments::measure_stance_strokes(scenario);
             print_strokes(report);
-            if (!o->json.empty()) write_json(report, o->json);
+            if (!o->json.empty()) write_stroke_json(report, o->json);
             return 0;
           }};
 }

@@ -21,7 +21,8 @@
 namespace scarab::experiments {
 namespace {
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+/// What the robot cannot measure (the ball, the body's position, the loads).
+constexpr double kNotMeasured = std::numeric_limits<double>::quiet_NaN();
 
 /// Thrown inside the session when a second stop request asks for torque off.
 struct EmergencyStop {};
@@ -207,21 +208,21 @@ void RobotSession::hold_after_fault() {
 void RobotSession::log_sample(const PlantReading& reading, const JointArray& goals) {
   TrialSample s{};
   s.time_s = clock_.now_s() - start_s_;
-  s.ball = {kNaN, kNaN, kNaN};
-  s.ball_quat = {kNaN, kNaN, kNaN, kNaN};
-  s.body = {kNaN, kNaN, kNaN};
+  s.ball = {kNotMeasured, kNotMeasured, kNotMeasured};
+  s.ball_quat = {kNotMeasured, kNotMeasured, kNotMeasured, kNotMeasured};
+  s.body = {kNotMeasured, kNotMeasured, kNotMeasured};
   map_imu(options_.controller.imu, reading.imu.roll_deg, reading.imu.pitch_deg, s.roll_deg, s.pitch_deg);
-  s.yaw_deg = kNaN;
+  s.yaw_deg = kNotMeasured;
   s.joint_angles = reading.joint_angles_rad;
   s.targets = goals;
   s.contacts.fill(sim::FootContact::None);
   record_controller(s, loop_.control().controller());
-  s.foot_normal_force_n.fill(kNaN);
-  s.ball_load_n.fill(kNaN);
-  s.ground_load_n.fill(kNaN);
-  s.feet.fill({kNaN, kNaN, kNaN});
-  s.ball_distance_m = kNaN;
-  s.body_distance_m = kNaN;
+  s.foot_normal_force_n.fill(kNotMeasured);
+  s.ball_load_n.fill(kNotMeasured);
+  s.ground_load_n.fill(kNotMeasured);
+  s.feet.fill({kNotMeasured, kNotMeasured, kNotMeasured});
+  s.ball_distance_m = kNotMeasured;
+  s.body_distance_m = kNotMeasured;
   if (!options_.log_dir.empty()) samples_.push_back(s);
 }
 
@@ -235,15 +236,15 @@ void RobotSession::write_log(const RobotRunReport& report) const {
   outcome.samples = samples_;
   TrialResult& r = outcome.result;
   r.duration_s = samples_.empty() ? 0.0 : samples_.back().time_s;
-  r.ball_distance_m = kNaN;
-  r.body_distance_m = kNaN;
-  r.stance_speed_mps.fill(kNaN);  // the robot senses no foot positions
-  r.slip_speed_mps.fill(kNaN);
-  r.loads.ball_load_n.fill(kNaN);  // nor the feet's forces
-  r.loads.ground_load_n.fill(kNaN);
-  r.loads.body_on_ball_share = kNaN;
-  r.loads.support_load_in_swing_n.fill(kNaN);
-  r.loads.support_load_in_stance_n.fill(kNaN);
+  r.ball_distance_m = kNotMeasured;
+  r.body_distance_m = kNotMeasured;
+  r.stance_speed_mps.fill(kNotMeasured);  // the robot senses no foot positions
+  r.slip_speed_mps.fill(kNotMeasured);
+  r.loads.ball_load_n.fill(kNotMeasured);  // nor the feet's forces
+  r.loads.ground_load_n.fill(kNotMeasured);
+  r.loads.body_on_ball_share = kNotMeasured;
+  r.loads.support_load_in_swing_n.fill(kNotMeasured);
+  r.loads.support_load_in_stance_n.fill(kNotMeasured);
   r.orientation = orientation_histogram(samples_);
   r.failure = report.imu_lost ? Failure::ImuLost : Failure::None;
   // The robot runs no task monitor: only its IMU fault is one; otherwise
@@ -251,7 +252,7 @@ void RobotSession::write_log(const RobotRunReport& report) const {
   r.ended_by = report.imu_lost ? TrialEnd::ImuLost : TrialEnd::Running;
   r.failure_detail = report.reason;
   // Nor does it sense what the failure signals measure against the ball.
-  r.failure_signals.ball_legs_on_ground_share = r.failure_signals.ball_legs_on_ball_share = kNaN;
+  r.failure_signals.ball_legs_on_ground_share = r.failure_signals.ball_legs_on_ball_share = kNotMeasured;
   r.pitch_reference_deg = loop_.pitch_reference_deg();
   r.imu_hold_steps = report.imu_hold_steps;
   GaitCounter counter;

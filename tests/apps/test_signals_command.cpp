@@ -63,7 +63,7 @@ TEST(SignalsCommand, SineProfileAndConfigFileAreAccepted) {
                               dir);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   // The roll follows 20 sin(2 pi t / 0.5 s) over one whole period (as
-  // written: 8 significant digits), and the
+  // written: 9 significant digits), and the
   // file's LCPG has no ROC: m_L and m_R stay 0 (the default LCPG+ROC
   // drives m_R to 2.8 on this profile).
   std::stringstream in(read_file((dir / "s.csv").string()));
@@ -71,11 +71,10 @@ TEST(SignalsCommand, SineProfileAndConfigFileAreAccepted) {
   std::getline(in, header);
   const auto cols = split(header);
   const auto column = [&](const char* name) {
-    const auto at = std::find(cols.begin(), cols.end(), name);
-    EXPECT_NE(at, cols.end()) << name;
-    return static_cast<std::size_t>(at - cols.begin());
+    return static_cast<std::size_t>(std::find(cols.begin(), cols.end(), name) - cols.begin());
   };
   const std::size_t step = column("step"), roll = column("roll_deg"), m_l = column("m_L"), m_r = column("m_R");
+  ASSERT_LT(std::max({step, roll, m_l, m_r}), cols.size());  // every column there
   double lowest = 0.0, highest = 0.0;
   int rows = 0;
   for (std::string line; std::getline(in, line); ++rows) {

@@ -253,13 +253,14 @@ TEST(ControlStep, AnActionActsThroughTheGuardAndOnlyInTheGait) {
     const std::size_t cf = joint_index(Leg::L1, Joint::CF);
     EXPECT_NEAR(o[cf], std::min(q[cf] + 0.1, legs.joints[cf].max_rad), 1e-12) << t;
     EXPECT_EQ(o[joint_index(Leg::R1, Joint::CF)], q[joint_index(Leg::R1, Joint::CF)]) << t;
-    // Goals of 10 rad: each joint climbs to its upper limit at the rate
-    // limit (no range is wider than 3 steps of it) and stays there.
+    // Goals of 10 rad: each joint climbs to its upper limit by the rate
+    // limit a step and stays there (from the posture no upper limit is
+    // more than 3 steps away).
     const JointArray before = goal_before;
     const JointArray& g = goals.step(reading);
     goal_before = g;
     for (std::size_t k = 0; k < legs.joint_count(); ++k) {
-      ASSERT_LE(g[k] - before[k], max_step + 1e-12) << k << " at " << t;
+      ASSERT_NEAR(g[k], std::min(before[k] + max_step, legs.joints[k].max_rad), 1e-12) << k << " at " << t;
       if (t >= 3) {
         ASSERT_EQ(g[k], legs.joints[k].max_rad) << k << " at " << t;
       }

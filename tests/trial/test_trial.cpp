@@ -241,7 +241,9 @@ TEST(Trial, WallTrialsSucceedExactlyWhenTheRobotBecameParallelAfterTheBallMetThe
     ASSERT_TRUE(w.last_window_mean_deg.has_value());
     ASSERT_TRUE(w.last_window_spread_deg.has_value());
     // The verdict is the rule's: a trial that never turned parallel fails,
-    // and its last window is outside the tolerance or too spread.
+    // and its last window is outside the tolerance or too spread. (No
+    // trial of this model turns parallel; the WallMonitor tests cover a
+    // heading that does.)
     EXPECT_EQ(o.result.success, w.parallel);
     if (!w.parallel) {
       EXPECT_TRUE(std::abs(*w.last_window_mean_deg) > w.tolerance_deg || *w.last_window_spread_deg > w.max_spread_deg);
