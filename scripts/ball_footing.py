@@ -24,10 +24,17 @@ Per trial it prints:
   its equator, above 90: on its lower half), and the median over that
   role's feet on the ball at the gait's first step of that angle then
   (where the placement put them).
-Then the medians over the trials. The figures and their reading:
+Then the medians over the trials.
+
+With --grid KEYS=V1,V2,... (repeatable) it runs every combination of the
+axes' values, each over the seeds, and prints one line per variant: its
+settings, its trials' failures and the medians. KEYS is one scenario
+field, or several joined by "+" that take the same value (e.g. the middle
+and the hind legs' CF bias alike). The figures and their reading:
 docs/notes/lab-alpha-calibration.md ("a ball that the robot cannot push
 away").
 """
+import itertools
 import math
 import sys
 
@@ -119,12 +126,47 @@ def median_of(rows, name):
 
 
 def print_summary(rows, out):
+    counts, medians = summary_text(rows).split("; ")
+    print(f"{len(rows)} trials: {counts}", file=out)
+    print(medians, file=out)
+
+
+def grid_axis(text):
+    """--grid KEYS=V1,V2,...: (the keys, the values as text)."""
+    keys, equals, values = text.partition("=")
+    if not equals or not keys or not values:
+        raise ValueError(f"--grid {text}: expected KEY[+KEY...]=V1,V2,...")
+    return keys.split("+"), values.split(",")
+
+
+def variants(axes):
+    """Every combination of the axes' values: a list of (label, [KEY=VALUE, ...])."""
+    combos = []
+    for values in itertools.product(*(v for _, v in axes)):
+        settings = [f"{key}={value}" for (keys, _), value in zip(axes, values) for key in keys]
+        label = " ".join(f"{'+'.join(keys)}={value}" for (keys, _), value in zip(axes, values))
+        combos.append((label, settings))
+    return combos
+
+
+def summary_text(rows):
+    """The failures and the medians of one variant's trials, one line."""
     kinds = {}
     for row in rows:
         kinds[row["how"]] = kinds.get(row["how"], 0) + 1
-    print(f"{len(rows)} trials: " + ", ".join(f"{n} {kind}" for kind, n in sorted(kinds.items())), file=out)
+    counts = ", ".join(f"{n} {kind}" for kind, n in sorted(kinds.items()))
     medians = ", ".join(f"{name} {median_of(rows, name):.2f}" for name, _ in MEASURED)
-    print(f"medians: {medians}", file=out)
+    return f"{counts}; medians: {medians}"
+
+
+def run_grid(args, out):
+    axes = [grid_axis(text) for text in args.grid]
+    for label, settings in variants(axes):
+        scenario = scenario_of(args)
+        apply_settings(scenario, settings)
+        g = scenario["world.gravity_mps2"]
+        rows = [measure(scarab.run(scenario, seed=seed), g) for seed in args.seeds]
+        print(f"{label}: {summary_text(rows)}", file=out, flush=True)
 
 
 def parse(argv=None):
@@ -135,12 +177,17 @@ def parse(argv=None):
     parser.add_argument("--controller", default="lcpg+roc")
     parser.add_argument("--seeds", type=seed_range, default=seed_range("1001-1020"))
     add_scenario_arguments(parser)
+    parser.add_argument("--grid", action="append", default=[], metavar="KEYS=V1,V2,...",
+                        help="an axis of a grid of variants (repeatable); KEYS: fields joined by +, set alike")
     return parser.parse_args(argv)
 
 
 def main(argv=None):
     args = parse(argv)
     try:
+        if args.grid:
+            run_grid(args, sys.stdout)
+            return 0
         scenario = scenario_of(args)
         g = scenario["world.gravity_mps2"]
         rows = [measure(scarab.run(scenario, seed=seed), g) for seed in args.seeds]

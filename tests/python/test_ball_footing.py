@@ -104,3 +104,26 @@ def test_bad_input_is_refused_in_one_line(capsys):
     assert ball_footing.main(["--seeds", "1-2", "--set", "trial.no_such_field=1"]) == 2
     err = capsys.readouterr().err
     assert err.startswith("ball_footing: ") and err.count("\n") == 1
+
+
+def test_a_grid_is_every_combination_and_joined_keys_take_one_value():
+    axes = [ball_footing.grid_axis("a.x+b.x=1,2"), ball_footing.grid_axis("c=5,6,7")]
+    combos = ball_footing.variants(axes)
+    assert len(combos) == 6
+    assert combos[0] == ("a.x+b.x=1 c=5", ["a.x=1", "b.x=1", "c=5"])
+    assert combos[-1] == ("a.x+b.x=2 c=7", ["a.x=2", "b.x=2", "c=7"])
+
+
+def test_a_grid_runs_each_variant_over_the_seeds(capsys):
+    argv = ["--seeds", "1001", "--set", "trial.time_limit_s=0.1", "--grid", "trial.initial_pitch_deg=47,50"]
+    assert ball_footing.main(argv) == 0
+    lines = capsys.readouterr().out.splitlines()
+    assert [line.split(":")[0] for line in lines] == ["trial.initial_pitch_deg=47", "trial.initial_pitch_deg=50"]
+    assert all("1 " in line.split(";")[0] and "medians: end_s" in line for line in lines)
+
+
+@pytest.mark.parametrize("grid", ["nothing", "=1,2", "trial.initial_pitch_deg=", "trial.no_such_field=1"])
+def test_a_bad_grid_is_refused_in_one_line(grid, capsys):
+    assert ball_footing.main(["--seeds", "1", "--grid", grid]) == 2
+    err = capsys.readouterr().err
+    assert err.startswith("ball_footing: ") and err.count("\n") == 1
