@@ -42,19 +42,9 @@ import numpy as np
 
 import scarab
 from one_line_parser import OneLineParser, seed_range
-from scenario_args import add_scenario_arguments, apply_settings, refuse, robot_scenario
+from scenario_args import add_condition_arguments, add_scenario_arguments, apply_settings, condition_scenario, refuse
 
 BALL_ROLES = ("middle", "hind")
-
-
-def scenario_of(args):
-    s = robot_scenario(args.robot)
-    s.world.ball = args.ball
-    s.world.legs = args.legs
-    s.world.terrain = args.terrain
-    s.controller.variant = args.controller
-    apply_settings(s, args.set)
-    return s
 
 
 def legs_by_role(record):
@@ -162,7 +152,7 @@ def summary_text(rows):
 def run_grid(args, out):
     axes = [grid_axis(text) for text in args.grid]
     for label, settings in variants(axes):
-        scenario = scenario_of(args)
+        scenario = condition_scenario(args)
         apply_settings(scenario, settings)
         g = scenario["world.gravity_mps2"]
         rows = [measure(scarab.run(scenario, seed=seed), g) for seed in args.seeds]
@@ -171,10 +161,7 @@ def run_grid(args, out):
 
 def parse(argv=None):
     parser = OneLineParser("ball_footing", description=__doc__.split("\n\n")[0])
-    parser.add_argument("--ball", default="soft")
-    parser.add_argument("--legs", default="FL")
-    parser.add_argument("--terrain", default="flat")
-    parser.add_argument("--controller", default="lcpg+roc")
+    add_condition_arguments(parser, ball="soft", legs="FL")
     parser.add_argument("--seeds", type=seed_range, default=seed_range("1001-1020"))
     add_scenario_arguments(parser)
     parser.add_argument("--grid", action="append", default=[], metavar="KEYS=V1,V2,...",
@@ -188,7 +175,7 @@ def main(argv=None):
         if args.grid:
             run_grid(args, sys.stdout)
             return 0
-        scenario = scenario_of(args)
+        scenario = condition_scenario(args)
         g = scenario["world.gravity_mps2"]
         rows = [measure(scarab.run(scenario, seed=seed), g) for seed in args.seeds]
     except (ValueError, TypeError) as error:  # scarab.ConfigError is a ValueError; a seed out of range too

@@ -1,7 +1,7 @@
-"""What the analysis scripts (sideways_falls.py, joint_convention.py) share
-on their command lines: the scenario they start from with its `--set
-KEY=VALUE`s, refused in one line with exit 2 (their parser is
-one_line_parser.OneLineParser)."""
+"""What the analysis scripts (sideways_falls.py, joint_convention.py,
+ball_footing.py) share on their command lines: the condition and the
+scenario they start from with its `--set KEY=VALUE`s, refused in one line
+with exit 2 (their parser is one_line_parser.OneLineParser)."""
 import sys
 
 import scarab
@@ -16,6 +16,26 @@ def add_scenario_arguments(parser):
     parser.add_argument("--robot", help="a robot file instead of ALPHA's (configs/robots/alpha.yaml)")
     parser.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
                         help="any scenario field, as `scarab run --set` takes it (repeatable)")
+
+
+def add_condition_arguments(parser, ball, legs, terrain="flat", controller="lcpg+roc"):
+    """--ball, --legs, --terrain, --controller: one condition of the paper, with these defaults."""
+    parser.add_argument("--ball", default=ball)
+    parser.add_argument("--legs", default=legs)
+    parser.add_argument("--terrain", default=terrain)
+    parser.add_argument("--controller", default=controller)
+
+
+def condition_scenario(args):
+    """The scenario of the condition the arguments name (add_condition_arguments),
+    on --robot's file, with --set's assignments."""
+    s = robot_scenario(args.robot)
+    s.world.ball = args.ball
+    s.world.legs = args.legs
+    s.world.terrain = args.terrain
+    s.controller.variant = args.controller
+    apply_settings(s, args.set)
+    return s
 
 
 def robot_scenario(robot):

@@ -40,7 +40,7 @@ import numpy as np
 
 import scarab
 from one_line_parser import OneLineParser, seed_range
-from scenario_args import add_scenario_arguments, apply_settings, refuse, robot_scenario
+from scenario_args import add_condition_arguments, add_scenario_arguments, condition_scenario, refuse
 
 STRETCH_TAIL_S = 0.3  # s: the end of the trial over which the stretch's saturation is measured
 FIRST_GAIT_S = 1.0  # s: the start of the gait over which the roll's swing is measured
@@ -48,12 +48,7 @@ AT_LIMIT_RAD = 1e-3  # rad: a goal this close to the limit counts as at the limi
 
 
 def scenario_of(args):
-    s = robot_scenario(args.robot)
-    s.world.ball = args.ball
-    s.world.legs = args.legs
-    s.world.terrain = args.terrain
-    s.controller.variant = args.controller
-    apply_settings(s, args.set)
+    s = condition_scenario(args)
     if args.swap_start:
         for leg in s.leg_specs:
             group = getattr(s.robot.legs, leg["name"])
@@ -167,10 +162,7 @@ def print_summary(rows, out):
 
 def parse(argv=None):
     parser = OneLineParser("sideways_falls", description=__doc__.split("\n\n")[0])
-    parser.add_argument("--ball", default="rigid")
-    parser.add_argument("--legs", default="FL+SM")
-    parser.add_argument("--terrain", default="flat")
-    parser.add_argument("--controller", default="lcpg+roc")
+    add_condition_arguments(parser, ball="rigid", legs="FL+SM")
     parser.add_argument("--seeds", type=seed_range, default=seed_range("1001-1020"))
     add_scenario_arguments(parser)
     parser.add_argument("--swap-start", action="store_true", help="the other tripod starts first (diagnostic)")

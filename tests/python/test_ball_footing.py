@@ -75,7 +75,7 @@ def test_a_role_never_on_the_ball_has_no_angle():
 
 
 def test_a_real_trial_agrees_with_its_record():
-    scenario = ball_footing.scenario_of(ball_footing.parse(["--set", "trial.time_limit_s=1"]))
+    scenario = ball_footing.condition_scenario(ball_footing.parse(["--set", "trial.time_limit_s=1"]))
     trial = scarab.run(scenario, seed=1001)
     record = trial.record
     row = ball_footing.measure(trial, scenario["world.gravity_mps2"])
@@ -93,7 +93,7 @@ def test_a_real_trial_agrees_with_its_record():
 
 
 def test_a_robot_without_middle_legs_has_no_middle_figures():
-    scenario = ball_footing.scenario_of(ball_footing.parse(
+    scenario = ball_footing.condition_scenario(ball_footing.parse(
         ["--robot", os.path.join(SOURCE, "configs", "robots", "alpha-quadruped.yaml"), "--set", "trial.time_limit_s=0.5"]))
     row = ball_footing.measure(scarab.run(scenario, seed=1001), scenario["world.gravity_mps2"])
     assert all(math.isnan(row[f"middle_{k}"]) for k in ("on_ball", "start_deg", "angle_deg"))
