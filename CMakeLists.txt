@@ -241,8 +241,6 @@ if(SCARAB_PYTHON AND NOT SCARAB_SANITIZE)
   if(NOT pybind11_FOUND)
     message(FATAL_ERROR "pybind11 not found: apt install pybind11-dev (scripts/install-deps), or configure with -DSCARAB_PYTHON=OFF to build without the Python module and its tests")
   endif()
-endif()
-if(SCARAB_PYTHON AND NOT SCARAB_SANITIZE)
   set(SCARAB_PYTHON_PACKAGE ${CMAKE_BINARY_DIR}/python/scarab)
   # NO_EXTRAS: no link-time optimisation (minutes of a serial link on 2 cores for nothing the trial needs).
   pybind11_add_module(scarab_python NO_EXTRAS apps/python/scarab_module.cpp apps/python/py_scenario.cpp
