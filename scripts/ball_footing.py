@@ -149,13 +149,18 @@ def summary_text(rows):
     return f"{counts}; medians: {medians}"
 
 
+def rows_of(scenario, seeds):
+    """The figures of the scenario's trial on each seed."""
+    g = scenario["world.gravity_mps2"]
+    return [measure(scarab.run(scenario, seed=seed), g) for seed in seeds]
+
+
 def run_grid(args, out):
     axes = [grid_axis(text) for text in args.grid]
     for label, settings in variants(axes):
         scenario = condition_scenario(args)
         apply_settings(scenario, settings)
-        g = scenario["world.gravity_mps2"]
-        rows = [measure(scarab.run(scenario, seed=seed), g) for seed in args.seeds]
+        rows = rows_of(scenario, args.seeds)
         print(f"{label}: {summary_text(rows)}", file=out, flush=True)
 
 
@@ -175,9 +180,7 @@ def main(argv=None):
         if args.grid:
             run_grid(args, sys.stdout)
             return 0
-        scenario = condition_scenario(args)
-        g = scenario["world.gravity_mps2"]
-        rows = [measure(scarab.run(scenario, seed=seed), g) for seed in args.seeds]
+        rows = rows_of(condition_scenario(args), args.seeds)
     except (ValueError, TypeError) as error:  # scarab.ConfigError is a ValueError; a seed out of range too
         return refuse("ball_footing", error)
     print_table(rows, sys.stdout)
