@@ -30,7 +30,16 @@ With --grid KEYS=V1,V2,... (repeatable) it runs every combination of the
 axes' values, each over the seeds, and prints one line per variant: its
 settings, its trials' failures and the medians. KEYS is one scenario
 field, or several joined by "+" that take the same value (e.g. the middle
-and the hind legs' CF bias alike). The figures and their reading:
+and the hind legs' CF bias alike).
+
+With --sample KEYS=LO:HI (repeatable) and --samples N it runs N variants
+instead, each axis's value drawn uniformly from [LO, HI] by a generator
+seeded with --sample-seed (so a run replays), and prints them as --grid
+does, each value with 4 decimals as it was set. With --reach DEG,N either
+ends with how many variants start both roles within DEG of the ball's
+top with at least N on it (in their trials' medians), and the five
+nearest the top and the five that load the ball most. The figures and
+their reading:
 docs/notes/lab-alpha-calibration.md ("a ball that the robot cannot push
 away").
 """
@@ -129,14 +138,39 @@ def grid_axis(text):
     return keys.split("+"), values.split(",")
 
 
+def sample_axis(text):
+    """--sample KEYS=LO:HI: (the keys, (LO, HI)) with LO < HI."""
+    keys, equals, bounds = text.partition("=")
+    low, colon, high = bounds.partition(":")
+    try:
+        interval = (float(low), float(high))
+    except ValueError:
+        interval = None
+    if not equals or not keys or not colon or interval is None or not interval[0] < interval[1]:
+        raise ValueError(f"--sample {text}: expected KEY[+KEY...]=LO:HI with LO < HI")
+    return keys.split("+"), interval
+
+
+def sampled_variants(axes, count, seed):
+    """`count` variants, each axis's value uniform in its interval, drawn
+    by a generator seeded with `seed`: a list of (label, [KEY=VALUE, ...])."""
+    rng = np.random.default_rng(seed)
+    keys_per_axis = [keys for keys, _ in axes]
+    return [labelled(keys_per_axis, [f"{rng.uniform(low, high):.4f}" for _, (low, high) in axes])
+            for _ in range(count)]
+
+
+def labelled(keys_per_axis, values):
+    """(label, [KEY=VALUE, ...]) of one variant: each axis's keys set to its value."""
+    settings = [f"{key}={value}" for keys, value in zip(keys_per_axis, values) for key in keys]
+    label = " ".join(f"{'+'.join(keys)}={value}" for keys, value in zip(keys_per_axis, values))
+    return label, settings
+
+
 def variants(axes):
     """Every combination of the axes' values: a list of (label, [KEY=VALUE, ...])."""
-    combos = []
-    for values in itertools.product(*(v for _, v in axes)):
-        settings = [f"{key}={value}" for (keys, _), value in zip(axes, values) for key in keys]
-        label = " ".join(f"{'+'.join(keys)}={value}" for (keys, _), value in zip(axes, values))
-        combos.append((label, settings))
-    return combos
+    keys_per_axis = [keys for keys, _ in axes]
+    return [labelled(keys_per_axis, values) for values in itertools.product(*(v for _, v in axes))]
 
 
 def summary_text(rows):
@@ -155,13 +189,69 @@ def rows_of(scenario, seeds):
     return [measure(scarab.run(scenario, seed=seed), g) for seed in seeds]
 
 
-def run_grid(args, out):
-    axes = [grid_axis(text) for text in args.grid]
-    for label, settings in variants(axes):
+def variants_of(args):
+    """The variants --grid or --sample names (a ValueError for both)."""
+    if args.grid and args.sample:
+        raise ValueError("--grid and --sample: give one or the other")
+    if args.sample:
+        if args.samples < 1:
+            raise ValueError(f"--samples {args.samples}: expected at least 1")
+        return sampled_variants([sample_axis(text) for text in args.sample], args.samples, args.sample_seed)
+    return variants([grid_axis(text) for text in args.grid])
+
+
+def reach_rule(text):
+    """--reach DEG,N: (the angle from the top, degrees; the load on the ball, N)."""
+    angle, comma, load = text.partition(",")
+    try:
+        rule = (float(angle), float(load))
+    except ValueError:
+        rule = None
+    if not comma or rule is None or not all(math.isfinite(v) and v >= 0 for v in rule):
+        raise ValueError(f"--reach {text}: expected DEG,N (two numbers >= 0)")
+    return rule
+
+
+def farther_start_deg(medians):
+    """The farther of the middle and the hind feet's median start from the
+    ball's top, degrees (both must be numbers: max() is not NaN-safe)."""
+    return max(medians["middle_start_deg"], medians["hind_start_deg"])
+
+
+def print_reach(results, rule, out, shown=5):
+    """How many variants meet the reach rule (in the medians over their
+    trials, both roles start within DEG of the top and the ball carries at
+    least N), then the `shown` nearest by the farther start and the `shown`
+    that load the ball most."""
+    angle_deg, load_n = rule
+    medians = [(label, {name: median_of(rows, name) for name, _ in MEASURED}) for label, rows in results]
+    both_on = [(label, m) for label, m in medians
+               if not (math.isnan(m["middle_start_deg"]) or math.isnan(m["hind_start_deg"]))]
+    meet = [label for label, m in both_on if farther_start_deg(m) <= angle_deg and m["on_ball_n"] >= load_n]
+    print(f"reach (both roles start within {angle_deg:g} deg of the top, the ball carries >= {load_n:g} N): "
+          f"{len(meet)} of {len(medians)} variants; {len(both_on)} start with both roles on the ball", file=out)
+    for label in meet:
+        print(f"  meets: {label}", file=out)
+    nearest = sorted(both_on, key=lambda lm: farther_start_deg(lm[1]))[:shown]
+    heaviest = sorted(medians, key=lambda lm: -lm[1]["on_ball_n"])[:shown]
+    for title, chosen in (("nearest the top", nearest), ("most load on the ball", heaviest)):
+        print(f"{title}:", file=out)
+        for label, m in chosen:
+            print(f"  middle {m['middle_start_deg']:.0f} deg, hind {m['hind_start_deg']:.0f} deg, "
+                  f"{m['on_ball_n']:.1f} N: {label}", file=out)
+
+
+def run_variants(args, out):
+    rule = reach_rule(args.reach) if args.reach else None  # refused before any trial runs
+    results = []
+    for label, settings in variants_of(args):
         scenario = condition_scenario(args)
         apply_settings(scenario, settings)
         rows = rows_of(scenario, args.seeds)
         print(f"{label}: {summary_text(rows)}", file=out, flush=True)
+        results.append((label, rows))
+    if rule:
+        print_reach(results, rule, out)
 
 
 def parse(argv=None):
@@ -171,14 +261,20 @@ def parse(argv=None):
     add_scenario_arguments(parser)
     parser.add_argument("--grid", action="append", default=[], metavar="KEYS=V1,V2,...",
                         help="an axis of a grid of variants (repeatable); KEYS: fields joined by +, set alike")
+    parser.add_argument("--sample", action="append", default=[], metavar="KEYS=LO:HI",
+                        help="an axis of randomly drawn variants (repeatable), its value uniform in [LO, HI]")
+    parser.add_argument("--samples", type=int, default=100, help="how many variants --sample draws")
+    parser.add_argument("--sample-seed", type=int, default=1, help="the seed of --sample's generator")
+    parser.add_argument("--reach", metavar="DEG,N",
+                        help="after the variants: how many start both roles within DEG of the ball's top with N on it")
     return parser.parse_args(argv)
 
 
 def main(argv=None):
     args = parse(argv)
     try:
-        if args.grid:
-            run_grid(args, sys.stdout)
+        if args.grid or args.sample:
+            run_variants(args, sys.stdout)
             return 0
         rows = rows_of(condition_scenario(args), args.seeds)
     except (ValueError, TypeError) as error:  # scarab.ConfigError is a ValueError; a seed out of range too

@@ -127,3 +127,65 @@ def test_a_bad_grid_is_refused_in_one_line(grid, capsys):
     assert ball_footing.main(["--seeds", "1", "--grid", grid]) == 2
     err = capsys.readouterr().err
     assert err.startswith("ball_footing: ") and err.count("\n") == 1
+
+
+def test_samples_stay_in_their_intervals_replay_and_set_joined_keys_alike():
+    axes = [ball_footing.sample_axis("a.x+b.x=-1:0.5"), ball_footing.sample_axis("c=10:20")]
+    combos = ball_footing.sampled_variants(axes, 50, seed=3)
+    assert len(combos) == 50 and combos == ball_footing.sampled_variants(axes, 50, seed=3)
+    assert combos != ball_footing.sampled_variants(axes, 50, seed=4)
+    for label, settings in combos:
+        a, b, c = (float(s.split("=")[1]) for s in settings)
+        assert a == b and -1 <= a <= 0.5 and 10 <= c <= 20
+        assert label == f"a.x+b.x={settings[0].split('=')[1]} c={settings[2].split('=')[1]}"
+    # Uniform, not stuck at a bound: the draws spread over the interval.
+    cs = [float(settings[2].split("=")[1]) for _, settings in combos]
+    assert min(cs) < 12 and max(cs) > 18
+
+
+def test_samples_run_each_variant_over_the_seeds(capsys):
+    argv = ["--seeds", "1001", "--set", "trial.time_limit_s=0.1", "--sample", "trial.initial_pitch_deg=47:50",
+            "--samples", "2", "--sample-seed", "9"]
+    assert ball_footing.main(argv) == 0
+    lines = capsys.readouterr().out.splitlines()
+    assert len(lines) == 2 and all(line.startswith("trial.initial_pitch_deg=4") for line in lines)
+    assert all("medians: end_s" in line for line in lines)
+
+
+@pytest.mark.parametrize("argv", [["--sample", "c=2:1"], ["--sample", "c=a:b"], ["--sample", "c=1"],
+                                  ["--sample", "c=1:2", "--samples", "0"],
+                                  ["--sample", "c=1:2", "--grid", "c=1,2"]])
+def test_a_bad_sample_is_refused_in_one_line(argv, capsys):
+    assert ball_footing.main(["--seeds", "1"] + argv) == 2
+    err = capsys.readouterr().err
+    assert err.startswith("ball_footing: ") and err.count("\n") == 1
+
+
+def medians_row(middle, hind, load):
+    return {"seed": 1, "how": "time_limit", "end_s": 0.2, "one_front": 0.0, "no_front": 0.0,
+            "front_weight_share": 0.5, "on_ball_n": load, "middle_on_ball": 1.0, "middle_start_deg": middle,
+            "middle_angle_deg": middle, "hind_on_ball": 1.0, "hind_start_deg": hind, "hind_angle_deg": hind}
+
+
+def test_reach_counts_only_variants_meeting_both_angle_and_load(capsys):
+    import io
+    results = [("near and heavy", [medians_row(40, 44, 16)]),
+               ("near but light", [medians_row(30, 30, 14.9)]),
+               ("heavy but the middle far", [medians_row(46, 20, 30)]),
+               ("hind off the ball", [medians_row(10, math.nan, 40)])]
+    out = io.StringIO()
+    ball_footing.print_reach(results, ball_footing.reach_rule("45,15"), out)
+    lines = out.getvalue().splitlines()
+    assert lines[0].endswith("1 of 4 variants; 3 start with both roles on the ball")
+    assert lines[1] == "  meets: near and heavy"
+    nearest = lines[lines.index("nearest the top:") + 1]
+    assert nearest.endswith("near but light")
+    heaviest = lines[lines.index("most load on the ball:") + 1]
+    assert heaviest.endswith("hind off the ball")
+
+
+@pytest.mark.parametrize("rule", ["45", "a,15", "45,-1", "nan,15"])
+def test_a_bad_reach_rule_is_refused_before_any_trial(rule, capsys):
+    assert ball_footing.main(["--seeds", "1", "--grid", "trial.initial_pitch_deg=47", "--reach", rule]) == 2
+    captured = capsys.readouterr()
+    assert captured.out == "" and captured.err.startswith("ball_footing: ") and captured.err.count("\n") == 1
