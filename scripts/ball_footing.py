@@ -73,8 +73,12 @@ def angle_from_top_deg(series, leg):
 
 
 def measure(trial, gravity_mps2):
-    """The figures of one trial (a dict)."""
+    """The figures of one trial (a dict); NaN for every measured figure of
+    a trial that ended before its first control step (in the placement)."""
     record, series = trial.record, trial.series
+    if len(series("time_s")) == 0:
+        return dict({name: math.nan for name, _ in MEASURED}, seed=record["seed"],
+                    how=record["failure"] or "success", end_s=record["duration_s"])
     code = {name: k for k, name in enumerate(scarab.foot_contacts)}
     roles = legs_by_role(record)
     contact = {leg: series(f"contact.{leg}") for legs in roles.values() for leg in legs}

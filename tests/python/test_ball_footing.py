@@ -74,6 +74,18 @@ def test_a_role_never_on_the_ball_has_no_angle():
     assert row["hind_on_ball"] == 0.0 and math.isnan(row["hind_angle_deg"]) and math.isnan(row["hind_start_deg"])
 
 
+def test_a_trial_ended_before_its_first_step_has_no_figures():
+    class EndedInThePlacement:
+        record = dict(MadeUpTrial.record, failure="sim_unstable", duration_s=0.0)
+
+        def series(self, name):
+            return np.zeros(0)
+
+    row = ball_footing.measure(EndedInThePlacement(), gravity_mps2=10.0)
+    assert row["how"] == "sim_unstable" and row["end_s"] == 0.0 and row["seed"] == 7
+    assert all(math.isnan(row[name]) for name, _ in ball_footing.MEASURED if name != "end_s")
+
+
 def test_a_real_trial_agrees_with_its_record():
     scenario = ball_footing.condition_scenario(ball_footing.parse(["--set", "trial.time_limit_s=1"]))
     trial = scarab.run(scenario, seed=1001)
