@@ -13,6 +13,7 @@ Per trial it prints:
 - how it ended (success or the failure) and when, from the gait's start;
 - the share of control steps with exactly one front foot on the ground,
   and with none;
+- the body's mean roll over the trial, degrees (> 0 right side down);
 - the share of the robot's weight the front feet carry on the ground, and
   the middle and hind feet's load on the ball, N (means over the trial;
   vertical components, negative where a foot bears on the ball's lower
@@ -90,6 +91,7 @@ def measure(trial, gravity_mps2):
         "end_s": record["duration_s"],
         "one_front": float(np.mean(fronts_down == 1)),
         "no_front": float(np.mean(fronts_down == 0)),
+        "roll_deg": float(np.mean(series("roll_deg"))),
         "front_weight_share": float(sum(series(f"ground_load_n.{leg}") for leg in roles["front"]).mean() / weight_n),
         "on_ball_n": float(np.mean(sum((series(f"ball_load_n.{leg}") for role in BALL_ROLES
                                         for leg in roles.get(role, [])), np.zeros(len(series("time_s")))))),
@@ -110,7 +112,7 @@ def measure(trial, gravity_mps2):
 
 
 COLUMNS = [("seed", "{:d}"), ("how", "{}"), ("end_s", "{:.2f}"), ("one_front", "{:.2f}"), ("no_front", "{:.2f}"),
-           ("front_weight_share", "{:.2f}"), ("on_ball_n", "{:.1f}"), ("middle_on_ball", "{:.2f}"),
+           ("roll_deg", "{:.1f}"), ("front_weight_share", "{:.2f}"), ("on_ball_n", "{:.1f}"), ("middle_on_ball", "{:.2f}"),
            ("middle_start_deg", "{:.0f}"), ("middle_angle_deg", "{:.0f}"), ("hind_on_ball", "{:.2f}"),
            ("hind_start_deg", "{:.0f}"), ("hind_angle_deg", "{:.0f}")]
 MEASURED = COLUMNS[2:]

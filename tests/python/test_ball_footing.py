@@ -35,6 +35,7 @@ class MadeUpTrial:
         "ground_load_n.L1": [10, 10, 0, 0], "ground_load_n.R1": [10, 0, 0, 10],
         "ball_load_n.L2": [1, 1, 1, 1],
         "time_s": [0.0, 0.017, 0.033, 0.05],
+        "roll_deg": [0.0, 10.0, -2.0, 4.0],
         "ball_x": [0] * 4, "ball_y": [0] * 4, "ball_z": [R] * 4,
         "foot_x.L2": [0] * 4, "foot_z.L2": [2 * R] * 4,
         "foot_x.R2": [R] * 4, "foot_z.R2": [R] * 4,
@@ -56,6 +57,7 @@ def test_every_figure_of_a_made_up_trial():
     assert row["how"] == "success" and row["end_s"] == 4.0
     # Front feet down: 2, 1, 0, 1.
     assert row["one_front"] == 0.5 and row["no_front"] == 0.25
+    assert row["roll_deg"] == pytest.approx(3.0)
     # The front feet carry 20, 10, 0, 10 N, a mean of the 10 N weight.
     assert row["front_weight_share"] == pytest.approx(1.0)
     assert row["on_ball_n"] == pytest.approx(1.0)
@@ -174,7 +176,7 @@ def test_a_bad_sample_is_refused_in_one_line(argv, capsys):
 
 
 def medians_row(middle, hind, load):
-    return {"seed": 1, "how": "time_limit", "end_s": 0.2, "one_front": 0.0, "no_front": 0.0,
+    return {"seed": 1, "how": "time_limit", "end_s": 0.2, "one_front": 0.0, "no_front": 0.0, "roll_deg": 0.0,
             "front_weight_share": 0.5, "on_ball_n": load, "middle_on_ball": 1.0, "middle_start_deg": middle,
             "middle_angle_deg": middle, "hind_on_ball": 1.0, "hind_start_deg": hind, "hind_angle_deg": hind}
 
