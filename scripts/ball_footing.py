@@ -55,6 +55,8 @@ from one_line_parser import OneLineParser, seed_range
 from scenario_args import add_condition_arguments, add_scenario_arguments, apply_settings, condition_scenario, refuse
 
 BALL_ROLES = ("middle", "hind")
+DEFAULT_SAMPLES = 100  # --samples
+DEFAULT_SAMPLE_SEED = 1  # --sample-seed
 
 
 def legs_by_role(record):
@@ -152,14 +154,17 @@ def sample_axis(text):
         interval = (float(low), float(high))
     except ValueError:
         interval = None
-    if not equals or not keys or not colon or interval is None or not interval[0] < interval[1]:
-        raise ValueError(f"--sample {text}: expected KEY[+KEY...]=LO:HI with LO < HI")
+    if (not equals or not keys or not colon or interval is None or not all(map(math.isfinite, interval))
+            or not interval[0] < interval[1]):
+        raise ValueError(f"--sample {text}: expected KEY[+KEY...]=LO:HI, finite numbers with LO < HI")
     return keys.split("+"), interval
 
 
 def sampled_variants(axes, count, seed):
     """`count` variants, each axis's value uniform in its interval, drawn
-    by a generator seeded with `seed`: a list of (label, [KEY=VALUE, ...])."""
+    by a generator seeded with `seed`: a list of (label, [KEY=VALUE, ...]).
+    Each value is written with 4 decimals, as it is set (so a bound given
+    with more decimals may be passed by less than 0.00005)."""
     rng = np.random.default_rng(seed)
     keys_per_axis = [keys for keys, _ in axes]
     return [labelled(keys_per_axis, [f"{rng.uniform(low, high):.4f}" for _, (low, high) in axes])
@@ -200,10 +205,20 @@ def variants_of(args):
     if args.grid and args.sample:
         raise ValueError("--grid and --sample: give one or the other")
     if args.sample:
-        if args.samples < 1:
-            raise ValueError(f"--samples {args.samples}: expected at least 1")
-        return sampled_variants([sample_axis(text) for text in args.sample], args.samples, args.sample_seed)
+        count = DEFAULT_SAMPLES if args.samples is None else args.samples
+        seed = DEFAULT_SAMPLE_SEED if args.sample_seed is None else args.sample_seed
+        if count < 1:
+            raise ValueError(f"--samples {count}: expected at least 1")
+        return sampled_variants([sample_axis(text) for text in args.sample], count, seed)
     return variants([grid_axis(text) for text in args.grid])
+
+
+def refuse_unused(args):
+    """A ValueError for an option that only --sample or --grid reads, given without it."""
+    if not args.sample and (args.samples is not None or args.sample_seed is not None):
+        raise ValueError("--samples and --sample-seed: only with --sample")
+    if args.reach and not (args.sample or args.grid):
+        raise ValueError("--reach: only with --grid or --sample")
 
 
 def reach_rule(text):
@@ -227,8 +242,9 @@ def farther_start_deg(medians):
 def print_reach(results, rule, out, shown=5):
     """How many variants meet the reach rule (in the medians over their
     trials, both roles start within DEG of the top and the ball carries at
-    least N), then the `shown` nearest by the farther start and the `shown`
-    that load the ball most."""
+    least N; a trial without a role's foot on the ball at the start is left
+    out of that role's median, as median_of does), then the `shown`
+    nearest by the farther start and the `shown` that load the ball most."""
     angle_deg, load_n = rule
     medians = [(label, {name: median_of(rows, name) for name, _ in MEASURED}) for label, rows in results]
     both_on = [(label, m) for label, m in medians
@@ -239,7 +255,8 @@ def print_reach(results, rule, out, shown=5):
     for label in meet:
         print(f"  meets: {label}", file=out)
     nearest = sorted(both_on, key=lambda lm: farther_start_deg(lm[1]))[:shown]
-    heaviest = sorted(medians, key=lambda lm: -lm[1]["on_ball_n"])[:shown]
+    loaded = [(label, m) for label, m in medians if not math.isnan(m["on_ball_n"])]  # NaN would scramble the sort
+    heaviest = sorted(loaded, key=lambda lm: -lm[1]["on_ball_n"])[:shown]
     for title, chosen in (("nearest the top", nearest), ("most load on the ball", heaviest)):
         print(f"{title}:", file=out)
         for label, m in chosen:
@@ -269,8 +286,8 @@ def parse(argv=None):
                         help="an axis of a grid of variants (repeatable); KEYS: fields joined by +, set alike")
     parser.add_argument("--sample", action="append", default=[], metavar="KEYS=LO:HI",
                         help="an axis of randomly drawn variants (repeatable), its value uniform in [LO, HI]")
-    parser.add_argument("--samples", type=int, default=100, help="how many variants --sample draws")
-    parser.add_argument("--sample-seed", type=int, default=1, help="the seed of --sample's generator")
+    parser.add_argument("--samples", type=int, help=f"how many variants --sample draws ({DEFAULT_SAMPLES})")
+    parser.add_argument("--sample-seed", type=int, help=f"the seed of --sample's generator ({DEFAULT_SAMPLE_SEED})")
     parser.add_argument("--reach", metavar="DEG,N",
                         help="after the variants: how many start both roles within DEG of the ball's top with N on it")
     return parser.parse_args(argv)
@@ -279,6 +296,7 @@ def parse(argv=None):
 def main(argv=None):
     args = parse(argv)
     try:
+        refuse_unused(args)
         if args.grid or args.sample:
             run_variants(args, sys.stdout)
             return 0

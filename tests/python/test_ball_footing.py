@@ -157,18 +157,33 @@ def test_samples_stay_in_their_intervals_replay_and_set_joined_keys_alike():
     assert min(cs) < 12 and max(cs) > 18
 
 
-def test_samples_run_each_variant_over_the_seeds(capsys):
-    argv = ["--seeds", "1001", "--set", "trial.time_limit_s=0.1", "--sample", "trial.initial_pitch_deg=47:50",
+def test_samples_run_each_variant_over_the_seeds(capsys, monkeypatch):
+    argv = ["--seeds", "1001-1002", "--set", "trial.time_limit_s=0.1", "--sample", f"{P}=47:50",
             "--samples", "2", "--sample-seed", "9"]
+    run_with = []
+    real_rows_of = ball_footing.rows_of
+
+    def rows_of(scenario, seeds):
+        run_with.append((scenario[P], list(seeds)))
+        return real_rows_of(scenario, seeds)
+
+    monkeypatch.setattr(ball_footing, "rows_of", rows_of)
     assert ball_footing.main(argv) == 0
     lines = capsys.readouterr().out.splitlines()
-    assert len(lines) == 2 and all(line.startswith("trial.initial_pitch_deg=4") for line in lines)
-    assert all("medians: end_s" in line for line in lines)
+    assert len(lines) == 2 and all("2 " in line.split(";")[0] and "medians: end_s" in line for line in lines)
+    # Each variant ran on both seeds with the value its label prints.
+    labels = [float(line.split(":")[0].split("=")[1]) for line in lines]
+    assert run_with == [(value, [1001, 1002]) for value in labels]
+    assert all(47 <= value <= 50 for value in labels) and labels[0] != labels[1]
 
 
-@pytest.mark.parametrize("argv", [["--sample", "c=2:1"], ["--sample", "c=a:b"], ["--sample", "c=1"],
-                                  ["--sample", "c=1:2", "--samples", "0"],
-                                  ["--sample", "c=1:2", "--grid", "c=1,2"]])
+P = "trial.initial_pitch_deg"
+
+
+@pytest.mark.parametrize("argv", [["--sample", f"{P}=50:47"], ["--sample", f"{P}=a:b"], ["--sample", f"{P}=47"],
+                                  ["--sample", f"{P}=47:inf"], ["--sample", f"{P}=47:50", "--samples", "0"],
+                                  ["--sample", f"{P}=47:50", "--grid", f"{P}=47,50"],
+                                  ["--samples", "3"], ["--sample-seed", "3"], ["--reach", "45,15"]])
 def test_a_bad_sample_is_refused_in_one_line(argv, capsys):
     assert ball_footing.main(["--seeds", "1"] + argv) == 2
     err = capsys.readouterr().err
@@ -196,6 +211,20 @@ def test_reach_counts_only_variants_meeting_both_angle_and_load(capsys):
     assert nearest.endswith("near but light")
     heaviest = lines[lines.index("most load on the ball:") + 1]
     assert heaviest.endswith("hind off the ball")
+
+
+def test_reach_takes_its_bounds_as_met_and_leaves_an_unloaded_variant_out_of_the_load_ranking():
+    import io
+    results = [("on the bounds", [medians_row(45.0, 45.0, 15.0)]),
+               ("ended in the placement", [medians_row(math.nan, math.nan, math.nan)]),
+               ("light", [medians_row(50, 50, 1.0)]), ("heavy", [medians_row(60, 60, 30.0)])]
+    out = io.StringIO()
+    ball_footing.print_reach(results, ball_footing.reach_rule("45,15"), out)
+    lines = out.getvalue().splitlines()
+    assert lines[0].endswith("1 of 4 variants; 3 start with both roles on the ball")
+    assert lines[1] == "  meets: on the bounds"
+    start = lines.index("most load on the ball:") + 1
+    assert [line.rsplit(": ", 1)[1] for line in lines[start:]] == ["heavy", "on the bounds", "light"]
 
 
 @pytest.mark.parametrize("rule", ["45", "a,15", "45,-1", "nan,15"])
