@@ -14,7 +14,7 @@ controller:
   imu:                       # sensor axes -> roll right side down, pitch head up
     roll_from: roll          # the real ALPHA's Phidget: roll_from: pitch
     roll_sign: 1
-    pitch_from: pitch        # the real ALPHA's Phidget: pitch_from: roll, pitch_sign: -1
+    pitch_from: pitch        # the real ALPHA's Phidget: pitch_from: roll, pitch_sign: 1 (README)
     pitch_sign: 1
   cpg:
     modulatory_input: 0.15   # MI while rolling (authors): period 34.3 steps

@@ -43,8 +43,10 @@ namespace scarab {
 
 /// Which sensor axis and sign give the controller's roll and pitch. The
 /// simulated IMU already reports the controller's convention (identity);
-/// the real ALPHA's Phidget gives roll = IMU pitch and pitch = -IMU roll
-/// (paper-facts, the lab's ROS 2 node).
+/// the real ALPHA's Phidget gives roll = IMU pitch and pitch = +IMU roll:
+/// the lab's ROS 2 node reads its pitch as -IMU roll, but that pitch is
+/// positive head down (its rolling reference is +40 degrees), ours head up
+/// (ARCHITECTURE, "IMU axes").
 enum class ImuAxis { Roll, Pitch };
 inline constexpr std::array<std::string_view, 2> kImuAxisNames = {"roll", "pitch"};
 
