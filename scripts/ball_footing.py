@@ -40,9 +40,10 @@ does, each value with 4 decimals as it was set. With --reach DEG,N either
 ends with how many variants start both roles within DEG of the ball's
 top with at least N on it (in their trials' medians), and the five
 nearest the top and the five that load the ball most. The figures and
-their reading:
-docs/notes/lab-alpha-calibration.md ("a ball that the robot cannot push
-away").
+their reading: docs/notes/lab-alpha-calibration.md ("a ball that the
+robot cannot push away", "is there a rolling pose that puts the feet on
+top of the ball?", "every leg group's pose, the placement and the body
+joint drawn together").
 """
 import itertools
 import math
