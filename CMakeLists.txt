@@ -72,6 +72,7 @@ add_library(scarab_core
   src/core/cpg.cpp
   src/core/pfn.cpp
   src/core/roc.cpp
+  src/core/imu.cpp
   src/core/controller_params.cpp
   src/core/controller.cpp
   src/core/gait.cpp
@@ -194,6 +195,7 @@ scarab_test(test_core LIBS scarab_config SOURCES
   tests/core/test_cpg.cpp
   tests/core/test_pfn.cpp
   tests/core/test_roc.cpp
+  tests/core/test_imu.cpp
   tests/core/test_controller.cpp
   tests/core/test_gait.cpp
   tests/core/test_safety.cpp

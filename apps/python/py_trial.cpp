@@ -85,7 +85,7 @@ py::array series(const Trial& t, const std::string& name) {
 /// the IMU's reading as the controller got it on the last tick.
 py::dict observation_of(const scarab::sim::World& w, const scarab::runtime::Tick& tick, std::size_t joint_count) {
   double roll = 0.0, pitch = 0.0;
-  w.imu_roll_pitch_deg(roll, pitch);
+  w.torso_roll_pitch_deg(roll, pitch);
   py::array_t<double> orientation(3), joints(static_cast<py::ssize_t>(joint_count));
   orientation.mutable_at(0) = roll;
   orientation.mutable_at(1) = pitch;

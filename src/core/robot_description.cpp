@@ -243,6 +243,7 @@ std::string validate(const RobotDescription& r) {
     return fresh ? "" : label + ".id: " + std::to_string(id) + " is also " + it->second + "'s servo";
   };
   if (auto p = validate_legs(r); !p.empty()) return p;
+  if (auto p = validate(r.imu); !p.empty()) return p;
   for (std::size_t k = 0; k < r.leg_joint_count(); ++k) {
     const std::string label = "joints." + leg_joint_label(r, k);
     if (auto p = check_joint(label, r.leg_servos[k]); !p.empty()) return p;

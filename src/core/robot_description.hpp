@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "core/imu.hpp"
 #include "core/legs.hpp"
 #include "core/vec3.hpp"
 
@@ -147,6 +148,9 @@ struct RobotDescription {
   std::array<ServoJoint, kMaxJoints> leg_servos{};
   std::array<HeldJoint, kBodyJointCount> body{};
   SafetyLimits safety;
+  /// The IMU's mount on the torso (core/imu.hpp): the simulated IMU reads
+  /// the robot's roll and pitch as a sensor mounted so would give them.
+  ImuMount imu;
   std::vector<Body> bodies;  // root first, every parent before its children
 
   std::size_t leg_count() const { return legs.size(); }
@@ -281,6 +285,11 @@ void visit_fields(V& v, SafetyLimits& s) {
 }
 
 template <class V>
+void visit_fields(V& v, ImuMount& m) {
+  v.integer("mount_yaw_deg", m.yaw_deg, -180, 180);
+}
+
+template <class V>
 void visit_fields(V& v, RobotDescription& r) {
   v.text("name", r.name);
   v.number("leg_length_m", r.leg_length_m, 0.01, 10.0);
@@ -318,6 +327,7 @@ void visit_fields(V& v, RobotDescription& r) {
     });
   });
   v.section("safety", [&] { visit_fields(v, r.safety); });
+  v.section("imu", [&] { visit_fields(v, r.imu); });
   v.entries("bodies", r.bodies);
 }
 

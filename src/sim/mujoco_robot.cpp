@@ -15,11 +15,10 @@ MujocoRobot::MujocoRobot(World& world, double control_rate_hz, double imu_noise_
 
 PlantReading MujocoRobot::read() {
   PlantReading reading;
-  double roll = 0.0, pitch = 0.0;
-  world_.imu_roll_pitch_deg(roll, pitch);
+  const ImuAngles imu = world_.imu_angles_deg();
   // Roll's noise is drawn before pitch's: the order is part of the replay.
-  reading.imu.roll_deg = roll + imu_noise_deg_ * imu_noise_(imu_rng_);
-  reading.imu.pitch_deg = pitch + imu_noise_deg_ * imu_noise_(imu_rng_);
+  reading.imu.roll_deg = imu.roll_deg + imu_noise_deg_ * imu_noise_(imu_rng_);
+  reading.imu.pitch_deg = imu.pitch_deg + imu_noise_deg_ * imu_noise_(imu_rng_);
   reading.joint_angles_rad = joint_angles();
   return reading;
 }

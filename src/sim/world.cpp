@@ -103,7 +103,8 @@ void install_mujoco_handlers() {
   install_heightfield_contacts();
 }
 
-World::World(const WorldParams& params, const RobotDescription& robot, std::uint64_t terrain_seed) {
+World::World(const WorldParams& params, const RobotDescription& robot, std::uint64_t terrain_seed)
+    : imu_mount_(robot.imu) {
   install_mujoco_handlers();
   mjcf_ = build_world_mjcf(params, robot);
   model_ = compiled_copy(mjcf_);
@@ -329,11 +330,25 @@ PerLeg<Vec3> World::feet_in(const mjData* d) const {
 
 PerLeg<Vec3> World::foot_positions() const { return feet_in(data_); }
 
-void World::imu_roll_pitch_deg(double& roll, double& pitch) const {
-  const mjtNum* R = data_->xmat + 9 * torso_body_;  // row-major, columns = body axes in world
-  roll = std::atan2(R[7], R[8]) * kRadToDeg;
-  // Head up positive: the height component of the body's x axis.
-  pitch = std::asin(std::clamp(R[6], -1.0, 1.0)) * kRadToDeg;
+namespace {
+/// The torso's rotation (MuJoCo's xmat: row-major, columns = body axes in the world).
+Rotation3 torso_rotation(const mjData* d, int torso_body) {
+  Rotation3 r{};
+  std::copy_n(d->xmat + 9 * torso_body, r.size(), r.begin());
+  return r;
+}
+}  // namespace
+
+void World::torso_roll_pitch_deg(double& roll, double& pitch) const {
+  // A sensor along the torso's own axes: roll atan2(R21, R22), pitch
+  // asin(R20), the height of the body's x axis (head up positive).
+  const ImuAngles a = robot_angles_from_imu_deg(torso_rotation(data_, torso_body_), ImuMount{});
+  roll = a.roll_deg;
+  pitch = a.pitch_deg;
+}
+
+ImuAngles World::imu_angles_deg() const {
+  return robot_angles_from_imu_deg(torso_rotation(data_, torso_body_), imu_mount_);
 }
 
 double World::torso_yaw_deg() const {

@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "core/imu.hpp"
 #include "core/legs.hpp"
 #include "core/servo_profile.hpp"
 #include "sim/model_builder.hpp"
@@ -137,10 +138,17 @@ class World {
   void step();
   double time() const { return data_->time; }
 
-  /// Torso orientation as the IMU reports it, degrees: roll > 0 right side
-  /// down, pitch > 0 head up (x head, y left, z up; roll about x, pitch the
-  /// elevation of the body axis).
-  void imu_roll_pitch_deg(double& roll, double& pitch) const;
+  /// Torso orientation, degrees: roll > 0 right side down, pitch > 0 head
+  /// up (x head, y left, z up; roll about x, pitch the elevation of the body
+  /// axis): what the records, the monitors and the failure rules read.
+  void torso_roll_pitch_deg(double& roll, double& pitch) const;
+  /// The robot's roll and pitch as its IMU gives them, at the robot file's
+  /// mount (core/imu.hpp; the torso's own angles for a sensor along its
+  /// axes): what the simulated plant reports to the controller.
+  ImuAngles imu_angles_deg() const;
+  /// The IMU's mount, for a world loaded from a model file (which has none:
+  /// the robot file's).
+  void set_imu_mount(const ImuMount& mount) { imu_mount_ = mount; }
   double torso_yaw_deg() const;
 
   Vec3 ball_position() const;
@@ -244,6 +252,7 @@ class World {
   JointArray set_point_{};
   std::array<ProfileState, kMaxJoints> profile_{};
   int torso_body_ = -1, ball_body_ = -1, ball_geom_ = -1, floor_geom_ = -1, wall_geom_ = -1;
+  ImuMount imu_mount_;  // the robot file's (a saved model file: along the torso's axes)
   /// Per MuJoCo body: one of the robot's body segments (the torso and every
   /// body fixed to it without a joint, such as a welded thorax), not a leg.
   std::vector<bool> body_segment_;

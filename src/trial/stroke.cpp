@@ -162,7 +162,7 @@ SettledPosture settled_posture(const sim::World& world, const LegLayout& legs) {
   p.feet = world.feet();
   p.body_on_ball = world.body_touches_ball();
   double roll = 0.0;
-  world.imu_roll_pitch_deg(roll, p.pitch_deg);
+  world.torso_roll_pitch_deg(roll, p.pitch_deg);
   const double weight_n = world.robot_mass_kg() * -world.model()->opt.gravity[2];
   p.front_load_share = (p.feet.ground_load_n[left] + p.feet.ground_load_n[right]) / weight_n;
   const sim::Vec3 ball = world.ball_position();

@@ -132,6 +132,7 @@ std::unique_ptr<sim::World> make_world(const Scenario& s) {
     throw config::ConfigError(s.world.model_file + ": world.model_file: its legs (" + model_legs +
                               ") are not the robot file's (" + file_legs + ")");
   }
+  world->set_imu_mount(s.robot.imu);
   return world;
 }
 
@@ -232,7 +233,7 @@ const TrialSample& TrialRunner::step() {
   sample.ball = world.ball_position();
   sample.ball_quat = world.ball_quat();
   sample.body = world.torso_position();
-  world.imu_roll_pitch_deg(sample.roll_deg, sample.pitch_deg);
+  world.torso_roll_pitch_deg(sample.roll_deg, sample.pitch_deg);
   sample.yaw_deg = world.torso_yaw_deg();
   sample.joint_angles = plant_->joint_angles();  // after the physics step
   sample.targets = targets;

@@ -104,6 +104,9 @@ TEST(RobotYaml, BadFilesNameFileAndField) {
                "robot.legs: 3 phase groups (allowed: 1 or 2");
   expect_error("robot:\n  total_mass_kg: 3\n", "robot.total_mass_kg: 3.000000 kg is not more than the bodies' 3.1596");
   expect_error("robot:\n  joints:\n    L2:\n      CF: {drawn_rad: 0.5}\n", "robot.joints.L2.CF.drawn_rad: outside");
+  expect_error("robot:\n  imu:\n    mount_yaw_deg: 45\n", "imu.mount_yaw_deg: 45 (allowed: -90, 0, 90, 180)");
+  expect_error("robot:\n  imu:\n    mount_yaw_deg: 270\n", "robot.imu.mount_yaw_deg");
+  expect_error("robot:\n  imu:\n    yaw: -90\n", "robot.imu.yaw: unknown key");
 }
 
 TEST(RobotYaml, AlphasLegsAreInTheOrderTheTestsNameThem) {

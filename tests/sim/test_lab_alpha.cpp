@@ -231,7 +231,7 @@ TEST(LabAlpha, TheAuthorsWalkingPoseStandsTheRobotOnSixFeet) {
     EXPECT_GT(d->xanchor[3 * j + 2], 0.18) << name(leg);
   }
   double roll = 0.0, pitch = 0.0;
-  w.imu_roll_pitch_deg(roll, pitch);
+  w.torso_roll_pitch_deg(roll, pitch);
   EXPECT_LT(std::fabs(roll), 3.0);
   EXPECT_LT(std::fabs(pitch), 6.0);
   EXPECT_EQ(w.warning_count(), 0);

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <iterator>
 
@@ -629,6 +630,40 @@ TEST(World, RaisesTheRobotClearOfTheGroundOrOfEverything) {
   world.raise_until_clear(World::ClearOf::Everything);
   EXPECT_GT(torso_z(), standing_z + 10 * World::kRaiseStepM);  // up and out of the ball
   EXPECT_LE(torso_z(), standing_z + World::kMaxRaiseSteps * World::kRaiseStepM + 1e-9);
+}
+
+// The simulated IMU reads the robot file's mount (core/imu.hpp); the
+// records' torso angles stay the torso's own, whatever the mount.
+TEST(World, TheImuReadsTheRobotFilesMountAndTheTorsoAnglesStayItsOwn) {
+  experiments::Scenario s = experiments::default_scenario();
+  s.robot.imu.yaw_deg = -90;  // the real ALPHA's Phidget
+  World world(s.world, s.robot, 3);
+  // Head down 40 degrees (a turn about y), then turned 6 degrees in its own plane (about its z).
+  constexpr double kHalfRad = 0.5 * 3.14159265358979323846 / 180.0;
+  const double qy[4] = {std::cos(40 * kHalfRad), 0.0, std::sin(40 * kHalfRad), 0.0};
+  const double qz[4] = {std::cos(6 * kHalfRad), 0.0, 0.0, std::sin(6 * kHalfRad)};
+  mjtNum* q = world.data()->qpos + world.torso_qpos() + 3;
+  mju_mulQuat(q, qy, qz);
+  mj_forward(world.model(), world.data());
+  const mjtNum* R = world.data()->xmat + 9 * world.torso_body();
+  double roll = 0.0, pitch = 0.0;
+  world.torso_roll_pitch_deg(roll, pitch);
+  EXPECT_NEAR(roll, std::atan2(R[7], R[8]) * 180 / M_PI, 1e-9);
+  EXPECT_NEAR(pitch, std::asin(R[6]) * 180 / M_PI, 1e-9);
+  const ImuAngles imu = world.imu_angles_deg();
+  EXPECT_NEAR(imu.roll_deg, std::asin(R[7]) * 180 / M_PI, 1e-9);  // the lateral axis's height
+  EXPECT_NEAR(imu.pitch_deg, std::atan2(R[6], R[8]) * 180 / M_PI, 1e-9);
+  EXPECT_GT(std::fabs(roll - imu.roll_deg), 0.5);  // the two rolls differ at this pitch
+  // A world from a saved model file has no mount until the robot file's is set.
+  const auto model = std::filesystem::temp_directory_path() / "scarab_imu_mount_model.xml";
+  world.save_model(model.string());
+  World loaded(model.string());
+  mju_copy(loaded.data()->qpos, world.data()->qpos, world.model()->nq);
+  mj_forward(loaded.model(), loaded.data());
+  EXPECT_NEAR(loaded.imu_angles_deg().roll_deg, roll, 1e-6);
+  loaded.set_imu_mount(s.robot.imu);
+  EXPECT_NEAR(loaded.imu_angles_deg().roll_deg, imu.roll_deg, 1e-6);
+  std::filesystem::remove(model);
 }
 
 TEST(WorldModel, CompiledModelsAreReusedAsExactCopies) {

@@ -1,0 +1,45 @@
+#pragma once
+// The robot's roll and pitch as its IMU gives them (no MuJoCo, no I/O). An
+// IMU reports the orientation of its own frame; the real ALPHA's ROS 2 node
+// takes roll and pitch from tf2's getRPY of it (ZYX: roll = atan2(m21, m22),
+// pitch = -asin(m20)), the Phidget's x axis to the robot's right (the node
+// maps the gyro as robot x = IMU y, robot y = -IMU x: realRos2Class.cpp).
+// Which Euler angle becomes the robot's roll depends on the mount: with the
+// Phidget's, roll = asin(R21), the height of the robot's lateral axis; with
+// a sensor along the torso's own axes, roll = atan2(R21, R22), about
+// 1 / cos(pitch) of it at the rolling pitch (ARCHITECTURE, "IMU axes").
+#include <array>
+#include <string>
+
+namespace scarab {
+
+/// A rotation, row-major: the columns are the torso's axes (x head, y left,
+/// z up) in the world (z up).
+using Rotation3 = std::array<double, 9>;
+
+/// Where the IMU sits on the torso: its axes turned about the torso's z by
+/// yaw_deg (0: along the torso's; -90: its x to the robot's right, the real
+/// ALPHA's Phidget). A multiple of 90, so that its axes map onto the robot's
+/// by a swap and signs.
+struct ImuMount {
+  int yaw_deg = 0;
+};
+
+/// "" or why the mount is refused (yaw not a multiple of 90).
+std::string validate(const ImuMount& mount);
+
+struct ImuAngles {
+  double roll_deg = 0.0;   ///< > 0 right side down
+  double pitch_deg = 0.0;  ///< > 0 head up
+};
+
+/// The sensor's own getRPY (roll about its x, pitch about its y, positive
+/// by the right-hand rule), degrees.
+ImuAngles sensor_rpy_deg(const Rotation3& torso, const ImuMount& mount);
+
+/// The robot's roll and pitch from the mounted sensor's getRPY, its axes
+/// mapped onto the robot's by the mount (what the controller sees once its
+/// imu mapping has turned the sensor's axes into its own).
+ImuAngles robot_angles_from_imu_deg(const Rotation3& torso, const ImuMount& mount);
+
+}  // namespace scarab

@@ -1,0 +1,101 @@
+// The robot's roll and pitch as a mounted IMU gives them (core/imu.hpp).
+#include "core/imu.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace scarab {
+namespace {
+
+constexpr double kDeg = 3.14159265358979323846 / 180.0;
+
+/// Row-major Rz(yaw) Ry(pitch_nose_down) Rx(roll), angles in degrees (the
+/// standard ZYX: a positive pitch about y turns the head down).
+Rotation3 zyx(double yaw_deg, double pitch_nose_down_deg, double roll_deg) {
+  const double cy = std::cos(yaw_deg * kDeg), sy = std::sin(yaw_deg * kDeg);
+  const double cp = std::cos(pitch_nose_down_deg * kDeg), sp = std::sin(pitch_nose_down_deg * kDeg);
+  const double cr = std::cos(roll_deg * kDeg), sr = std::sin(roll_deg * kDeg);
+  return {cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr,
+          sy * cp, sy * sp * sr + cy * cr, sy * sp * cr - cy * sr,
+          -sp,     cp * sr,                cp * cr};
+}
+
+/// A turn of `deg` about the torso's own z axis after R (the body turning in its plane).
+Rotation3 turned_about_body_z(const Rotation3& R, double deg) {
+  const double c = std::cos(deg * kDeg), s = std::sin(deg * kDeg);
+  Rotation3 out{};
+  for (int i = 0; i < 3; ++i) {
+    out[3 * i + 0] = R[3 * i + 0] * c + R[3 * i + 1] * s;
+    out[3 * i + 1] = -R[3 * i + 0] * s + R[3 * i + 1] * c;
+    out[3 * i + 2] = R[3 * i + 2];
+  }
+  return out;
+}
+
+const ImuMount kAlongTheTorso{0}, kPhidget{-90};
+
+TEST(Imu, ASensorAlongTheTorsoReadsTheTorsosOwnAngles) {
+  for (double yaw : {-120.0, 0.0, 35.0})
+    for (double pitch : {-60.0, -20.0, 0.0, 30.0})
+      for (double roll : {-25.0, 0.0, 12.0}) {
+        const Rotation3 R = zyx(yaw, pitch, roll);
+        const ImuAngles a = robot_angles_from_imu_deg(R, kAlongTheTorso);
+        EXPECT_DOUBLE_EQ(a.roll_deg, std::atan2(R[7], R[8]) / kDeg) << yaw << " " << pitch << " " << roll;
+        EXPECT_NEAR(a.pitch_deg, std::asin(R[6]) / kDeg, 1e-12);  // head up positive
+        EXPECT_NEAR(a.roll_deg, roll, 1e-9);
+        EXPECT_NEAR(a.pitch_deg, -pitch, 1e-9);
+      }
+}
+
+TEST(Imu, ThePhidgetReadsTheLateralAxisHeightAsRoll) {
+  for (double pitch : {-53.0, -36.0, 0.0, 20.0})
+    for (double turn : {-15.0, 0.0, 8.0}) {
+      const Rotation3 R = turned_about_body_z(zyx(10.0, pitch, 0.0), turn);
+      const ImuAngles a = robot_angles_from_imu_deg(R, kPhidget);
+      EXPECT_NEAR(a.roll_deg, std::asin(R[7]) / kDeg, 1e-9) << pitch << " " << turn;
+      EXPECT_NEAR(a.pitch_deg, std::atan2(R[6], R[8]) / kDeg, 1e-9);
+      // The Phidget's own getRPY: pitch = the robot's roll, roll = the robot's pitch.
+      const ImuAngles sensor = sensor_rpy_deg(R, kPhidget);
+      EXPECT_NEAR(sensor.pitch_deg, a.roll_deg, 1e-9);
+      EXPECT_NEAR(sensor.roll_deg, a.pitch_deg, 1e-9);
+    }
+}
+
+TEST(Imu, EveryMountAgreesOnAPureTilt) {
+  for (int yaw : {-90, 0, 90, 180}) {
+    const ImuMount mount{yaw};
+    // Right side down by 12 degrees, level otherwise.
+    ImuAngles a = robot_angles_from_imu_deg(zyx(0.0, 0.0, 12.0), mount);
+    EXPECT_NEAR(a.roll_deg, 12.0, 1e-9) << yaw;
+    EXPECT_NEAR(a.pitch_deg, 0.0, 1e-9) << yaw;
+    // Head up by 20 degrees (nose-down pitch -20), level sideways.
+    a = robot_angles_from_imu_deg(zyx(0.0, -20.0, 0.0), mount);
+    EXPECT_NEAR(a.roll_deg, 0.0, 1e-9) << yaw;
+    EXPECT_NEAR(a.pitch_deg, 20.0, 1e-9) << yaw;
+  }
+}
+
+TEST(Imu, AtTheRollingPitchTheTorsosRollIsLargerThanThePhidgetsByAboutOneOverCosPitch) {
+  // Head down 53 degrees, then turned 5 degrees in its own plane: the
+  // lateral axis tilts, and the two readings of it differ.
+  for (double head_down : {36.0, 53.0}) {
+    const Rotation3 R = turned_about_body_z(zyx(0.0, head_down, 0.0), 5.0);
+    const double torso = robot_angles_from_imu_deg(R, kAlongTheTorso).roll_deg;
+    const double phidget = robot_angles_from_imu_deg(R, kPhidget).roll_deg;
+    EXPECT_GT(std::fabs(phidget), 0.5);
+    EXPECT_NEAR(phidget / torso, std::cos(head_down * kDeg), 0.01) << head_down;
+  }
+}
+
+TEST(Imu, AMountMustBeAQuarterTurn) {
+  for (int yaw : {-180, -90, 0, 90, 180}) EXPECT_EQ(validate(ImuMount{yaw}), "") << yaw;
+  for (int yaw : {45, -30, 270, -270}) {
+    const std::string why = validate(ImuMount{yaw});
+    EXPECT_NE(why.find("imu.mount_yaw_deg"), std::string::npos) << yaw;
+    EXPECT_NE(why.find("allowed"), std::string::npos) << yaw;
+  }
+}
+
+}  // namespace
+}  // namespace scarab
