@@ -19,27 +19,38 @@ using Rotation3 = std::array<double, 9>;
 
 /// Where the IMU sits on the torso: its axes turned about the torso's z by
 /// yaw_deg (0: along the torso's; -90: its x to the robot's right, the real
-/// ALPHA's Phidget). A multiple of 90, so that its axes map onto the robot's
-/// by a swap and signs.
+/// ALPHA's Phidget). -90, 0, 90 or 180, so that its axes map onto the
+/// robot's by a swap and signs.
 struct ImuMount {
   int yaw_deg = 0;
 };
 
-/// "" or why the mount is refused (yaw not a multiple of 90).
+/// "" or why the mount is refused (allowed: -90, 0, 90, 180).
 std::string validate(const ImuMount& mount);
 
+/// The robot's roll and pitch, degrees, in the controller's convention.
 struct ImuAngles {
   double roll_deg = 0.0;   ///< > 0 right side down
   double pitch_deg = 0.0;  ///< > 0 head up
 };
 
-/// The sensor's own getRPY (roll about its x, pitch about its y, positive
-/// by the right-hand rule), degrees.
-ImuAngles sensor_rpy_deg(const Rotation3& torso, const ImuMount& mount);
+/// A sensor's own getRPY angles, degrees: roll about its x, pitch about its
+/// y, each positive by the right-hand rule (its pitch is positive with its
+/// x axis down).
+struct SensorRpy {
+  double roll_deg = 0.0;
+  double pitch_deg = 0.0;
+};
+
+/// The mounted sensor's getRPY.
+SensorRpy sensor_rpy_deg(const Rotation3& torso, const ImuMount& mount);
 
 /// The robot's roll and pitch from the mounted sensor's getRPY, its axes
-/// mapped onto the robot's by the mount (what the controller sees once its
-/// imu mapping has turned the sensor's axes into its own).
+/// mapped onto the robot's by the mount: what the controller sees once its
+/// imu mapping has turned the sensor's axes into its own (the simulated
+/// plant applies this map itself, so the simulation's controller mapping
+/// is identity at any mount). At mount 0 these are the torso's own angles
+/// bit for bit: roll atan2(R21, R22), pitch asin(R20).
 ImuAngles robot_angles_from_imu_deg(const Rotation3& torso, const ImuMount& mount);
 
 }  // namespace scarab

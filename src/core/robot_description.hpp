@@ -286,7 +286,7 @@ void visit_fields(V& v, SafetyLimits& s) {
 
 template <class V>
 void visit_fields(V& v, ImuMount& m) {
-  v.integer("mount_yaw_deg", m.yaw_deg, -180, 180);
+  v.integer("mount_yaw_deg", m.yaw_deg, -90, 180);  // quarter turns: validate()
 }
 
 template <class V>

@@ -103,8 +103,8 @@ void install_mujoco_handlers() {
   install_heightfield_contacts();
 }
 
-World::World(const WorldParams& params, const RobotDescription& robot, std::uint64_t terrain_seed)
-    : imu_mount_(robot.imu) {
+World::World(const WorldParams& params, const RobotDescription& robot, std::uint64_t terrain_seed) {
+  set_imu_mount(robot.imu);
   install_mujoco_handlers();
   mjcf_ = build_world_mjcf(params, robot);
   model_ = compiled_copy(mjcf_);
@@ -345,6 +345,11 @@ void World::torso_roll_pitch_deg(double& roll, double& pitch) const {
   const ImuAngles a = robot_angles_from_imu_deg(torso_rotation(data_, torso_body_), ImuMount{});
   roll = a.roll_deg;
   pitch = a.pitch_deg;
+}
+
+void World::set_imu_mount(const ImuMount& mount) {
+  if (const std::string why = validate(mount); !why.empty()) throw SimError(why);
+  imu_mount_ = mount;
 }
 
 ImuAngles World::imu_angles_deg() const {

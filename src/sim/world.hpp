@@ -148,7 +148,8 @@ class World {
   ImuAngles imu_angles_deg() const;
   /// The IMU's mount, for a world loaded from a model file (which has none:
   /// the robot file's).
-  void set_imu_mount(const ImuMount& mount) { imu_mount_ = mount; }
+  /// Throws SimError for a mount validate() refuses.
+  void set_imu_mount(const ImuMount& mount);
   double torso_yaw_deg() const;
 
   Vec3 ball_position() const;

@@ -167,6 +167,7 @@ TEST(RunCommand, BadInputGivesOneLineAndExitCodeTwo) {
       {"run --set trial.time_limit=5" + out, "trial.time_limit: unknown key"},
       {"run --set controller.cpg.modulatory_input=2" + out, "allowed: [0, 0.5]"},
       {"run --set notakeyvalue" + out, "KEY=VALUE"},
+      {"run --set robot.imu.mount_yaw_deg=45" + out, "imu.mount_yaw_deg: 45 (allowed: -90, 0, 90, 180)"},
       {"run --seed -4" + out, "--seed"},
       {"run --out /proc/scarab_cannot_write", "/proc/scarab_cannot_write"},
   };

@@ -3,7 +3,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 
 namespace scarab {
 namespace {
@@ -35,7 +38,7 @@ Rotation3 turned_about_body_z(const Rotation3& R, double deg) {
 
 const ImuMount kAlongTheTorso{0}, kPhidget{-90};
 
-TEST(Imu, ASensorAlongTheTorsoReadsTheTorsosOwnAngles) {
+TEST(ImuMount, ASensorAlongTheTorsoReadsTheTorsosOwnAngles) {
   for (double yaw : {-120.0, 0.0, 35.0})
     for (double pitch : {-60.0, -20.0, 0.0, 30.0})
       for (double roll : {-25.0, 0.0, 12.0}) {
@@ -48,7 +51,7 @@ TEST(Imu, ASensorAlongTheTorsoReadsTheTorsosOwnAngles) {
       }
 }
 
-TEST(Imu, ThePhidgetReadsTheLateralAxisHeightAsRoll) {
+TEST(ImuMount, ThePhidgetReadsTheLateralAxisHeightAsRoll) {
   for (double pitch : {-53.0, -36.0, 0.0, 20.0})
     for (double turn : {-15.0, 0.0, 8.0}) {
       const Rotation3 R = turned_about_body_z(zyx(10.0, pitch, 0.0), turn);
@@ -56,13 +59,46 @@ TEST(Imu, ThePhidgetReadsTheLateralAxisHeightAsRoll) {
       EXPECT_NEAR(a.roll_deg, std::asin(R[7]) / kDeg, 1e-9) << pitch << " " << turn;
       EXPECT_NEAR(a.pitch_deg, std::atan2(R[6], R[8]) / kDeg, 1e-9);
       // The Phidget's own getRPY: pitch = the robot's roll, roll = the robot's pitch.
-      const ImuAngles sensor = sensor_rpy_deg(R, kPhidget);
+      const SensorRpy sensor = sensor_rpy_deg(R, kPhidget);
       EXPECT_NEAR(sensor.pitch_deg, a.roll_deg, 1e-9);
       EXPECT_NEAR(sensor.roll_deg, a.pitch_deg, 1e-9);
     }
 }
 
-TEST(Imu, EveryMountAgreesOnAPureTilt) {
+TEST(ImuMount, ASensorAlongTheTorsoIsTheTorsosOwnArithmeticToTheBit) {
+  constexpr double kRadToDeg = 57.29577951308232;
+  const auto bits = [](double x) { return std::bit_cast<std::uint64_t>(x); };
+  Rotation3 level{1, 0, 0, 0, 1, 0, 0, 0, 1};
+  Rotation3 upside_down{1, 0, 0, 0, -1, 0, 0, -0.0, -1};  // R21 = -0: atan2 gives -180, as before
+  for (const Rotation3& R : {level, upside_down, zyx(30, -41, 7), zyx(-170, 60, -33)}) {
+    const ImuAngles a = robot_angles_from_imu_deg(R, kAlongTheTorso);
+    EXPECT_EQ(bits(a.roll_deg), bits(std::atan2(R[7], R[8]) * kRadToDeg));
+    EXPECT_EQ(bits(a.pitch_deg), bits(std::asin(std::clamp(R[6], -1.0, 1.0)) * kRadToDeg));
+  }
+  EXPECT_EQ(bits(robot_angles_from_imu_deg(level, kAlongTheTorso).pitch_deg), bits(0.0));  // +0, not -0
+}
+
+TEST(ImuMount, OppositeMountsReadTheRobotAlike) {
+  // A sensor turned half round reads its angles negated, and the mount's
+  // map undoes it: 90 reads as -90, 180 as 0, in any orientation.
+  for (double pitch : {-53.0, 10.0})
+    for (double turn : {-12.0, 7.0}) {
+      const Rotation3 R = turned_about_body_z(zyx(25.0, pitch, 4.0), turn);
+      const ImuAngles a90 = robot_angles_from_imu_deg(R, ImuMount{90});
+      const ImuAngles am90 = robot_angles_from_imu_deg(R, kPhidget);
+      const ImuAngles a180 = robot_angles_from_imu_deg(R, ImuMount{180});
+      const ImuAngles a0 = robot_angles_from_imu_deg(R, kAlongTheTorso);
+      EXPECT_NEAR(a90.roll_deg, am90.roll_deg, 1e-9);
+      EXPECT_NEAR(a90.pitch_deg, am90.pitch_deg, 1e-9);
+      EXPECT_NEAR(a180.roll_deg, a0.roll_deg, 1e-9);
+      EXPECT_NEAR(a180.pitch_deg, a0.pitch_deg, 1e-9);
+      if (pitch < -45.0) {
+        EXPECT_GT(std::fabs(am90.roll_deg - a0.roll_deg), 1.0) << turn;  // the readings differ
+      }
+    }
+}
+
+TEST(ImuMount, EveryMountAgreesOnAPureTilt) {
   for (int yaw : {-90, 0, 90, 180}) {
     const ImuMount mount{yaw};
     // Right side down by 12 degrees, level otherwise.
@@ -76,7 +112,7 @@ TEST(Imu, EveryMountAgreesOnAPureTilt) {
   }
 }
 
-TEST(Imu, AtTheRollingPitchTheTorsosRollIsLargerThanThePhidgetsByAboutOneOverCosPitch) {
+TEST(ImuMount, AtTheRollingPitchTheTorsosRollIsLargerThanThePhidgetsByAboutOneOverCosPitch) {
   // Head down 53 degrees, then turned 5 degrees in its own plane: the
   // lateral axis tilts, and the two readings of it differ.
   for (double head_down : {36.0, 53.0}) {
@@ -88,9 +124,9 @@ TEST(Imu, AtTheRollingPitchTheTorsosRollIsLargerThanThePhidgetsByAboutOneOverCos
   }
 }
 
-TEST(Imu, AMountMustBeAQuarterTurn) {
-  for (int yaw : {-180, -90, 0, 90, 180}) EXPECT_EQ(validate(ImuMount{yaw}), "") << yaw;
-  for (int yaw : {45, -30, 270, -270}) {
+TEST(ImuMount, AMountMustBeAQuarterTurn) {
+  for (int yaw : {-90, 0, 90, 180}) EXPECT_EQ(validate(ImuMount{yaw}), "") << yaw;
+  for (int yaw : {45, -30, -180, 270, -270}) {
     const std::string why = validate(ImuMount{yaw});
     EXPECT_NE(why.find("imu.mount_yaw_deg"), std::string::npos) << yaw;
     EXPECT_NE(why.find("allowed"), std::string::npos) << yaw;

@@ -8,11 +8,14 @@
 #include <fstream>
 #include <iterator>
 
+#include <unistd.h>
+
 #include "config/robot_yaml.hpp"
 #include "config/yaml_io.hpp"
 #include "trial/scenario.hpp"
 #include "trial/trial.hpp"
 #include "sim/model_builder.hpp"
+#include "sim/mujoco_robot.hpp"
 #include "sim/placement.hpp"
 #include "sim/world.hpp"
 
@@ -654,16 +657,22 @@ TEST(World, TheImuReadsTheRobotFilesMountAndTheTorsoAnglesStayItsOwn) {
   EXPECT_NEAR(imu.roll_deg, std::asin(R[7]) * 180 / M_PI, 1e-9);  // the lateral axis's height
   EXPECT_NEAR(imu.pitch_deg, std::atan2(R[6], R[8]) * 180 / M_PI, 1e-9);
   EXPECT_GT(std::fabs(roll - imu.roll_deg), 0.5);  // the two rolls differ at this pitch
-  // A world from a saved model file has no mount until the robot file's is set.
-  const auto model = std::filesystem::temp_directory_path() / "scarab_imu_mount_model.xml";
+  // The simulated plant reports the mounted IMU's reading (no noise here).
+  MujocoRobot plant(world, 60.0, 0.0, 1);
+  const PlantReading reading = plant.read();
+  EXPECT_EQ(reading.imu.roll_deg, imu.roll_deg);
+  EXPECT_EQ(reading.imu.pitch_deg, imu.pitch_deg);
+  // A world from a saved model file (which has no mount) takes the robot file's.
+  const auto model = std::filesystem::temp_directory_path() /
+                     ("scarab_imu_mount_" + std::to_string(::getpid()) + ".xml");
   world.save_model(model.string());
-  World loaded(model.string());
-  mju_copy(loaded.data()->qpos, world.data()->qpos, world.model()->nq);
-  mj_forward(loaded.model(), loaded.data());
-  EXPECT_NEAR(loaded.imu_angles_deg().roll_deg, roll, 1e-6);
-  loaded.set_imu_mount(s.robot.imu);
-  EXPECT_NEAR(loaded.imu_angles_deg().roll_deg, imu.roll_deg, 1e-6);
+  s.world.model_file = model.string();
+  const auto loaded = experiments::make_world(s);
+  mju_copy(loaded->data()->qpos, world.data()->qpos, world.model()->nq);
+  mj_forward(loaded->model(), loaded->data());
+  EXPECT_NEAR(loaded->imu_angles_deg().roll_deg, imu.roll_deg, 1e-6);
   std::filesystem::remove(model);
+  EXPECT_THROW(loaded->set_imu_mount(ImuMount{45}), SimError);
 }
 
 TEST(WorldModel, CompiledModelsAreReusedAsExactCopies) {

@@ -304,6 +304,24 @@ TEST(Trial, ARobotPushingTheBallFromTheGroundHasLostItAndOneRollingItOnItHasNot)
   EXPECT_EQ(pushed.samples.size(), off_ball_window_steps(pushing));
 }
 
+// The records and the failure rules read the torso's own angles, whatever
+// the IMU's mount: the first control step, before the controller's input
+// can have moved anything, records the same roll and pitch at either.
+TEST(Trial, TheRecordsReadTheTorsosAnglesAtAnyImuMount) {
+  Scenario s = default_scenario();
+  s.trial.time_limit_s = 0.2;
+  const TrialOutcome along = run_trial(s);
+  s.robot.imu.yaw_deg = -90;  // the Phidget's: a roll of asin(R21) where the torso's is atan2(R21, R22)
+  const TrialOutcome phidget = run_trial(s);
+  ASSERT_FALSE(along.samples.empty());
+  ASSERT_FALSE(phidget.samples.empty());
+  // A roll for the two readings to differ in (asin(R21) is about 0.8 of atan2(R21, R22) here).
+  EXPECT_GT(std::fabs(along.samples[0].roll_deg), 0.005);
+  EXPECT_EQ(along.samples[0].roll_deg, phidget.samples[0].roll_deg);
+  EXPECT_EQ(along.samples[0].pitch_deg, phidget.samples[0].pitch_deg);
+  EXPECT_NE(along.result.pitch_reference_deg, phidget.result.pitch_reference_deg);  // the controller's input moved
+}
+
 TEST(Trial, BothLostBallRulesCountControlSteps) {
   Scenario s = default_scenario();
   EXPECT_EQ(off_ball_window_steps(s), 90u);  // 1.5 s at 60 Hz
