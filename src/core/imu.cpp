@@ -3,10 +3,10 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/controller_params.hpp"  // rad_to_deg
+
 namespace scarab {
 namespace {
-constexpr double kRadToDeg = 57.29577951308232;  // 180 / pi
-
 /// The mounts, as quarter turns about the torso's z.
 enum class Quarter { Zero, Plus90, Half, Minus90 };
 
@@ -39,8 +39,8 @@ SensorRpy sensor_rpy_deg(const Rotation3& R, const ImuMount& mount) {
     case Quarter::Minus90: m20 = -R[7]; m21 = R[6]; break;   // x_s = -y (right), y_s = x (forward)
   }
   SensorRpy a;
-  a.roll_deg = std::atan2(m21, R[8]) * kRadToDeg;
-  a.pitch_deg = -std::asin(std::clamp(m20, -1.0, 1.0)) * kRadToDeg;
+  a.roll_deg = rad_to_deg(std::atan2(m21, R[8]));
+  a.pitch_deg = rad_to_deg(-std::asin(std::clamp(m20, -1.0, 1.0)));
   return a;
 }
 

@@ -12,13 +12,12 @@
 #include <mutex>
 #include <vector>
 
+#include "core/controller_params.hpp"  // rad_to_deg
 #include "sim/heightfield_contact.hpp"
 
 namespace scarab::sim {
 namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
-constexpr double kRadToDeg = 57.29577951308232;
 
 std::string one_line(std::string text);
 void throw_on_error(const char* message) { throw SimError("MuJoCo error: " + one_line(message)); }
@@ -358,7 +357,7 @@ ImuAngles World::imu_angles_deg() const {
 
 double World::torso_yaw_deg() const {
   const mjtNum* R = data_->xmat + 9 * torso_body_;
-  return std::atan2(R[3], R[0]) * kRadToDeg;
+  return rad_to_deg(std::atan2(R[3], R[0]));
 }
 
 Vec3 World::ball_position() const {
