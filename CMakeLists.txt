@@ -196,6 +196,7 @@ scarab_test(test_core LIBS scarab_config SOURCES
   tests/core/test_pfn.cpp
   tests/core/test_roc.cpp
   tests/core/test_imu.cpp
+  tests/core/test_units.cpp
   tests/core/test_controller.cpp
   tests/core/test_gait.cpp
   tests/core/test_safety.cpp

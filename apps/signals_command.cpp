@@ -15,6 +15,7 @@
 #include "config/robot_yaml.hpp"
 #include "core/controller.hpp"
 #include "core/gait.hpp"
+#include "core/units.hpp"
 
 namespace scarab::app {
 namespace {

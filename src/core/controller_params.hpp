@@ -98,8 +98,6 @@ struct ControllerParams {
   RocParams roc;
 };
 
-inline double deg_to_rad(double deg) { return deg * 0.017453292519943295; }
-inline double rad_to_deg(double rad) { return rad * 57.29577951308232; }
 
 /// Lists every field once. The visitor V provides:
 ///   section(key, fn)               nested mapping; fn() visits its fields

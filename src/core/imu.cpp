@@ -4,7 +4,7 @@
 #include <array>
 #include <cmath>
 
-#include "core/controller_params.hpp"  // rad_to_deg
+#include "core/units.hpp"
 
 namespace scarab {
 namespace {

@@ -1,5 +1,7 @@
 #include "core/robot_description.hpp"
 
+#include "core/units.hpp"
+
 #include <algorithm>
 #include <cctype>
 #include <cmath>
@@ -11,7 +13,6 @@ namespace {
 
 // The servo's position range: counts 0..4095 around the centre 2048, i.e.
 // -pi .. +pi (less one count).
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kServoMinRad = -kPi;
 constexpr double kServoMaxRad = kPi * 2047.0 / 2048.0;
 

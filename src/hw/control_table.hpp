@@ -5,6 +5,8 @@
 #include <cstdint>
 #include <string_view>
 
+#include "core/units.hpp"
+
 namespace scarab::hw::xm430 {
 
 struct Entry {
@@ -51,7 +53,7 @@ inline constexpr std::uint8_t kPositionControlMode = 3;
 inline constexpr std::uint8_t kCurrentBasedPositionMode = 5;
 
 /// Position: 4096 counts per turn, 2048 at the horn's centre (0 rad).
-inline constexpr double kCountsPerRad = 4096.0 / (2.0 * 3.14159265358979323846);
+inline constexpr double kCountsPerRad = 4096.0 / (2.0 * kPi);
 inline constexpr std::int32_t kCentreCount = 2048;
 inline constexpr std::int32_t kMinPositionCount = 0;
 inline constexpr std::int32_t kMaxPositionCount = 4095;

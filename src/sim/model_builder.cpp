@@ -3,12 +3,12 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
-#include <numbers>
 #include <random>
 #include <sstream>
 #include <stdexcept>
 #include <vector>
 
+#include "core/units.hpp"
 #include "core/vec3.hpp"
 
 namespace scarab::sim {
@@ -23,7 +23,6 @@ constexpr int kMaxContacts = 100;
 constexpr int kMaxConstraintRows = 600;
 constexpr int kStackWords = 500000;  // 4 MB
 
-constexpr double kPi = std::numbers::pi;
 // The model's joint stops lie this far outside the joint limits, so the
 // servos, not the stops, hold the legs at the ends of their ranges.
 constexpr double kStopMarginRad = 0.05;
@@ -312,7 +311,7 @@ class RobotWriter {
     const std::string& n = robot_.legs[leg].name;
     Vec along{}, across{};
     foot_directions(leg, along, across);
-    const double range = f.tarsus_range_deg * kPi / 180.0;
+    const double range = deg_to_rad(f.tarsus_range_deg);
     const double m = 0.5 * f.tarsus_mass_kg;  // each of the tarsus and its pad
     const double i = m * f.tarsus_length_m * f.tarsus_length_m / 3.0;
     // Tarsus frame: x along the tibia, y the FT axis (the hinge).
@@ -532,7 +531,7 @@ std::string terrain_and_ball(const WorldParams& p) {
   if (p.terrain_kind == TerrainKind::Wall) {
     // The pair rolls towards -x. Wall face at distance d from the ball's
     // start, its normal turned by the wall angle about z.
-    const double a = p.terrain.wall_angle_deg * kPi / 180.0;
+    const double a = deg_to_rad(p.terrain.wall_angle_deg);
     const double thick = 0.05;
     const double d = p.terrain.wall_distance_m + ball_r + 0.5 * thick;
     x << "    <geom name=\"" << kWallGeom << "\" type=\"box\" size=\"" << text(Vec{0.5 * thick, 3.0, 0.4})

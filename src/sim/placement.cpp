@@ -5,7 +5,7 @@
 #include <cmath>
 #include <vector>
 
-#include "core/controller_params.hpp"
+#include "core/units.hpp"
 #include "sim/model_builder.hpp"
 
 namespace scarab::sim {

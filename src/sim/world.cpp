@@ -12,7 +12,7 @@
 #include <mutex>
 #include <vector>
 
-#include "core/controller_params.hpp"  // rad_to_deg
+#include "core/units.hpp"
 #include "sim/heightfield_contact.hpp"
 
 namespace scarab::sim {

@@ -6,6 +6,7 @@
 #include <random>
 
 #include "config/yaml_io.hpp"
+#include "core/units.hpp"
 #include "sim/placement.hpp"
 
 namespace scarab::experiments {

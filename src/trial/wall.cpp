@@ -2,9 +2,10 @@
 
 #include <cmath>
 
+#include "core/units.hpp"
+
 namespace scarab::experiments {
 namespace {
-constexpr double kDegPerRad = 180.0 / 3.14159265358979323846;
 /// Slack on the window's length for control steps that do not divide it, s.
 constexpr double kWindowSlackS = 1e-9;
 }  // namespace

@@ -12,6 +12,7 @@
 #include <thread>
 
 #include "core/imu.hpp"
+#include "core/units.hpp"
 #include "robot/hil_bridge.hpp"
 #include "robot/robot_session.hpp"
 #include "trial/scenario.hpp"
@@ -235,7 +236,7 @@ HilComparison hil_against_direct(experiments::TaskKind task, long seed, double g
   if (!start || !end) return c;
   if (walking) {
     // The torso's travel along its heading as the gait began.
-    const double heading = start->yaw_deg * 3.14159265358979323846 / 180.0;
+    const double heading = deg_to_rad(start->yaw_deg);
     c.through_robot_m = (end->body.x - start->body.x) * std::cos(heading) + (end->body.y - start->body.y) * std::sin(heading);
   } else {
     c.through_robot_m = std::hypot(end->ball.x - start->ball.x, end->ball.y - start->ball.y);

@@ -4,6 +4,7 @@
 
 #include "config/controller_yaml.hpp"
 #include "config/yaml_io.hpp"
+#include "core/units.hpp"
 #include "support/temp_dir.hpp"
 
 namespace scarab::config {

@@ -11,6 +11,7 @@
 #include "config/robot_yaml.hpp"
 #include "core/controller.hpp"
 #include "core/gait.hpp"
+#include "core/units.hpp"
 #include "support/alpha_legs.hpp"
 
 namespace scarab {

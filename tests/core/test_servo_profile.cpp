@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/servo_profile.hpp"
+#include "core/units.hpp"
 
 namespace scarab {
 namespace {
@@ -11,8 +12,8 @@ namespace {
 constexpr double kDt = 0.002;
 // ALPHA's servos (the lab's driver): Profile Velocity 200 x 0.229 rev/min =
 // 4.796 rad/s, Profile Acceleration 50 x 214.577 rev/min^2 = 18.72 rad/s^2.
-constexpr double kVmax = 200 * 0.229 * 2 * M_PI / 60;
-constexpr double kAmax = 50 * 214.577 * 2 * M_PI / 3600;
+constexpr double kVmax = 200 * 0.229 * 2 * kPi / 60;
+constexpr double kAmax = 50 * 214.577 * 2 * kPi / 3600;
 
 /// Steps until the profile is at rest on the goal; the largest speed,
 /// speed change and position seen.

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "config/robot_yaml.hpp"
+#include "core/units.hpp"
 #include "trial/scenario.hpp"
 #include "trial/trial.hpp"
 #include "sim/model_builder.hpp"
@@ -109,7 +110,7 @@ TEST(LabAlpha, TheModelHasTheRobotFilesJointsAxesAndMasses) {
     const Vec origin{0.0, 0.0, 0.0};
     const double cosine = (axis[0] * model_axis[0] + axis[1] * model_axis[1] + axis[2] * model_axis[2]) /
                           (distance(axis, origin) * distance(model_axis, origin));
-    EXPECT_GT(cosine, std::cos(M_PI / 180.0)) << b.joint;  // within 1 degree
+    EXPECT_GT(cosine, std::cos(kRadPerDeg)) << b.joint;  // within 1 degree
   }
   EXPECT_EQ(joints, 18);
 }
@@ -249,7 +250,7 @@ TEST(LabAlpha, TheThoraxOnTheFloorIsTheBodyOnTheGround) {
   const int floor = mj_name2id(m, mjOBJ_GEOM, kFloorGeom);
   ASSERT_GE(thorax, 0);
   ASSERT_GE(floor, 0);
-  constexpr double kHeadDownRad = 20.0 * std::numbers::pi / 180.0, kStartZm = 1.5, kStepM = 0.005, kAwayFromBallXm = -1.5;
+  constexpr double kHeadDownRad = deg_to_rad(20.0), kStartZm = 1.5, kStepM = 0.005, kAwayFromBallXm = -1.5;
   const mjtNum on_back[4] = {0.0, 1.0, 0.0, 0.0};  // half a turn about x
   const mjtNum head_down[4] = {std::cos(kHeadDownRad / 2), 0.0, std::sin(kHeadDownRad / 2), 0.0};  // about y: +x down
   mjtNum* torso = d->qpos + m->jnt_qposadr[m->body_jntadr[w.torso_body()]];

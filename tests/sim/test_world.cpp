@@ -11,6 +11,7 @@
 #include <unistd.h>
 
 #include "config/robot_yaml.hpp"
+#include "core/units.hpp"
 #include "config/yaml_io.hpp"
 #include "trial/scenario.hpp"
 #include "trial/trial.hpp"
@@ -642,7 +643,7 @@ TEST(World, TheImuReadsTheRobotFilesMountAndTheTorsoAnglesStayItsOwn) {
   s.robot.imu.yaw_deg = -90;  // the real ALPHA's Phidget
   World world(s.world, s.robot, 3);
   // Head down 40 degrees (a turn about y), then turned 6 degrees in its own plane (about its z).
-  constexpr double kHalfRad = 0.5 * 3.14159265358979323846 / 180.0;
+  constexpr double kHalfRad = 0.5 * kRadPerDeg;
   const double qy[4] = {std::cos(40 * kHalfRad), 0.0, std::sin(40 * kHalfRad), 0.0};
   const double qz[4] = {std::cos(6 * kHalfRad), 0.0, 0.0, std::sin(6 * kHalfRad)};
   mjtNum* q = world.data()->qpos + world.torso_qpos() + 3;
@@ -651,11 +652,11 @@ TEST(World, TheImuReadsTheRobotFilesMountAndTheTorsoAnglesStayItsOwn) {
   const mjtNum* R = world.data()->xmat + 9 * world.torso_body();
   double roll = 0.0, pitch = 0.0;
   world.torso_roll_pitch_deg(roll, pitch);
-  EXPECT_NEAR(roll, std::atan2(R[7], R[8]) * 180 / M_PI, 1e-9);
-  EXPECT_NEAR(pitch, std::asin(R[6]) * 180 / M_PI, 1e-9);
+  EXPECT_NEAR(roll, std::atan2(R[7], R[8]) * kDegPerRad, 1e-9);
+  EXPECT_NEAR(pitch, std::asin(R[6]) * kDegPerRad, 1e-9);
   const ImuAngles imu = world.imu_angles_deg();
-  EXPECT_NEAR(imu.roll_deg, std::asin(R[7]) * 180 / M_PI, 1e-9);  // the lateral axis's height
-  EXPECT_NEAR(imu.pitch_deg, std::atan2(R[6], R[8]) * 180 / M_PI, 1e-9);
+  EXPECT_NEAR(imu.roll_deg, std::asin(R[7]) * kDegPerRad, 1e-9);  // the lateral axis's height
+  EXPECT_NEAR(imu.pitch_deg, std::atan2(R[6], R[8]) * kDegPerRad, 1e-9);
   EXPECT_GT(std::fabs(roll - imu.roll_deg), 0.5);  // the two rolls differ at this pitch
   // The simulated plant reports the mounted IMU's reading (no noise here).
   MujocoRobot plant(world, 60.0, 0.0, 1);

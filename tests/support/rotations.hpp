@@ -4,10 +4,11 @@
 #include <cmath>
 
 #include "core/imu.hpp"
+#include "core/units.hpp"
 
 namespace scarab::testing {
 
-inline constexpr double kRadPerDeg = 3.14159265358979323846 / 180.0;
+using scarab::kRadPerDeg;
 
 /// Rz(yaw) Ry(pitch_nose_down) Rx(roll), angles in degrees (the standard
 /// ZYX: a positive pitch about y turns the head down, a positive roll about

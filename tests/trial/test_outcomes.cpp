@@ -18,14 +18,13 @@
 #include <cstdio>
 
 #include "trial/results.hpp"
+#include "core/units.hpp"
 #include "trial/trial.hpp"
 #include "support/alpha_legs.hpp"
 
 namespace scarab::experiments {
 namespace {
 using namespace scarab::alpha;  // ALPHA's legs by name
-
-constexpr double kRadToDeg = 180.0 / 3.14159265358979323846;
 
 struct ContactSummary {
   double body_on_ball_share = 0.0;
@@ -52,7 +51,7 @@ ContactSummary summarise(const TrialOutcome& o, double ball_radius_m) {
       if (leg == Leg::L1 || leg == Leg::R1) front += load;
       if (leg == Leg::L1 || leg == Leg::R1 || s.contacts[l] != sim::FootContact::Ball) continue;
       const double up = (s.feet[l].z - s.ball.z) / ball_radius_m;
-      angle_sum += std::acos(std::clamp(up, -1.0, 1.0)) * kRadToDeg;
+      angle_sum += std::acos(std::clamp(up, -1.0, 1.0)) * kDegPerRad;
       ++on_ball;
     }
   }

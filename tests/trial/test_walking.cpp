@@ -10,6 +10,7 @@
 #include <memory>
 
 #include "config/yaml_io.hpp"
+#include "core/units.hpp"
 #include "trial/record.hpp"
 #include "trial/results.hpp"
 #include "trial/trial.hpp"
@@ -122,7 +123,7 @@ TEST(Walking, TheWorldHasNoBallAndTheBodysForwardTravelIsTheDistance) {
   EXPECT_TRUE(std::isnan(runner.world().ball_position().x));
   EXPECT_EQ(runner.world().ball_mass_kg(), 0.0);
   const sim::Vec3 start = runner.world().torso_position();
-  const double heading = runner.world().torso_yaw_deg() * 3.14159265358979323846 / 180.0;
+  const double heading = deg_to_rad(runner.world().torso_yaw_deg());
   std::vector<TrialSample> samples;
   while (!runner.finished()) samples.push_back(runner.step());
   ASSERT_FALSE(samples.empty());

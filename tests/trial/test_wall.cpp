@@ -3,13 +3,12 @@
 #include <cmath>
 
 #include "trial/wall.hpp"
+#include "core/units.hpp"
 
 namespace scarab::experiments {
 namespace {
 
 constexpr double kStep = 1.0 / 60.0;
-
-constexpr double kPi = 3.14159265358979323846;
 
 /// Feeds a scripted trace: yaw(t) and the ball on the wall from contact_s;
 /// tolerance 10 degrees, window 5 s, the old rule's hold 2 s.
