@@ -28,6 +28,7 @@
 namespace scarab::app {
 namespace {
 
+using experiments::kExitBadInput;
 using experiments::kExitHardwareFault;
 using experiments::kExitOk;
 
@@ -223,7 +224,10 @@ int run_on_robot(const RobotOptions& o, experiments::RobotTask task) {
   std::fputs(report.summary().c_str(), stdout);
   if (o.dry_run) std::printf("dry run: %ld writes to the servos suppressed\n", result.writes_suppressed);
   if (!o.log_dir.empty()) std::printf("log:       %s/{result.json,config.yaml,timeseries.csv}\n", o.log_dir.c_str());
-  if (report.exit_code != kExitOk) std::fprintf(stderr, "scarab: robot fault: %s\n", report.reason.c_str());
+  if (report.exit_code != kExitOk) {
+    const char* what = report.exit_code == kExitBadInput ? "robot run refused" : "robot fault";
+    std::fprintf(stderr, "scarab: %s: %s\n", what, report.reason.c_str());
+  }
   return report.exit_code;
 }
 

@@ -11,6 +11,7 @@
 #include <sstream>
 #include <vector>
 
+#include "core/imu.hpp"
 #include "core/plant.hpp"
 #include "core/roc.hpp"
 #include "config/yaml_io.hpp"
@@ -27,11 +28,22 @@ constexpr double kNotMeasured = std::numeric_limits<double>::quiet_NaN();
 /// Thrown inside the session when a second stop request asks for torque off.
 struct EmergencyStop {};
 
+/// Why the gait was refused: the posture's mean roll, and what to check.
+std::string tilted_reason(double roll_deg, double mount_yaw_deg) {
+  char text[400];
+  std::snprintf(text, sizeof text,
+                "the IMU reads a mean roll of %+.1f deg in the posture (at most %.0f to start the gait): the robot "
+                "is tilted, or robot.imu.mount_yaw_deg (%g) is not the sensor's mount (check it with scarab robot imu)",
+                roll_deg, kLevelLimitDeg, mount_yaw_deg);
+  return text;
+}
+
 runtime::LoopPlan robot_loop_plan(const RobotRunOptions& o) {
   runtime::LoopPlan plan;
   plan.control_rate_hz = o.controller.control_rate_hz;
   plan.ramp_s = o.robot.safety.pose_duration_s;
   plan.pitch_reference_s = o.task == RobotTask::Run && o.measure_pitch_reference ? runtime::kPitchReferenceHoldS : 0.0;
+  plan.max_reference_roll_deg = kLevelLimitDeg;  // a tilted robot, or an IMU mounted otherwise, starts no gait
   if (o.task == RobotTask::Pose) {
     plan.gait_steps = 0;  // once in the posture, done (holding it)
     plan.return_after_gait = false;
@@ -163,6 +175,11 @@ void RobotSession::tell_phase() {
 void RobotSession::note_loop_fault() {
   if (loop_fault_seen_ || loop_.fault() == runtime::LoopFault::None) return;
   loop_fault_seen_ = true;
+  if (loop_.fault() == runtime::LoopFault::TiltedForPitchReference) {
+    report_.exit_code = kExitBadInput;
+    report_.reason = tilted_reason(loop_.reference_roll_deg(), options_.robot.imu.yaw_deg);
+    return;
+  }
   report_.exit_code = kExitHardwareFault;
   report_.imu_lost = true;
   if (loop_.fault() == runtime::LoopFault::NoImuForPitchReference) {
@@ -315,7 +332,8 @@ RobotRunReport RobotSession::run() {
 
 std::string RobotRunReport::summary() const {
   std::ostringstream s;
-  s << "robot:     " << (exit_code == kExitOk ? "done" : "FAULT") << " (" << reason << ")\n";
+  const char* verdict = exit_code == kExitOk ? "done" : exit_code == kExitBadInput ? "REFUSED" : "FAULT";
+  s << "robot:     " << verdict << " (" << reason << ")\n";
   s << "gait:      " << gait_steps << " control steps, " << imu_hold_steps << " held for a silent IMU, "
     << rate_limited_steps << " rate- or limit-clamped\n";
   s << "loop:      " << timing.summary() << "\n";

@@ -67,6 +67,7 @@ void ControlLoop::ramp_goals(long step, long steps) {
 void ControlLoop::measure_pitch(const PlantReading& reading) {
   if (tick_.imu == ImuStatus::Fresh) {
     pitch_sum_deg_ += reading.imu.pitch_deg;
+    roll_sum_deg_ += reading.imu.roll_deg;
     ++pitch_samples_;
   }
   tick_.goals = control_.hold(control_.posture());
@@ -123,6 +124,12 @@ void ControlLoop::advance_phase(long ramp_steps) {
       if (step_in_phase_ < ticks_of(plan_.pitch_reference_s)) return;
       if (pitch_samples_ == 0) {
         fault_ = LoopFault::NoImuForPitchReference;
+        begin_return();
+        return;
+      }
+      reference_roll_deg_ = roll_sum_deg_ / static_cast<double>(pitch_samples_);
+      if (!(std::fabs(reference_roll_deg_) <= plan_.max_reference_roll_deg)) {
+        fault_ = LoopFault::TiltedForPitchReference;
         begin_return();
         return;
       }

@@ -21,6 +21,7 @@
 // nothing in tick() (tests/core/test_allocation.cpp); the robot's plant
 // still does, in its bus (DynamixelRobot::send_goals, the replies).
 #include <array>
+#include <limits>
 #include <string_view>
 
 #include "core/clock.hpp"
@@ -47,6 +48,10 @@ enum class LoopFault {
   ImuLost,
   /// Not one fresh IMU sample while the pitch reference was measured.
   NoImuForPitchReference,
+  /// The hold's mean roll beyond the plan's max_reference_roll_deg: the
+  /// robot is tilted in its posture, or its IMU is not mounted as the
+  /// robot file says.
+  TiltedForPitchReference,
 };
 
 struct LoopPlan {
@@ -58,6 +63,15 @@ struct LoopPlan {
   /// The hold that measures theta_r, s; 0 keeps the controller's
   /// roc.pitch_reference_deg.
   double pitch_reference_s = 1.0;
+  /// The largest |mean roll| of that hold with which the gait may begin,
+  /// deg; beyond it the loop refuses the gait (TiltedForPitchReference) and
+  /// ramps back to the posture. On the robot core's kLevelLimitDeg: a robot
+  /// placed in its posture stands within it, unless it is tilted or the
+  /// robot file's robot.imu.mount_yaw_deg is not the sensor's (a sensor
+  /// turned a quarter reads the posture's head-down pitch as a roll). A
+  /// simulated trial's IMU is mounted as its robot file says by
+  /// construction, so its plan leaves the check off (infinity).
+  double max_reference_roll_deg = std::numeric_limits<double>::infinity();
   /// Control steps of gait; negative: until stop() (or the caller stops
   /// ticking, as a simulated trial does when its monitors end it).
   long gait_steps = -1;
@@ -103,6 +117,9 @@ class ControlLoop {
   /// Gait steps run (each stepped the controller or held for a silent IMU).
   long gait_steps() const { return gait_steps_; }
   long imu_hold_steps() const { return imu_hold_steps_; }
+  /// The mean roll of the pitch reference's hold (its fresh samples), deg;
+  /// NaN until the hold is over.
+  double reference_roll_deg() const { return reference_roll_deg_; }
   /// Age of the reading that ended the gait on a lost IMU, s.
   double lost_imu_age_s() const { return lost_imu_age_s_; }
   const ControlStep& control() const { return control_; }
@@ -135,7 +152,9 @@ class ControlLoop {
   JointArray ramp_from_{};
   BodyGoals body_from_{}, body_hold_{}, body_goals_{};
   double pitch_sum_deg_ = 0.0;
+  double roll_sum_deg_ = 0.0;
   long pitch_samples_ = 0;
+  double reference_roll_deg_ = std::numeric_limits<double>::quiet_NaN();
   long gait_steps_ = 0, imu_hold_steps_ = 0;
   double lost_imu_age_s_ = 0.0;
   Tick tick_;

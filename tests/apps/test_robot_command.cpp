@@ -279,6 +279,30 @@ TEST(RobotCommand, TheBridgeSendsTheMountedSensorsReading) {
   }
 }
 
+// The simulated robot's sensor along its torso (mount 0), the robot file
+// run against it the Phidget's (-90): `robot run` reads the posture's head-down
+// pitch as a roll, refuses the gait after the pitch reference's hold, goes
+// back to the posture and exits 2 with one line naming the field.
+TEST(RobotCommand, ARobotFileWhoseImuMountIsNotTheSensorsStartsNoGait) {
+  const auto dir = make_temp_dir();
+  experiments::Scenario scenario = experiments::default_scenario();
+  scenario.seed = 1003;
+  scenario.robot.imu.yaw_deg = 0;  // the emulated robot's sensor, along its torso
+  const int imu_port = free_udp_port();
+  experiments::HilBridge bridge(scenario, imu_port);
+  const auto r = run_scarab("robot run" + kPatientBus + " --port " + bridge.device() + " --imu udp:" +
+                                std::to_string(imu_port) + " --duration 1 --log " + (dir / "log").string(),
+                            dir);
+  EXPECT_EQ(r.exit_code, 2) << r.out << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_NE(r.err.find("scarab: robot run refused: the IMU reads a mean roll of "), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("robot.imu.mount_yaw_deg (-90) is not the sensor's mount"), std::string::npos) << r.err;
+  EXPECT_NE(r.out.find("phase:     back to the posture"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("robot:     REFUSED (the IMU reads a mean roll of "), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("phase:     gait"), std::string::npos) << r.out;
+  EXPECT_NE(read_file(dir / "log" / "result.json").find("\"exit_code\": 2"), std::string::npos);
+}
+
 // Rolling: seed 1003 (never used to calibrate); the lab's ALPHA loses the
 // ball after 2-3 s of gait on every seed, so the comparison ends at 1.5 s.
 TEST(RobotCommand, HardwareInTheLoopRollsTheBallAsFarAsTheDirectTrial) {

@@ -412,6 +412,52 @@ bool goals_are_the_posture(Rig& rig) {
   });
 }
 
+// A robot file whose IMU mount is not the sensor's: a sensor turned a
+// quarter reads the posture's 70 degrees head down as a roll, so the gait is
+// refused after the pitch reference's hold, the robot goes back to its
+// posture and holds it, and the run exits 2 naming the field to check.
+TEST(RobotSession, ARollBeyondTheLevelLimitInThePostureRefusesTheGaitAndExits2) {
+  for (const int sensor_mount : {0, 180}) {
+    Rig rig;
+    ASSERT_EQ(rig.robot.imu.yaw_deg, -90);
+    rig.imu.mount.yaw_deg = sensor_mount;  // the sensor sits otherwise than the file says
+    const auto dir = testing::make_temp_dir();
+    rig.options.log_dir = dir.string();
+    std::vector<std::string> told;
+    rig.options.on_phase = [&](std::string_view phase) { told.emplace_back(phase); };
+    const RobotRunReport report = rig.run();
+    EXPECT_EQ(report.exit_code, kExitBadInput) << sensor_mount;
+    EXPECT_EQ(report.gait_steps, 0);
+    EXPECT_FALSE(report.imu_lost);
+    EXPECT_NE(report.reason.find("mean roll of "), std::string::npos) << report.reason;
+    EXPECT_NE(report.reason.find("robot.imu.mount_yaw_deg (-90)"), std::string::npos) << report.reason;
+    EXPECT_NE(report.reason.find("scarab robot imu"), std::string::npos) << report.reason;
+    EXPECT_EQ(told, (std::vector<std::string>{"to the posture", "pitch reference", "back to the posture"}));
+    EXPECT_TRUE(goals_are_the_posture(rig));
+    rig.on_emulator([](hw::BusEmulator& e) {
+      EXPECT_TRUE(e.servo(51)->torque_on());  // holding the posture, not limp
+      return 0;
+    });
+    const auto record = nlohmann::json::parse(testing::read_file(dir / "result.json"));
+    EXPECT_EQ(record["failure_detail"], report.reason);
+    EXPECT_EQ(record["hardware"]["exit_code"], kExitBadInput);
+  }
+}
+
+// The limit is the roll itself, at the file's own mount: a robot tilted 25
+// degrees in its posture starts no gait, one tilted 15 walks on.
+TEST(RobotSession, TheGaitStartsWithinTheLevelLimitOfRoll) {
+  for (const double roll : {15.0, -15.0, 25.0, -25.0}) {
+    Rig rig;
+    const SensorRpy s = sensor_from_robot_angles_deg({roll, -45.0}, rig.robot.imu);
+    rig.imu.sample = hw::ImuSample{s.roll_deg, s.pitch_deg};
+    const RobotRunReport report = rig.run();
+    const bool within = std::fabs(roll) <= kLevelLimitDeg;
+    EXPECT_EQ(report.exit_code, within ? kExitOk : kExitBadInput) << roll << ": " << report.reason;
+    EXPECT_EQ(report.gait_steps, within ? 30 : 0) << roll;
+  }
+}
+
 TEST(RobotSession, APoseEndsInThePostureEvenWhenStoppedOnTheWay) {
   {
     Rig rig;

@@ -30,13 +30,14 @@ class ScriptedPlant final : public Plant {
   std::vector<JointArray> writes;
   std::vector<BodyGoals> body_writes;
   std::vector<double> pitches;  // per read; the last repeats
+  double roll_deg = 0.0;        // every read's
   std::vector<double> ages;     // per read; 0 beyond the list
   long reads = 0;
 
   PlantReading read() override {
     PlantReading r;
     const std::size_t k = static_cast<std::size_t>(reads++);
-    r.imu.roll_deg = 0.0;
+    r.imu.roll_deg = roll_deg;
     r.imu.pitch_deg = pitches.empty() ? -70.0 : pitches[std::min(k, pitches.size() - 1)];
     r.imu_age_s = k < ages.size() ? ages[k] : 0.0;
     r.joint_angles_rad = angles;
@@ -145,6 +146,37 @@ TEST(ControlLoop, NoFreshSampleForThetaRIsAFaultAndTheWayBack) {
   EXPECT_EQ(count(phases, Phase::Gait), 0);
   EXPECT_EQ(count(phases, Phase::BackToPosture), 15);
   EXPECT_DOUBLE_EQ(loop.pitch_reference_deg(), rig.params.roc.pitch_reference_deg);
+}
+
+// The hold's mean roll against the plan's limit: beyond it no gait and the
+// way back; within it, or with no limit (a simulated trial's plan), the
+// gait. NaN is beyond any limit.
+TEST(ControlLoop, AMeanRollBeyondThePlansLimitInTheHoldRefusesTheGait) {
+  struct Case {
+    double roll_deg, limit_deg;
+    bool gait;
+  };
+  const double kInf = std::numeric_limits<double>::infinity();
+  for (const Case c : {Case{19.9, 20.0, true}, Case{-20.0, 20.0, true}, Case{20.1, 20.0, false},
+                       Case{-35.0, 20.0, false}, Case{70.0, kInf, true},
+                       Case{std::nan(""), kInf, false}}) {
+    Rig rig;
+    rig.plant.roll_deg = c.roll_deg;
+    rig.plan.max_reference_roll_deg = c.limit_deg;
+    ControlLoop loop(rig.params, rig.robot, rig.plan);
+    loop.start(rig.present, rig.body_present, 0.0);
+    const std::vector<Phase> phases = rig.run(loop);
+    EXPECT_EQ(count(phases, Phase::Gait), c.gait ? 30 : 0) << c.roll_deg;
+    EXPECT_EQ(count(phases, Phase::BackToPosture), 15) << c.roll_deg;
+    EXPECT_EQ(loop.fault(), c.gait ? LoopFault::None : LoopFault::TiltedForPitchReference) << c.roll_deg;
+    if (!std::isnan(c.roll_deg)) {
+      EXPECT_DOUBLE_EQ(loop.reference_roll_deg(), c.roll_deg);
+    }
+    if (!c.gait) {
+      EXPECT_DOUBLE_EQ(loop.pitch_reference_deg(), rig.params.roc.pitch_reference_deg);  // not taken
+    }
+  }
+  EXPECT_EQ(LoopPlan{}.max_reference_roll_deg, kInf);  // off unless a plan sets it
 }
 
 TEST(ControlLoop, ASilentImuHoldsTheGaitALostOneEndsItWithTheFault) {
