@@ -36,6 +36,7 @@ class MadeUpTrial:
         "ball_load_n.L2": [1, 1, 1, 1],
         "time_s": [0.0, 0.017, 0.033, 0.05],
         "roll_deg": [0.0, 10.0, -2.0, 4.0],
+        "yaw_deg": [0.0] * 4,
         "ball_x": [0] * 4, "ball_y": [0] * 4, "ball_z": [R] * 4,
         "foot_x.L2": [0] * 4, "foot_z.L2": [2 * R] * 4,
         "foot_x.R2": [R] * 4, "foot_z.R2": [R] * 4,
@@ -67,6 +68,29 @@ def test_every_figure_of_a_made_up_trial():
     assert row["middle_start_deg"] == pytest.approx(45.0) and row["hind_start_deg"] == pytest.approx(45.0)
     # Hind: 4 of 8, at 45, 30, 45 and 60 degrees: the median 45.
     assert row["hind_on_ball"] == pytest.approx(0.5) and row["hind_angle_deg"] == pytest.approx(45.0)
+    # Every foot on the ball sits in the plane along the heading.
+    assert row["middle_lateral"] == pytest.approx(0.0) and row["hind_lateral"] == pytest.approx(0.0)
+
+
+def test_a_foot_on_the_balls_side_is_lateral_whatever_the_heading():
+    # L3 on the ball's left side at its centre's height, then 30 degrees up
+    # from there: lateral 1 and cos(30 degrees); the robot heading along x.
+    trial = MadeUpTrial()
+    up = math.radians(30)
+    trial.columns = dict(trial.columns, **{
+        "foot_x.L3": [0.0] * 4, "foot_y.L3": [R, R, R * math.cos(up), R * math.cos(up)],
+        "foot_z.L3": [R, R, R + R * math.sin(up), R + R * math.sin(up)]})
+    row = ball_footing.measure(trial, gravity_mps2=10.0)
+    assert row["hind_lateral"] == pytest.approx(0.5 * (1 + math.cos(up)))  # the median of 1, 1, c, c
+    assert row["hind_angle_deg"] == pytest.approx(75.0)  # 90, 90, 60, 60
+    # Turned a quarter (yaw 90 degrees), the same foot is in the plane along
+    # the heading, and a foot ahead of the ball's centre (along x) is across it.
+    trial.columns["yaw_deg"] = [90.0] * 4
+    turned = ball_footing.measure(trial, gravity_mps2=10.0)
+    assert turned["hind_lateral"] == pytest.approx(0.0, abs=1e-12)
+    assert turned["middle_lateral"] == pytest.approx(0.0, abs=1e-12)  # L2 on top, R2 off the ball but for step 0
+    trial.columns = dict(trial.columns, **{"foot_y.L3": [0.0] * 4, "foot_x.L3": [R] * 4, "foot_z.L3": [R] * 4})
+    assert ball_footing.measure(trial, gravity_mps2=10.0)["hind_lateral"] == pytest.approx(1.0)
 
 
 def test_a_role_never_on_the_ball_has_no_angle():
@@ -193,7 +217,8 @@ def test_a_bad_sample_is_refused_in_one_line(argv, capsys):
 def medians_row(middle, hind, load):
     return {"seed": 1, "how": "time_limit", "end_s": 0.2, "one_front": 0.0, "no_front": 0.0, "roll_deg": 0.0,
             "front_weight_share": 0.5, "on_ball_n": load, "middle_on_ball": 1.0, "middle_start_deg": middle,
-            "middle_angle_deg": middle, "hind_on_ball": 1.0, "hind_start_deg": hind, "hind_angle_deg": hind}
+            "middle_angle_deg": middle, "middle_lateral": 0.5, "hind_on_ball": 1.0, "hind_start_deg": hind,
+            "hind_angle_deg": hind, "hind_lateral": 0.5}
 
 
 def test_reach_counts_only_variants_meeting_both_angle_and_load(capsys):

@@ -34,11 +34,15 @@ struct ContactSummary {
   double ball_contact_from_top_deg = 0.0;
   /// Share of the samples with any middle or hind foot on the ball.
   double feet_on_ball_share = 0.0;
+  /// Mean |component across the robot's heading| of the direction from the
+  /// ball's centre to those feet: 0 in the vertical plane along the heading
+  /// through the centre, 1 on the ball's side.
+  double ball_contact_across = 0.0;
 };
 
 ContactSummary summarise(const TrialOutcome& o, double ball_radius_m) {
   ContactSummary c;
-  double front = 0.0, all = 0.0, angle_sum = 0.0;
+  double front = 0.0, all = 0.0, angle_sum = 0.0, across_sum = 0.0;
   long on_ball = 0;
   const double n = static_cast<double>(o.samples.size());
   for (const TrialSample& s : o.samples) {
@@ -52,11 +56,15 @@ ContactSummary summarise(const TrialOutcome& o, double ball_radius_m) {
       if (leg == Leg::L1 || leg == Leg::R1 || s.contacts[l] != sim::FootContact::Ball) continue;
       const double up = (s.feet[l].z - s.ball.z) / ball_radius_m;
       angle_sum += std::acos(std::clamp(up, -1.0, 1.0)) * kDegPerRad;
+      const double dx = s.feet[l].x - s.ball.x, dy = s.feet[l].y - s.ball.y, dz = s.feet[l].z - s.ball.z;
+      const double yaw = deg_to_rad(s.yaw_deg);
+      across_sum += std::fabs(-dx * std::sin(yaw) + dy * std::cos(yaw)) / std::sqrt(dx * dx + dy * dy + dz * dz);
       ++on_ball;
     }
   }
   c.front_load_share = front / all;
   c.ball_contact_from_top_deg = on_ball > 0 ? angle_sum / static_cast<double>(on_ball) : 0.0;
+  c.ball_contact_across = on_ball > 0 ? across_sum / static_cast<double>(on_ball) : 0.0;
   return c;
 }
 
@@ -68,16 +76,19 @@ TEST(Outcomes, TheLabsAlphaCarriesItsWeightOnItsFrontFeetAndTouchesTheBallOnItsF
     const ContactSummary c = summarise(o, 0.5 * s.world.ball.diameter_m);
     const std::string json = result_to_json(o).dump();
     std::printf("seed %ld: %s, %.2f m at %.3f m/s in %.1f s; front share %.2f, body on ball %.3f, feet on ball %.2f, "
-                "from top %.1f deg\n",
+                "from top %.1f deg, across %.2f\n",
                 seed, o.result.success ? "success" : std::string(kFailureNames[static_cast<std::size_t>(o.result.failure)]).c_str(),
                 o.result.ball_distance_m, o.result.mean_speed_mps, o.result.duration_s, c.front_load_share,
-                c.body_on_ball_share, c.feet_on_ball_share, c.ball_contact_from_top_deg);
+                c.body_on_ball_share, c.feet_on_ball_share, c.ball_contact_from_top_deg, c.ball_contact_across);
     // Measured on seeds 1-4: front share 0.60-0.84, the body never on the
-    // ball, the middle and hind feet 70-80 degrees from the ball's top.
+    // ball, the middle and hind feet 70-80 degrees from the ball's top and
+    // on its sides (0.85-0.88 of the contact's direction across the
+    // heading, 2026-12-18 at the Phidget's mount): the ball between them.
     EXPECT_GT(c.front_load_share, 0.55) << json;
     EXPECT_LT(c.body_on_ball_share, 0.05) << json;
     EXPECT_GT(c.ball_contact_from_top_deg, 60.0) << json;  // on the flanks
     EXPECT_LT(c.ball_contact_from_top_deg, 90.0) << json;  // still its upper half
+    EXPECT_GT(c.ball_contact_across, 0.7) << json;        // on its sides, not behind the robot
     EXPECT_GT(o.result.ball_distance_m, 0.1) << json;      // the robot moves the ball
   }
 }
