@@ -7,7 +7,6 @@
 #include <cstdio>
 #include <limits>
 #include <memory>
-#include <numbers>
 #include <string>
 
 #include "apps/commands.hpp"
@@ -37,7 +36,7 @@ Observation synthetic_imu(const SignalsOptions& o, double t, double duration) {
   if (o.profile == "ramp") {
     shape = duration > 0.0 ? t / duration : 1.0;
   } else if (o.profile == "sine") {
-    shape = std::sin(2.0 * std::numbers::pi * t / o.profile_period_s);
+    shape = std::sin(2.0 * kPi * t / o.profile_period_s);
   } else if (o.profile == "step") {
     shape = t >= 0.5 * duration ? 1.0 : 0.0;
   }
@@ -112,7 +111,7 @@ class GaitSummary {
       return;
     }
     const double period = period_sum_ / periods_;
-    const double phase = lags_ > 0 ? 2.0 * std::numbers::pi * (lag_sum_ / lags_) / period : 0.0;
+    const double phase = lags_ > 0 ? 2.0 * kPi * (lag_sum_ / lags_) / period : 0.0;
     std::printf("controller %s: CPG period %.1f steps (%.2f s), tripod phase %s-%s %.2f rad (pi = 3.14)\n",
                 std::string(kControllerVariantNames[static_cast<std::size_t>(p.variant)]).c_str(), period,
                 period / p.control_rate_hz, legs_.name[lag_].c_str(), legs_.name[lead_].c_str(), phase);

@@ -31,7 +31,11 @@ Per trial it prints:
   vertical plane along the robot's heading through the ball's centre,
   where a foot can push the ball along; 1: on the ball's side, where the
   contact's normal points across the rolling direction and the foot holds
-  and pushes the ball by friction alone).
+  and pushes the ball by friction alone); and the median over that role's
+  feet on the ball at the gait's first step of the foot centre's distance
+  from that vertical plane, m (`*_start_across_m`, h: a foot centre that
+  far from it touches the ball, radius R, foot radius r, no higher than
+  asin(h / (R + r)) from its top).
 Then the medians over the trials.
 
 With --grid KEYS=V1,V2,... (repeatable) it runs every combination of the
@@ -83,17 +87,23 @@ def angle_from_top_deg(series, leg):
     return np.degrees(np.arctan2(np.hypot(dx, dy), dz))
 
 
-def lateral_share(series, leg):
-    """|the contact direction's component along the robot's lateral axis|
-    (the heading's normal in the ground plane, from the torso's yaw), at
-    every control step: 0 in the plane along the heading through the
-    ball's centre, 1 on the ball's side."""
+def across_m(series, leg):
+    """The foot centre's distance from the vertical plane along the robot's
+    heading (from the torso's yaw) through the ball's centre, m, at every
+    control step; and the distance from the ball's centre, m."""
     dx = series(f"foot_x.{leg}") - series("ball_x")
     dy = series(f"foot_y.{leg}") - series("ball_y")
     dz = series(f"foot_z.{leg}") - series("ball_z")
     yaw = np.radians(series("yaw_deg"))
-    across = -dx * np.sin(yaw) + dy * np.cos(yaw)
-    return np.abs(across) / np.sqrt(dx * dx + dy * dy + dz * dz)
+    return np.abs(-dx * np.sin(yaw) + dy * np.cos(yaw)), np.sqrt(dx * dx + dy * dy + dz * dz)
+
+
+def lateral_share(series, leg):
+    """|the contact direction's component along the robot's lateral axis|
+    at every control step: 0 in the plane along the heading through the
+    ball's centre, 1 on the ball's side."""
+    across, distance = across_m(series, leg)
+    return across / distance
 
 
 def measure(trial, gravity_mps2):
@@ -123,25 +133,27 @@ def measure(trial, gravity_mps2):
         legs = roles.get(role, [])  # a robot may have no legs of a role (the quadruped: no middle legs)
         if not legs:
             row[f"{role}_on_ball"] = row[f"{role}_start_deg"] = row[f"{role}_angle_deg"] = math.nan
-            row[f"{role}_lateral"] = math.nan
+            row[f"{role}_lateral"] = row[f"{role}_start_across_m"] = math.nan
             continue
         on = [contact[leg] == code["ball"] for leg in legs]
         angle = [angle_from_top_deg(series, leg) for leg in legs]
         during = np.concatenate([a[mask] for a, mask in zip(angle, on)])
         across = np.concatenate([lateral_share(series, leg)[mask] for leg, mask in zip(legs, on)])
         at_start = np.array([a[0] for a, mask in zip(angle, on) if mask[0]])
+        across_at_start = np.array([across_m(series, leg)[0][0] for leg, mask in zip(legs, on) if mask[0]])
         row[f"{role}_on_ball"] = float(np.mean(on))
         row[f"{role}_start_deg"] = float(np.median(at_start)) if at_start.size else math.nan
         row[f"{role}_angle_deg"] = float(np.median(during)) if during.size else math.nan
         row[f"{role}_lateral"] = float(np.median(across)) if across.size else math.nan
+        row[f"{role}_start_across_m"] = float(np.median(across_at_start)) if across_at_start.size else math.nan
     return row
 
 
 COLUMNS = [("seed", "{:d}"), ("how", "{}"), ("end_s", "{:.2f}"), ("one_front", "{:.2f}"), ("no_front", "{:.2f}"),
            ("roll_deg", "{:.1f}"), ("front_weight_share", "{:.2f}"), ("on_ball_n", "{:.1f}"), ("middle_on_ball", "{:.2f}"),
            ("middle_start_deg", "{:.0f}"), ("middle_angle_deg", "{:.0f}"), ("middle_lateral", "{:.2f}"),
-           ("hind_on_ball", "{:.2f}"), ("hind_start_deg", "{:.0f}"), ("hind_angle_deg", "{:.0f}"),
-           ("hind_lateral", "{:.2f}")]
+           ("middle_start_across_m", "{:.3f}"), ("hind_on_ball", "{:.2f}"), ("hind_start_deg", "{:.0f}"),
+           ("hind_angle_deg", "{:.0f}"), ("hind_lateral", "{:.2f}"), ("hind_start_across_m", "{:.3f}")]
 MEASURED = COLUMNS[2:]
 
 

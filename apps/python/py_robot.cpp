@@ -162,8 +162,9 @@ void bind_robot(py::module_& m) {
         "`scarab robot run` (task='pose': `robot pose`) on the bus at port (default: the robot file's), the IMU "
         "from imu (udp:PORT or serial:DEV[:BAUD]): settings written and read back, torque on, the posture, the "
         "60 Hz gait for duration_s (0: until Ctrl-C), back to the posture. dry_run suppresses every write to the "
-        "servos. Returns the report (exit_code 0, or 3 on a hardware fault with its reason; the log's record when "
-        "log_dir is given). Bad input raises ConfigError before anything moves.");
+        "servos. Returns the report (exit_code 0; 2 when the posture's mean roll while theta_r is measured passes 20 "
+        "degrees, no gait run and the posture held; 3 on a hardware fault; each with its reason; the log's "
+        "record when log_dir is given). Bad input raises ConfigError before anything moves.");
   m.def("robot_imu_check", &robot_imu_check, py::arg("scenario"), py::arg("imu"), py::arg("min_tilt_deg") = 10.0,
         py::arg("hold_s") = 1.0, py::arg("timeout_s") = 30.0, py::arg("say") = py::none(),
         "`scarab robot imu`: hold the robot level, tilt it right side down, level it, tilt it head down (each by "

@@ -1,8 +1,9 @@
 #include "core/controller_params.hpp"
 
 #include <cmath>
-#include <numbers>
 #include <sstream>
+
+#include "core/units.hpp"
 
 namespace scarab {
 
@@ -15,7 +16,7 @@ std::string validate(const ControllerParams& p) {
     return "cpg: these weights do not oscillate (self_weight too small for the cross weights)";
   }
   const double offset = tripod_phase_offset_rad(p.cpg, p.tripod_delay_steps);
-  if (std::abs(offset - std::numbers::pi) > kTripodPhaseToleranceRad) {
+  if (std::abs(offset - kPi) > kTripodPhaseToleranceRad) {
     std::ostringstream msg;
     msg << "tripod_delay_steps: " << p.tripod_delay_steps << " steps at cpg.startup_modulatory_input "
         << p.cpg.startup_modulatory_input << " leave the tripods " << offset

@@ -2,9 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 
 #include "core/neurons.hpp"
+#include "core/units.hpp"
 
 namespace scarab {
 namespace {
@@ -46,7 +46,7 @@ double tripod_phase_offset_rad(const CpgParams& params, int tripod_delay_steps) 
   // The CPG turns clockwise in (o0, o1) (o1 lags o0), so the leader's phase is
   // the smaller angle.
   const double lead = cpg_phase_rad(second) - cpg_phase_rad(first);
-  return std::fmod(lead + 4.0 * std::numbers::pi, 2.0 * std::numbers::pi);
+  return std::fmod(lead + 4.0 * kPi, 2.0 * kPi);
 }
 
 double cpg_period_steps(const CpgParams& params, int transient_steps, int measured_steps) {

@@ -33,7 +33,8 @@ std::string tilted_reason(double roll_deg, double mount_yaw_deg) {
   char text[400];
   std::snprintf(text, sizeof text,
                 "the IMU reads a mean roll of %+.1f deg in the posture (at most %.0f to start the gait): the robot "
-                "is tilted, or robot.imu.mount_yaw_deg (%g) is not the sensor's mount (check it with scarab robot imu)",
+                "is tilted, or robot.imu.mount_yaw_deg (%g) is a quarter turn off the sensor's mount (check it with "
+                "scarab robot imu)",
                 roll_deg, kLevelLimitDeg, mount_yaw_deg);
   return text;
 }
@@ -102,7 +103,8 @@ class RobotSession {
   /// reached), with the session's rules around each tick: stop requests,
   /// phases told, the log, the loop's timing, the servos' health.
   void run_ticks();
-  /// A fault the loop met (the IMU): exit 3, the loop already on its way back.
+  /// A fault the loop met, the loop already on its way back: the IMU's,
+  /// exit 3; a roll beyond the level limit in the posture, exit 2.
   void note_loop_fault();
   void hold_after_fault();
   void tell_phase();
@@ -312,15 +314,24 @@ RobotRunReport RobotSession::run() {
       report_.reason = options_.task == RobotTask::Pose ? "in the rolling posture" : "duration reached";
     }
   } catch (const hw::HardwareFault& fault) {
-    // On the way back after the loop's own fault (the IMU), the bus failing
-    // too ends the run: that first fault stays the reason.
+    // On the way back after the loop's own fault, the bus failing too ends
+    // the run. An IMU fault (exit 3 already) stays the reason; after a
+    // refused gait (exit 2) the bus fault is the reason, the refusal told
+    // after it.
     const bool returning = loop_fault_seen_;
+    if (!returning) {
+      report_.reason = fault.what();
+    } else if (report_.exit_code == kExitBadInput) {
+      report_.reason = std::string(fault.what()) + " (on the way back: " + report_.reason + ")";
+    }
     report_.exit_code = kExitHardwareFault;
-    if (!returning) report_.reason = fault.what();
     if (torque_on && !returning) hold_after_fault();
   } catch (const EmergencyStop&) {
     robot_.torque_off_all();
-    report_.reason = "second stop request: torque off";
+    // A reason already given (a refused gait, a fault) stays, the torque-off told after it.
+    report_.reason = report_.reason.empty() || report_.reason == "stopped by a signal"
+                         ? "second stop request: torque off"
+                         : report_.reason + "; then a second stop request: torque off";
   }
   report_.gait_steps = loop_.gait_steps();
   report_.imu_hold_steps = loop_.imu_hold_steps();

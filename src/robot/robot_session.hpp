@@ -11,8 +11,8 @@
 //    gait, hold the posture, torque off on that servo's error, exit 3;
 //  - IMU silent for imu_silence_s: hold the posture; for imu_lost_s: exit 3;
 //  - a mean roll beyond core's kLevelLimitDeg while theta_r is measured
-//    (a tilted robot, or an IMU mounted otherwise than the robot file
-//    says): no gait, back to the posture and hold, exit 2;
+//    (a tilted robot, or an IMU mounted a quarter turn otherwise than the
+//    robot file says): no gait, back to the posture and hold, exit 2;
 //  - one stop request (SIGINT/SIGTERM): back to the posture, hold, exit 0;
 //    a second: torque off at once.
 // The log (timeseries.csv, config.yaml, result.json) has the schema of a
@@ -115,7 +115,8 @@ struct RobotPortResult {
 /// a posture outside the joint limits, no or a malformed IMU source, a log
 /// directory that cannot be written, a port that does not open) throws
 /// config::ConfigError before anything moves; a hardware fault
-/// is the report's exit 3.
+/// is the report's exit 3; a gait refused for the posture's roll (the
+/// robot holding its posture, torque on) the report's exit 2.
 RobotPortResult run_robot_on_port(const RobotPortSession& session, const std::atomic<int>& stop_requests);
 
 }  // namespace scarab::experiments

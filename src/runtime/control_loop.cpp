@@ -73,6 +73,11 @@ void ControlLoop::measure_pitch(const PlantReading& reading) {
   tick_.goals = control_.hold(control_.posture());
 }
 
+bool ControlLoop::tilted_for_reference() const {
+  if (!(plan_.max_reference_roll_deg < std::numeric_limits<double>::infinity())) return false;  // not checked
+  return !(std::fabs(reference_roll_deg_) <= plan_.max_reference_roll_deg);  // NaN refuses
+}
+
 void ControlLoop::gait_goals() {
   tick_.goals = control_.step(tick_.reading, tick_.imu == ImuStatus::Fresh);
 }
@@ -128,7 +133,7 @@ void ControlLoop::advance_phase(long ramp_steps) {
         return;
       }
       reference_roll_deg_ = roll_sum_deg_ / static_cast<double>(pitch_samples_);
-      if (!(std::fabs(reference_roll_deg_) <= plan_.max_reference_roll_deg)) {
+      if (tilted_for_reference()) {
         fault_ = LoopFault::TiltedForPitchReference;
         begin_return();
         return;

@@ -67,10 +67,12 @@ struct LoopPlan {
   /// deg; beyond it the loop refuses the gait (TiltedForPitchReference) and
   /// ramps back to the posture. On the robot core's kLevelLimitDeg: a robot
   /// placed in its posture stands within it, unless it is tilted or the
-  /// robot file's robot.imu.mount_yaw_deg is not the sensor's (a sensor
-  /// turned a quarter reads the posture's head-down pitch as a roll). A
+  /// robot file's robot.imu.mount_yaw_deg is a quarter turn off the
+  /// sensor's (which reads the posture's head-down pitch as a roll; half a
+  /// turn reads it as head up, which only `scarab robot imu` tells). A
   /// simulated trial's IMU is mounted as its robot file says by
-  /// construction, so its plan leaves the check off (infinity).
+  /// construction, so its plan leaves the check off (infinity, where not
+  /// even a NaN roll refuses).
   double max_reference_roll_deg = std::numeric_limits<double>::infinity();
   /// Control steps of gait; negative: until stop() (or the caller stops
   /// ticking, as a simulated trial does when its monitors end it).
@@ -139,6 +141,8 @@ class ControlLoop {
   long ticks_of(double seconds) const;
   void ramp_goals(long step, long steps);
   void measure_pitch(const PlantReading& reading);
+  /// Whether the hold's mean roll refuses the gait (the plan's limit).
+  bool tilted_for_reference() const;
   void gait_goals();
 
   SafetyLimits safety_;  // the robot file's: the silent-IMU rule

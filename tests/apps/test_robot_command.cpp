@@ -294,9 +294,11 @@ TEST(RobotCommand, ARobotFileWhoseImuMountIsNotTheSensorsStartsNoGait) {
                                 std::to_string(imu_port) + " --duration 1 --log " + (dir / "log").string(),
                             dir);
   EXPECT_EQ(r.exit_code, 2) << r.out << r.err;
-  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
-  EXPECT_NE(r.err.find("scarab: robot run refused: the IMU reads a mean roll of "), std::string::npos) << r.err;
-  EXPECT_NE(r.err.find("robot.imu.mount_yaw_deg (-90) is not the sensor's mount"), std::string::npos) << r.err;
+  // One line, the last on stderr (a bus retry under load may log before it).
+  const std::size_t refused = r.err.find("scarab: robot run refused: the IMU reads a mean roll of ");
+  ASSERT_NE(refused, std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find('\n', refused), r.err.size() - 1) << r.err;
+  EXPECT_NE(r.err.find("robot.imu.mount_yaw_deg (-90) is a quarter turn off the sensor's mount"), std::string::npos) << r.err;
   EXPECT_NE(r.out.find("phase:     back to the posture"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("robot:     REFUSED (the IMU reads a mean roll of "), std::string::npos) << r.out;
   EXPECT_EQ(r.out.find("phase:     gait"), std::string::npos) << r.out;

@@ -4,7 +4,6 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
-#include <numbers>
 #include <random>
 #include <vector>
 
@@ -52,8 +51,8 @@ TEST(Controller, TripodsRunInAntiPhaseAndLegsWithinATripodInPhase) {
   for (long t : r1) {
     const auto next = std::lower_bound(l1.begin(), l1.end(), t);
     if (next == l1.end()) break;
-    const double phase = 2.0 * std::numbers::pi * static_cast<double>(*next - t) / period;
-    EXPECT_NEAR(phase, std::numbers::pi, 0.3) << "R1 crossing at step " << t;
+    const double phase = 2.0 * kPi * static_cast<double>(*next - t) / period;
+    EXPECT_NEAR(phase, kPi, 0.3) << "R1 crossing at step " << t;
   }
   // Legs within a tripod are in phase: identical CPG outputs.
   for (std::size_t t = kStartup; t < o0.size(); ++t) {

@@ -70,6 +70,7 @@ def test_every_figure_of_a_made_up_trial():
     assert row["hind_on_ball"] == pytest.approx(0.5) and row["hind_angle_deg"] == pytest.approx(45.0)
     # Every foot on the ball sits in the plane along the heading.
     assert row["middle_lateral"] == pytest.approx(0.0) and row["hind_lateral"] == pytest.approx(0.0)
+    assert row["middle_start_across_m"] == pytest.approx(0.0) and row["hind_start_across_m"] == pytest.approx(0.0)
 
 
 def test_a_foot_on_the_balls_side_is_lateral_whatever_the_heading():
@@ -83,6 +84,7 @@ def test_a_foot_on_the_balls_side_is_lateral_whatever_the_heading():
     row = ball_footing.measure(trial, gravity_mps2=10.0)
     assert row["hind_lateral"] == pytest.approx(0.5 * (1 + math.cos(up)))  # the median of 1, 1, c, c
     assert row["hind_angle_deg"] == pytest.approx(75.0)  # 90, 90, 60, 60
+    assert row["hind_start_across_m"] == pytest.approx(R)  # the first step's: on the side, R across
     # Turned a quarter (yaw 90 degrees), the same foot is in the plane along
     # the heading, and a foot ahead of the ball's centre (along x) is across it.
     trial.columns["yaw_deg"] = [90.0] * 4
@@ -218,7 +220,7 @@ def medians_row(middle, hind, load):
     return {"seed": 1, "how": "time_limit", "end_s": 0.2, "one_front": 0.0, "no_front": 0.0, "roll_deg": 0.0,
             "front_weight_share": 0.5, "on_ball_n": load, "middle_on_ball": 1.0, "middle_start_deg": middle,
             "middle_angle_deg": middle, "middle_lateral": 0.5, "hind_on_ball": 1.0, "hind_start_deg": hind,
-            "hind_angle_deg": hind, "hind_lateral": 0.5}
+            "hind_angle_deg": hind, "hind_lateral": 0.5, "middle_start_across_m": 0.2, "hind_start_across_m": 0.2}
 
 
 def test_reach_counts_only_variants_meeting_both_angle_and_load(capsys):

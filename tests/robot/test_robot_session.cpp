@@ -444,6 +444,36 @@ TEST(RobotSession, ARollBeyondTheLevelLimitInThePostureRefusesTheGaitAndExits2) 
   }
 }
 
+// After a refused gait, on the way back to the posture: a servo that stops
+// answering is a hardware fault (exit 3) whose reason comes first, the
+// refusal after it; a second stop request turns torque off and keeps the
+// refusal as the reason (exit 2).
+TEST(RobotSession, WhatHappensOnTheWayBackAfterARefusalIsToldWithTheRefusal) {
+  {
+    Rig rig;
+    rig.imu.mount.yaw_deg = 0;  // a quarter turn off the file's -90
+    rig.at(between_ticks(kGaitStartTick + 5), [](hw::BusEmulator& e) { e.servo(43)->faults.drop_replies = -1; });
+    const RobotRunReport report = rig.run();
+    EXPECT_EQ(report.exit_code, kExitHardwareFault);
+    EXPECT_EQ(report.reason.rfind("servo 43 (R2.FT): no reply", 0), 0u) << report.reason;  // the fault first
+    EXPECT_NE(report.reason.find("(on the way back: the IMU reads a mean roll of "), std::string::npos) << report.reason;
+    EXPECT_EQ(report.gait_steps, 0);
+  }
+  {
+    Rig rig;
+    rig.imu.mount.yaw_deg = 0;
+    rig.clock.at(between_ticks(kGaitStartTick + 5), [&] { rig.stop = 2; });
+    const RobotRunReport report = rig.run();
+    EXPECT_EQ(report.exit_code, kExitBadInput);
+    EXPECT_EQ(report.reason.rfind("the IMU reads a mean roll of ", 0), 0u) << report.reason;
+    EXPECT_NE(report.reason.find("; then a second stop request: torque off"), std::string::npos) << report.reason;
+    rig.on_emulator([](hw::BusEmulator& e) {
+      for (const auto& [id, s] : e.servos()) EXPECT_FALSE(s.torque_on()) << int(id);
+      return 0;
+    });
+  }
+}
+
 // The limit is the roll itself, at the file's own mount: a robot tilted 25
 // degrees in its posture starts no gait, one tilted 15 walks on.
 TEST(RobotSession, TheGaitStartsWithinTheLevelLimitOfRoll) {

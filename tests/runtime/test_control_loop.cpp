@@ -150,7 +150,7 @@ TEST(ControlLoop, NoFreshSampleForThetaRIsAFaultAndTheWayBack) {
 
 // The hold's mean roll against the plan's limit: beyond it no gait and the
 // way back; within it, or with no limit (a simulated trial's plan), the
-// gait. NaN is beyond any limit.
+// gait. NaN is beyond any limit that is set.
 TEST(ControlLoop, AMeanRollBeyondThePlansLimitInTheHoldRefusesTheGait) {
   struct Case {
     double roll_deg, limit_deg;
@@ -159,7 +159,7 @@ TEST(ControlLoop, AMeanRollBeyondThePlansLimitInTheHoldRefusesTheGait) {
   const double kInf = std::numeric_limits<double>::infinity();
   for (const Case c : {Case{19.9, 20.0, true}, Case{-20.0, 20.0, true}, Case{20.1, 20.0, false},
                        Case{-35.0, 20.0, false}, Case{70.0, kInf, true},
-                       Case{std::nan(""), kInf, false}}) {
+                       Case{std::nan(""), 20.0, false}, Case{std::nan(""), kInf, true}}) {
     Rig rig;
     rig.plant.roll_deg = c.roll_deg;
     rig.plan.max_reference_roll_deg = c.limit_deg;

@@ -270,7 +270,7 @@ TEST(WorldModel, TheWallStandsWhereItsParametersPutIt) {
   EXPECT_NEAR(m->geom_pos[3 * wall + 2], 0.4, 1e-12);
   EXPECT_NEAR(m->geom_size[3 * wall + 0], 0.025, 1e-12);
   EXPECT_NEAR(m->geom_size[3 * wall + 2], 0.4, 1e-12);
-  const double half = 0.5 * 30.0 * std::acos(-1.0) / 180.0;
+  const double half = 0.5 * deg_to_rad(30.0);
   EXPECT_NEAR(m->geom_quat[4 * wall + 0], std::cos(half), 1e-9);
   EXPECT_NEAR(m->geom_quat[4 * wall + 3], std::sin(half), 1e-9);
   // The ball and every robot geom that can touch the ground can touch the

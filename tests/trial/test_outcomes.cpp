@@ -84,6 +84,9 @@ TEST(Outcomes, TheLabsAlphaCarriesItsWeightOnItsFrontFeetAndTouchesTheBallOnItsF
     // ball, the middle and hind feet 70-80 degrees from the ball's top and
     // on its sides (0.85-0.88 of the contact's direction across the
     // heading, 2026-12-18 at the Phidget's mount): the ball between them.
+    // A characterisation of the mechanism of the failures (docs/results):
+    // a model that reaches the paper's posture should fail it, and then
+    // this test is rewritten with the new record, not loosened.
     EXPECT_GT(c.front_load_share, 0.55) << json;
     EXPECT_LT(c.body_on_ball_share, 0.05) << json;
     EXPECT_GT(c.ball_contact_from_top_deg, 60.0) << json;  // on the flanks
