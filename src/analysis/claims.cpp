@@ -111,18 +111,7 @@ struct Node {
   }
   /// Refuses a key not in `known`, and a key given twice (yaml-cpp keeps
   /// both, and the first would silently win).
-  void only(const std::set<std::string>& known) const {
-    std::set<std::string> given;
-    for (const auto& kv : node) {
-      const std::string key = kv.first.as<std::string>();
-      if (!given.insert(key).second) fail(key, "given twice (each key once)");
-      if (!known.count(key)) {
-        std::string list;
-        for (const std::string& k : known) list += (list.empty() ? "" : ", ") + k;
-        fail(key, "unknown key (known here: " + list + ")");
-      }
-    }
-  }
+  void only(const std::set<std::string>& known) const { config::check_keys(node, source, where, &known); }
   bool has(const std::string& key) const { return node[key].IsDefined() && !node[key].IsNull(); }
   YAML::Node need(const std::string& key) const {
     if (!has(key)) fail(key, "missing");

@@ -18,6 +18,7 @@ std::vector<std::pair<std::string, double>> read_factors(const YAML::Node& doc, 
   if (!factors || !factors.IsMap() || factors.size() == 0) {
     throw ConfigError(path + ": factors: expected a mapping of NAME: MULTIPLIER, e.g. {\"-30%\": 0.7}");
   }
+  config::check_keys(factors, path, "factors");
   std::vector<std::pair<std::string, double>> out;
   for (const auto& kv : factors) {
     const std::string name = kv.first.as<std::string>();
@@ -40,6 +41,8 @@ std::vector<std::pair<std::string, double>> read_factors(const YAML::Node& doc, 
 std::vector<Variation> load_variations(const std::string& path) {
   const YAML::Node doc = config::load_yaml_file(path);
   if (!doc.IsMap()) throw ConfigError(path + ": the file must hold a mapping");
+  const std::set<std::string> known = {"name", "factors", "parameters"};
+  config::check_keys(doc, path, "", &known);
   const auto factors = read_factors(doc, path);
   const YAML::Node params = doc["parameters"];
   if (!params || !params.IsSequence() || params.size() == 0) {

@@ -40,6 +40,7 @@ std::vector<std::string> overrides_of(const YAML::Node& map, const std::string& 
   std::vector<std::string> out;
   if (!map || map.IsNull()) return out;
   if (!map.IsMap()) throw ConfigError(source + ": " + where + ": expected a mapping of KEY: VALUE");
+  config::check_keys(map, source, where);  // a key set twice would apply twice, the last winning unseen
   for (const auto& kv : map) {
     const std::string key = kv.first.as<std::string>();
     std::string value = scalar_text(kv.second, source, where + "." + key);
@@ -75,12 +76,7 @@ Experiment load_experiment(const std::string& path) {
   if (!doc.IsMap()) throw ConfigError(path + ": the file must hold a mapping");
   Experiment e;
   const std::set<std::string> known = {"name", "trials", "first_seed", "set", "factors"};
-  for (const auto& kv : doc) {
-    const std::string key = kv.first.as<std::string>();
-    if (!known.count(key)) {
-      throw ConfigError(path + ": " + key + ": unknown key (known here: factors, first_seed, name, set, trials)");
-    }
-  }
+  config::check_keys(doc, path, "", &known);
   config::YamlReader reader(doc, path, "");
   reader.text("name", e.name);
   reader.integer("trials", e.trials, 1, kMaxTrialsPerCondition);
@@ -91,19 +87,14 @@ Experiment load_experiment(const std::string& path) {
   if (!factors || !factors.IsMap() || factors.size() == 0) {
     throw ConfigError(path + ": factors: expected a mapping of factors, each a mapping of levels");
   }
+  config::check_keys(factors, path, "factors");
   std::vector<ExperimentCondition> conditions = {{"", {}, {}}};
   for (const auto& factor : factors) {
     const std::string fname = factor.first.as<std::string>();
     if (!factor.second.IsMap() || factor.second.size() == 0) {
       throw ConfigError(path + ": factors." + fname + ": expected a mapping of levels");
     }
-    std::set<std::string> levels;
-    for (const auto& level : factor.second) {
-      // YAML forbids a key twice; yaml-cpp keeps both: two conditions of one name.
-      if (!levels.insert(level.first.as<std::string>()).second) {
-        throw ConfigError(path + ": factors." + fname + "." + level.first.as<std::string>() + ": given twice (each level once)");
-      }
-    }
+    config::check_keys(factor.second, path, "factors." + fname);  // a level twice: two conditions of one name
     std::vector<ExperimentCondition> next;
     for (const auto& partial : conditions) {
       for (const auto& level : factor.second) {

@@ -176,6 +176,22 @@ std::string read_text_file(const std::string& path, const std::string& what) {
   return text.str();
 }
 
+void check_keys(const YAML::Node& map, const std::string& source, const std::string& where,
+                const std::set<std::string>* known) {
+  if (!map.IsMap()) return;
+  std::set<std::string> given;
+  for (const auto& entry : map) {
+    const std::string key = entry.first.as<std::string>();
+    const std::string path = where.empty() ? key : where + "." + key;
+    if (!given.insert(key).second) throw ConfigError(source + ": " + path + ": given twice (each key once)");
+    if (known && !known->count(key)) {
+      std::string list;
+      for (const std::string& k : *known) list += (list.empty() ? "" : ", ") + k;
+      throw ConfigError(source + ": " + path + ": unknown key (known here: " + list + ")");
+    }
+  }
+}
+
 YAML::Node load_yaml_file(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw ConfigError(path + ": cannot open the file");

@@ -168,6 +168,16 @@ class YamlWriter {
 /// Parses a YAML file; a missing file or a syntax error becomes a ConfigError.
 YAML::Node load_yaml_file(const std::string& path);
 
+/// The keys of one mapping of a file read by hand (an experiment, a
+/// sensitivity study, claims), as YamlReader checks a struct's: a key given
+/// twice is refused (YAML forbids it; yaml-cpp keeps both and a lookup reads
+/// the first, so the second would be lost without a word) and, when `known`
+/// is given, a key not in it. One ConfigError "SOURCE: WHERE.KEY: ..."
+/// (WHERE empty: the key alone). A node that is not a mapping passes: its
+/// reader says what it expected.
+void check_keys(const YAML::Node& map, const std::string& source, const std::string& where,
+                const std::set<std::string>* known = nullptr);
+
 /// The whole text of a file; a file that cannot be read is a ConfigError
 /// "PATH: cannot read WHAT".
 std::string read_text_file(const std::string& path, const std::string& what);

@@ -49,6 +49,15 @@ TEST(Sensitivity, BadFilesAreRefusedWithTheEntry) {
   EXPECT_NE(bad("factors: {a: 2}\nparameters: [trial.nope]\n").find("parameters[0]"), std::string::npos);
   EXPECT_NE(bad("factors: {a: 2}\nparameters: [world.ball]\n").find("parameters[0]"), std::string::npos);
   EXPECT_NE(bad("factors: {a: 2}\n").find("parameters"), std::string::npos);
+  // A key twice, or one the file does not know, is refused, not read in part.
+  EXPECT_NE(bad("factors: {a: 0.7, a: 1.3}\nparameters: [trial.imu_noise_deg]\n").find("factors.a: given twice"),
+            std::string::npos);
+  EXPECT_NE(bad("factor: {a: 0.7}\nfactors: {a: 0.7}\nparameters: [trial.imu_noise_deg]\n")
+                .find("factor: unknown key (known here: factors, name, parameters)"),
+            std::string::npos);
+  EXPECT_NE(bad("factors: {a: 0.7}\nparameters: [trial.imu_noise_deg]\nparameters: [world.ball]\n")
+                .find("parameters: given twice"),
+            std::string::npos);
 }
 
 TEST(Sensitivity, VariationsScaleTheConditionsOwnValue) {

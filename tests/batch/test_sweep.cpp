@@ -67,6 +67,29 @@ TEST(LoadExperiment, RefusesALevelGivenTwice) {
   }
 }
 
+// Every mapping of an experiment file takes each key once: yaml-cpp keeps a
+// second one, and a lookup would read the first (trials) or both would be
+// applied in turn, the last winning unseen (set).
+TEST(LoadExperiment, RefusesAnyKeyGivenTwice) {
+  const auto dir = scarab::testing::make_temp_dir();
+  const std::string factor = "factors:\n  legs:\n    FL: {world.legs: FL}\n";
+  const std::pair<std::string, std::string> cases[] = {
+      {"name: a\ntrials: 1\ntrials: 2\n" + factor, "e.yaml: trials: given twice"},
+      {"name: a\nset: {trial.time_limit_s: 1, trial.time_limit_s: 2}\n" + factor, "set.trial.time_limit_s: given twice"},
+      {"name: a\n" + factor + "  legs:\n    NL: {world.legs: NL}\n", "factors.legs: given twice"},
+      {"name: a\nfactors:\n  legs:\n    FL: {world.legs: FL, world.legs: NL}\n", "factors.legs.FL.world.legs: given twice"},
+      {"name: a\ntrails: 2\n" + factor, "trails: unknown key (known here: factors, first_seed, name, set, trials)"}};
+  for (const auto& [text, expected] : cases) {
+    scarab::testing::write_file(dir / "e.yaml", text);
+    try {
+      load_experiment((dir / "e.yaml").string());
+      ADD_FAILURE() << "accepted:\n" << text;
+    } catch (const config::ConfigError& e) {
+      EXPECT_NE(std::string(e.what()).find(expected), std::string::npos) << e.what();
+    }
+  }
+}
+
 TEST(CheckTrialSeeds, KeepsEveryTrialsSeedInRange) {
   EXPECT_NO_THROW(check_trial_seeds(1, kMaxSeed, "x"));
   EXPECT_NO_THROW(check_trial_seeds(kMaxTrialsPerCondition, 0, "x"));
