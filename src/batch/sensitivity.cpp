@@ -49,8 +49,13 @@ std::vector<Variation> load_variations(const std::string& path) {
     throw ConfigError(path + ": parameters: expected a list of scenario keys");
   }
   std::vector<Variation> out;
+  std::set<std::string> listed;
   for (std::size_t k = 0; k < params.size(); ++k) {
     const std::string key = params[k].IsScalar() ? params[k].Scalar() : "";
+    // Twice, its variations would share names and each collect both's records.
+    if (!key.empty() && !listed.insert(key).second) {
+      throw ConfigError(path + ": parameters[" + std::to_string(k) + "]: '" + key + "' given twice (each parameter once)");
+    }
     for (const auto& [level, f] : factors) {
       Scenario check = default_scenario();
       try {

@@ -181,7 +181,10 @@ void check_keys(const YAML::Node& map, const std::string& source, const std::str
   if (!map.IsMap()) return;
   std::set<std::string> given;
   for (const auto& entry : map) {
-    const std::string key = entry.first.as<std::string>();
+    if (!entry.first.IsScalar()) {
+      throw ConfigError(source + ": " + (where.empty() ? "" : where + ": ") + "a key must be a single name");
+    }
+    const std::string key = entry.first.Scalar();
     const std::string path = where.empty() ? key : where + "." + key;
     if (!given.insert(key).second) throw ConfigError(source + ": " + path + ": given twice (each key once)");
     if (known && !known->count(key)) {

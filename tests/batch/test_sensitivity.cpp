@@ -58,6 +58,11 @@ TEST(Sensitivity, BadFilesAreRefusedWithTheEntry) {
   EXPECT_NE(bad("factors: {a: 0.7}\nparameters: [trial.imu_noise_deg]\nparameters: [world.ball]\n")
                 .find("parameters: given twice"),
             std::string::npos);
+  EXPECT_NE(bad("factors: {a: 0.7}\nparameters: [trial.imu_noise_deg, trial.imu_noise_deg]\n")
+                .find("parameters[1]: 'trial.imu_noise_deg' given twice"),
+            std::string::npos);
+  EXPECT_NE(bad("? [a, b]\n: 1\nfactors: {a: 0.7}\nparameters: [trial.imu_noise_deg]\n").find("a key must be a single name"),
+            std::string::npos);
 }
 
 TEST(Sensitivity, VariationsScaleTheConditionsOwnValue) {
