@@ -98,7 +98,6 @@ struct ControllerParams {
   RocParams roc;
 };
 
-
 /// Lists every field once. The visitor V provides:
 ///   section(key, fn)               nested mapping; fn() visits its fields
 ///   number(key, double&, min, max) closed range

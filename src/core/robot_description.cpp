@@ -1,12 +1,12 @@
 #include "core/robot_description.hpp"
 
-#include "core/units.hpp"
-
 #include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <map>
 #include <set>
+
+#include "core/units.hpp"
 
 namespace scarab {
 namespace {
