@@ -183,6 +183,8 @@ struct Node {
     std::vector<std::string> out;
     for (const auto& x : n) {
       if (!x.IsScalar()) fail(key, "expected a list of names");
+      // Twice, a condition's trials would be counted twice.
+      if (std::find(out.begin(), out.end(), x.Scalar()) != out.end()) fail(key, "'" + x.Scalar() + "' given twice");
       out.push_back(x.Scalar());
     }
     return out;

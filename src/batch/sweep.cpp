@@ -144,14 +144,23 @@ std::string experiment_to_yaml(const Experiment& e) {
 Experiment experiment_from_yaml(const std::string& text, const std::string& source) {
   try {
     const YAML::Node doc = YAML::Load(text);
+    // Written by experiment_to_yaml, but a file a user may edit: its keys as load_experiment checks them.
+    static const std::set<std::string> kKnown = {"name", "trials", "first_seed", "set", "conditions"};
+    static const std::set<std::string> kConditionKnown = {"name", "set", "scenario"};
+    config::check_keys(doc, source, "", &kKnown);
     Experiment e;
     e.name = doc["name"].as<std::string>();
     e.trials = doc["trials"].as<int>();
     e.first_seed = doc["first_seed"].as<long>();
     for (const auto& o : doc["set"]) e.base.push_back(o.as<std::string>());
     check_trial_seeds(e.trials, e.first_seed, source);
+    std::set<std::string> names;
     for (const auto& c : doc["conditions"]) {
+      config::check_keys(c, source, "conditions[" + std::to_string(e.conditions.size()) + "]", &kConditionKnown);
       ExperimentCondition cond{c["name"].as<std::string>(), {}, {}};
+      if (!names.insert(cond.name).second) {
+        throw ConfigError(source + ": conditions: '" + cond.name + "' given twice (each condition once)");
+      }
       for (const auto& o : c["set"]) cond.overrides.push_back(o.as<std::string>());
       if (c["scenario"]) cond.scenario_yaml = c["scenario"].as<std::string>();
       e.conditions.push_back(std::move(cond));

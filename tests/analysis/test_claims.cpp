@@ -160,6 +160,10 @@ TEST(ClaimRules, TheFileIsReadAndABadOneIsRefusedWithTheKeyNamed) {
   EXPECT_NE(error_of(head + claim + "{kind: failure_mode, conditions: [[x]], failure: fell_sideways}]}\n")
                 .find("claims[0].parts[0].conditions: expected a list of names"),
             std::string::npos);
+  // A condition named twice would have its trials counted twice.
+  EXPECT_NE(error_of(head + claim + "{kind: failure_mode, conditions: [x, y, x], failure: fell_sideways}]}\n")
+                .find("claims[0].parts[0].conditions: 'x' given twice"),
+            std::string::npos);
   // A word that is neither true nor false is refused, not read as false;
   // YAML's spellings of the two are read as every config file reads them.
   const std::string difference = "{kind: difference, what: w, metric: tripod_percent, a: {}, b: {}, direction: larger";

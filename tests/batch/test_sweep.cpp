@@ -90,6 +90,28 @@ TEST(LoadExperiment, RefusesAnyKeyGivenTwice) {
   }
 }
 
+// The resolved experiment.yaml a sweep writes is read back on resume; a
+// hand edit that repeats a condition or a key, or adds an unknown one, is
+// refused in one line instead of running two conditions of one name.
+TEST(ExperimentFromYaml, RefusesARepeatedConditionOrKey) {
+  const Experiment e = experiment_of_scenarios(two_scenarios(), {"a", "b"}, 2, 7, "mine");
+  const std::string text = experiment_to_yaml(e);
+  const auto error_of = [](const std::string& edited) {
+    try {
+      experiment_from_yaml(edited, "experiment.yaml");
+    } catch (const config::ConfigError& err) {
+      return std::string(err.what());
+    }
+    return std::string("accepted");
+  };
+  ASSERT_EQ(error_of(text), "accepted");
+  std::string renamed = text;
+  renamed.replace(renamed.find("name: b"), 7, "name: a");
+  EXPECT_NE(error_of(renamed).find("experiment.yaml: conditions: 'a' given twice"), std::string::npos) << renamed;
+  EXPECT_NE(error_of("trials: 3\n" + text).find("experiment.yaml: trials: given twice"), std::string::npos);
+  EXPECT_NE(error_of("seeds: 3\n" + text).find("experiment.yaml: seeds: unknown key"), std::string::npos);
+}
+
 TEST(CheckTrialSeeds, KeepsEveryTrialsSeedInRange) {
   EXPECT_NO_THROW(check_trial_seeds(1, kMaxSeed, "x"));
   EXPECT_NO_THROW(check_trial_seeds(kMaxTrialsPerCondition, 0, "x"));
