@@ -12,6 +12,7 @@
 #include <memory>
 #include <string>
 
+#include "apps/cli_checks.hpp"
 #include "apps/commands.hpp"
 #include "apps/scenario_options.hpp"
 #include "config/robot_yaml.hpp"
@@ -47,6 +48,10 @@ void install_stop_handlers() {
 constexpr double kScanReplyTimeoutMs = 5.0;
 constexpr int kDefaultImuPort = 5005;
 constexpr double kMicrosPerMilli = 1000.0;
+/// `robot emulate --seconds`: at most a day (0: until Ctrl-C).
+constexpr double kMaxEmulateS = 86400.0;
+/// `--wire-baud`: the XM430's fastest, 4.5 Mbaud, with room (0: no delay).
+constexpr long kMaxWireBaud = 10'000'000;
 
 struct RobotOptions {
   std::string port;
@@ -293,7 +298,7 @@ Command add_robot_command(CLI::App& app) {
   CLI::App* scan = robot->add_subcommand("scan", "Ping IDs (0-252 unless --ids); one line per servo found");
   scan->add_option("--port", o.port, "Serial device, e.g. /dev/ttyUSB0")->required();
   scan->add_option("--baud", o.baud, "Baud rate (default 4000000)");
-  scan->add_option("--timeout-ms", o.scan_timeout_ms, "Reply timeout per ID")->check(CLI::Range(0.1, 1000.0));
+  scan->add_option("--timeout-ms", o.scan_timeout_ms, "Reply timeout per ID")->check(finite_range(0.1, 1000.0));
   scan->add_option("--ids", o.scan_ids, "IDs to ping, FIRST-LAST (default 0-252)");
   scan->add_flag("--dry-run", o.dry_run, "Accepted for symmetry: scan only reads");
 
@@ -307,9 +312,9 @@ Command add_robot_command(CLI::App& app) {
   imu->add_option("--robot", o.robot_file, "Robot file (default: ALPHA's, configs/robots/alpha.yaml, built in)")
       ->check(CLI::ExistingFile);
   imu->add_option("--set", o.scenario.overrides, "KEY=VALUE for any robot field, e.g. robot.imu.mount_yaw_deg=0 (repeatable)");
-  imu->add_option("--min-tilt", o.imu_check.min_tilt_deg, "Degrees each tilt must reach (default 10)")->check(CLI::Range(3.0, 45.0));
-  imu->add_option("--hold", o.imu_check.hold_s, "Seconds each pose is held still (default 1)")->check(CLI::Range(0.2, 10.0));
-  imu->add_option("--timeout", o.imu_check.step_timeout_s, "Seconds for each step (default 30)")->check(CLI::Range(1.0, 600.0));
+  imu->add_option("--min-tilt", o.imu_check.min_tilt_deg, "Degrees each tilt must reach (default 10)")->check(finite_range(3.0, 45.0));
+  imu->add_option("--hold", o.imu_check.hold_s, "Seconds each pose is held still (default 1)")->check(finite_range(0.2, 10.0));
+  imu->add_option("--timeout", o.imu_check.step_timeout_s, "Seconds for each step (default 30)")->check(finite_range(1.0, 600.0));
 
   CLI::App* pose = robot->add_subcommand("pose", "Torque on after reading the positions, then to the rolling posture");
   add_port_options(pose, o);
@@ -320,7 +325,7 @@ Command add_robot_command(CLI::App& app) {
   add_port_options(run, o);
   add_controller_options(run, o.scenario);
   run->add_option("--imu", o.imu, "IMU source: udp:PORT or serial:DEV[:BAUD], one 'ROLL_DEG PITCH_DEG' per sample");
-  run->add_option("--duration", o.duration_s, "Seconds of gait (default: until Ctrl-C)")->check(CLI::Range(0.0, experiments::kMaxRobotRunS));
+  run->add_option("--duration", o.duration_s, "Seconds of gait (default: until Ctrl-C)")->check(finite_range(0.0, experiments::kMaxRobotRunS));
   run->add_option("--log", o.log_dir, "Write timeseries.csv, config.yaml and result.json here");
   run->add_flag("--dry-run", o.dry_run, "Everything except writing to the servos");
 
@@ -329,8 +334,10 @@ Command add_robot_command(CLI::App& app) {
   add_scenario_options(emulate, o.scenario);
   emulate->add_flag("--sim", o.sim, "Hardware in the loop: the servos are the simulated ALPHA's, the IMU goes to --imu-port");
   emulate->add_option("--imu-port", o.imu_port, "UDP port the simulated IMU sends to")->check(CLI::Range(1, 65535));
-  emulate->add_option("--wire-baud", o.wire_baud, "Delay replies as a wire at this baud rate would (0: no delay)");
-  emulate->add_option("--seconds", o.seconds, "Serve this long (default: until Ctrl-C)");
+  emulate->add_option("--wire-baud", o.wire_baud, "Delay replies as a wire at this baud rate would (0: no delay)")
+      ->check(CLI::Range(0L, kMaxWireBaud));
+  emulate->add_option("--seconds", o.seconds, "Serve this long (default, 0: until Ctrl-C)")
+      ->check(finite_range(0.0, kMaxEmulateS));
 
   auto runner = [options, scan, check, imu, pose, run, emulate]() -> int {
     const RobotOptions& o = *options;

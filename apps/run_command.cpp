@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "apps/cli_checks.hpp"
 #include "apps/commands.hpp"
 #include "apps/scenario_options.hpp"
 #include "trial/results.hpp"
@@ -188,13 +189,13 @@ Command add_run_command(CLI::App& app) {
   cmd->add_option("--out", o->out, "Output directory")->capture_default_str();
   cmd->add_option("--save-model", o->save_model, "Also write the compiled model (MJCF) to this file");
   cmd->add_option("--frames-every", o->frames_every_s, "Write a PNG still every S seconds to OUT/frames")
-      ->check(CLI::Range(0.01, 1000.0));
+      ->check(finite_range(0.01, 1000.0));
   cmd->add_option("--video", o->video, "Render the trial offscreen into this MP4 (H.264)");
   cmd->add_option("--video-size", o->video_size, "Video size WxH")->capture_default_str();
   cmd->add_option("--camera-azimuth", o->camera_azimuth_deg, "Camera azimuth, degrees (90: side view)")
-      ->check(CLI::Range(-360.0, 360.0))->capture_default_str();
+      ->check(finite_range(-360.0, 360.0))->capture_default_str();
   cmd->add_option("--camera-elevation", o->camera_elevation_deg, "Camera elevation, degrees (negative: from above)")
-      ->check(CLI::Range(-89.0, 89.0))->capture_default_str();
+      ->check(finite_range(-89.0, 89.0))->capture_default_str();
   cmd->add_option("--fps", o->fps, "Video frames per second")->check(CLI::Range(1, 120))->capture_default_str();
   return {cmd, [o] { return run_trial_command(*o); }};
 }

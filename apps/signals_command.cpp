@@ -9,6 +9,7 @@
 #include <memory>
 #include <string>
 
+#include "apps/cli_checks.hpp"
 #include "apps/commands.hpp"
 #include "config/controller_yaml.hpp"
 #include "config/robot_yaml.hpp"
@@ -189,15 +190,15 @@ Command add_signals_command(CLI::App& app) {
   cmd->add_option("--robot", options->robot_file, "Robot file (its legs and joint limits); ALPHA otherwise")
       ->check(CLI::ExistingFile);
   cmd->add_option("--roll", options->roll_deg, "IMU roll, degrees (right side down > 0)")
-      ->check(CLI::Range(-180.0, 180.0));
+      ->check(finite_range(-180.0, 180.0));
   cmd->add_option("--pitch", options->pitch_deg, "IMU pitch, degrees (head up > 0)")
-      ->check(CLI::Range(-180.0, 180.0));
+      ->check(finite_range(-180.0, 180.0));
   cmd->add_option("--profile", options->profile,
                   "How the angles vary: constant, ramp (0 to the value), step (at half time), "
                   "sine (amplitude = value)")
       ->check(CLI::IsMember({"constant", "ramp", "step", "sine"}));
   cmd->add_option("--profile-period-s", options->profile_period_s, "Period of the sine profile, s")
-      ->check(CLI::Range(0.01, 1e6));
+      ->check(finite_range(0.01, 1e6));
   return {cmd, [options] { return run_signals(*options); }};
 }
 

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "apps/cli_checks.hpp"
 #include "apps/commands.hpp"
 #include "apps/scenario_options.hpp"
 #include "trial/trial.hpp"
@@ -152,7 +153,7 @@ Command add_view_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("view", "Open an interactive MuJoCo window on a scenario");
   add_scenario_options(cmd, o->scenario);
   cmd->add_option("--quit-after", o->quit_after_s, "Close after S seconds of wall time (for scripts)")
-      ->check(CLI::Range(0.1, 3600.0));
+      ->check(finite_range(0.1, 3600.0));
   cmd->add_option("--screenshot", o->screenshot, "With --quit-after: save the last frame as PNG");
   cmd->add_flag("--stand", o->stand,
                 "The robot standing on the ground in the pose its robot file draws it in (ALPHA: the walking pose), no controller");

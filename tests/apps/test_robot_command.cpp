@@ -142,9 +142,9 @@ TEST(RobotCommand, TheImuCheckRefusesASilentFeedAndABadSource) {
   const auto small = run_scarab("robot imu --imu udp:5 --min-tilt 1", dir);  // below the 3 degrees allowed
   EXPECT_EQ(small.exit_code, 2);
   EXPECT_NE(small.err.find("--min-tilt"), std::string::npos) << small.err;
-  const auto nan = run_scarab("robot imu --imu udp:5 --timeout nan", dir);  // CLI11's range lets NaN through
+  const auto nan = run_scarab("robot imu --imu udp:5 --timeout nan", dir);  // CLI11's own range lets NaN through
   EXPECT_EQ(nan.exit_code, 2);
-  EXPECT_EQ(nan.err, "scarab: robot imu: --timeout nan: allowed 1 to 600 s\n");
+  EXPECT_EQ(nan.err, "scarab: --timeout: Value nan is not a finite number in [1, 600] (see scarab --help)\n");
 }
 
 TEST(RobotCommand, CtrlCReturnsToThePostureHoldsAndExits0) {

@@ -170,6 +170,18 @@ TEST(RunCommand, BadInputGivesOneLineAndExitCodeTwo) {
       {"run --set robot.imu.mount_yaw_deg=45" + out, "imu.mount_yaw_deg: 45 (allowed: -90, 0, 90, 180)"},
       {"run --seed -4" + out, "--seed"},
       {"run --out /proc/scarab_cannot_write", "/proc/scarab_cannot_write"},
+      // Every floating-point option refuses NaN, inf and a value outside its
+      // range (CLI11's own range lets NaN through).
+      {"run --frames-every nan" + out, "--frames-every: Value nan is not a finite number in [0.01, 1000]"},
+      {"run --camera-elevation inf" + out, "--camera-elevation: Value inf is not a finite number in [-89, 89]"},
+      {"signals --roll nan --out " + (dir / "s.csv").string(), "--roll: Value nan is not a finite number"},
+      {"signals --profile sine --profile-period-s 0 --out " + (dir / "s.csv").string(), "--profile-period-s"},
+      {"view --quit-after nan", "--quit-after: Value nan is not a finite number"},
+      {"robot emulate --seconds -1", "--seconds: Value -1 is not a finite number in [0, 86400]"},
+      {"robot emulate --seconds nan", "--seconds: Value nan"},
+      {"robot emulate --wire-baud -5", "--wire-baud"},
+      {"robot run --duration nan --imu udp:5", "--duration: Value nan"},
+      {"robot scan --port /dev/null --timeout-ms x", "--timeout-ms: Value x is not a finite number"},
   };
   for (const auto& c : cases) {
     const Result r = run_scarab(c.args, dir);
