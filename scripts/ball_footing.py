@@ -98,12 +98,6 @@ def across_m(series, leg):
     return np.abs(-dx * np.sin(yaw) + dy * np.cos(yaw)), np.sqrt(dx * dx + dy * dy + dz * dz)
 
 
-def lateral_share(series, leg):
-    """|the contact direction's component along the robot's lateral axis|
-    at every control step: 0 in the plane along the heading through the
-    ball's centre, 1 on the ball's side."""
-    across, distance = across_m(series, leg)
-    return across / distance
 
 
 def measure(trial, gravity_mps2):
@@ -138,9 +132,12 @@ def measure(trial, gravity_mps2):
         on = [contact[leg] == code["ball"] for leg in legs]
         angle = [angle_from_top_deg(series, leg) for leg in legs]
         during = np.concatenate([a[mask] for a, mask in zip(angle, on)])
-        across = np.concatenate([lateral_share(series, leg)[mask] for leg, mask in zip(legs, on)])
+        # The contact direction's component across the heading (0: in the plane
+        # along it through the ball's centre, 1: on the ball's side), and h.
+        across_by_leg = [across_m(series, leg) for leg in legs]
+        across = np.concatenate([(h / d)[mask] for (h, d), mask in zip(across_by_leg, on)])
         at_start = np.array([a[0] for a, mask in zip(angle, on) if mask[0]])
-        across_at_start = np.array([across_m(series, leg)[0][0] for leg, mask in zip(legs, on) if mask[0]])
+        across_at_start = np.array([h[0] for (h, _), mask in zip(across_by_leg, on) if mask[0]])
         row[f"{role}_on_ball"] = float(np.mean(on))
         row[f"{role}_start_deg"] = float(np.median(at_start)) if at_start.size else math.nan
         row[f"{role}_angle_deg"] = float(np.median(during)) if during.size else math.nan

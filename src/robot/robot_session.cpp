@@ -328,10 +328,9 @@ RobotRunReport RobotSession::run() {
     if (torque_on && !returning) hold_after_fault();
   } catch (const EmergencyStop&) {
     robot_.torque_off_all();
-    // A reason already given (a refused gait, a fault) stays, the torque-off told after it.
-    report_.reason = report_.reason.empty() || report_.reason == "stopped by a signal"
-                         ? "second stop request: torque off"
-                         : report_.reason + "; then a second stop request: torque off";
+    // The loop's own fault (a refused gait, the IMU) stays the reason, the torque-off told after it.
+    report_.reason = loop_fault_seen_ ? report_.reason + "; then a second stop request: torque off"
+                                      : "second stop request: torque off";
   }
   report_.gait_steps = loop_.gait_steps();
   report_.imu_hold_steps = loop_.imu_hold_steps();
