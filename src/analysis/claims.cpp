@@ -111,7 +111,12 @@ struct Node {
   }
   /// Refuses a key not in `known`, and a key given twice (yaml-cpp keeps
   /// both, and the first would silently win).
-  void only(const std::set<std::string>& known) const { config::check_keys(node, source, where, &known); }
+  /// A node written as a list or a single value where keys belong is named
+  /// as such (else every key would read as "missing").
+  void only(const std::set<std::string>& known) const {
+    if (!node.IsMap()) fail("", node.IsSequence() ? "expected key: value lines, got a list" : "expected key: value lines");
+    config::check_keys(node, source, where, &known);
+  }
   bool has(const std::string& key) const { return node[key].IsDefined() && !node[key].IsNull(); }
   YAML::Node need(const std::string& key) const {
     if (!has(key)) fail(key, "missing");
@@ -323,6 +328,7 @@ void read_speed_range(const Node& n, PartSpec& p) {
 }
 
 PartKind read_part_kind(const Node& n) {
+  if (!n.node.IsMap()) n.fail("", n.node.IsSequence() ? "expected key: value lines, got a list" : "expected key: value lines");
   const std::string kind = n.text("kind");
   const auto it = std::find(kPartKindNames.begin(), kPartKindNames.end(), kind);
   if (it == kPartKindNames.end()) {

@@ -28,14 +28,23 @@ constexpr double kNotMeasured = std::numeric_limits<double>::quiet_NaN();
 /// Thrown inside the session when a second stop request asks for torque off.
 struct EmergencyStop {};
 
-/// Why the gait was refused: the posture's mean roll, and what to check.
-std::string tilted_reason(double roll_deg, double mount_yaw_deg) {
+/// Why the gait was refused: the posture's mean roll or head-up pitch, and
+/// what to check.
+std::string tilted_reason(double roll_deg, double pitch_deg, double mount_yaw_deg) {
   char text[400];
-  std::snprintf(text, sizeof text,
-                "the IMU reads a mean roll of %+.1f deg in the posture (at most %.0f to start the gait): the robot "
-                "is tilted, or robot.imu.mount_yaw_deg (%g) is a quarter turn off the sensor's mount (check it with "
-                "scarab robot imu)",
-                roll_deg, kLevelLimitDeg, mount_yaw_deg);
+  if (!(std::fabs(roll_deg) <= kLevelLimitDeg)) {
+    std::snprintf(text, sizeof text,
+                  "the IMU reads a mean roll of %+.1f deg in the posture (at most %.0f to start the gait): the robot "
+                  "is tilted, or robot.imu.mount_yaw_deg (%g) is a quarter turn off the sensor's mount (check it "
+                  "with scarab robot imu)",
+                  roll_deg, kLevelLimitDeg, mount_yaw_deg);
+  } else {
+    std::snprintf(text, sizeof text,
+                  "the IMU reads a mean pitch of %+.1f deg (head up) in the posture (a posture is level or head down; "
+                  "at most %.0f head up to start the gait): the robot is placed head up, or robot.imu.mount_yaw_deg "
+                  "(%g) is a half turn off the sensor's mount (check it with scarab robot imu)",
+                  pitch_deg, kLevelLimitDeg, mount_yaw_deg);
+  }
   return text;
 }
 
@@ -44,7 +53,9 @@ runtime::LoopPlan robot_loop_plan(const RobotRunOptions& o) {
   plan.control_rate_hz = o.controller.control_rate_hz;
   plan.ramp_s = o.robot.safety.pose_duration_s;
   plan.pitch_reference_s = o.task == RobotTask::Run && o.measure_pitch_reference ? runtime::kPitchReferenceHoldS : 0.0;
-  plan.max_reference_roll_deg = kLevelLimitDeg;  // a tilted robot, or an IMU mounted otherwise, starts no gait
+  // A tilted robot, or an IMU mounted otherwise, starts no gait.
+  plan.max_reference_roll_deg = kLevelLimitDeg;
+  plan.max_reference_head_up_deg = kLevelLimitDeg;
   if (o.task == RobotTask::Pose) {
     plan.gait_steps = 0;  // once in the posture, done (holding it)
     plan.return_after_gait = false;
@@ -179,7 +190,8 @@ void RobotSession::note_loop_fault() {
   loop_fault_seen_ = true;
   if (loop_.fault() == runtime::LoopFault::TiltedForPitchReference) {
     report_.exit_code = kExitBadInput;
-    report_.reason = tilted_reason(loop_.reference_roll_deg(), options_.robot.imu.yaw_deg);
+    report_.reason =
+        tilted_reason(loop_.reference_roll_deg(), loop_.reference_mean_pitch_deg(), options_.robot.imu.yaw_deg);
     return;
   }
   report_.exit_code = kExitHardwareFault;

@@ -10,9 +10,10 @@
 //  - a servo's hardware error, temperature or voltage out of range: stop the
 //    gait, hold the posture, torque off on that servo's error, exit 3;
 //  - IMU silent for imu_silence_s: hold the posture; for imu_lost_s: exit 3;
-//  - a mean roll beyond core's kLevelLimitDeg while theta_r is measured
-//    (a tilted robot, or an IMU mounted a quarter turn otherwise than the
-//    robot file says): no gait, back to the posture and hold, exit 2;
+//  - a mean roll, or a mean pitch head up, beyond core's kLevelLimitDeg
+//    while theta_r is measured (a tilted robot, or an IMU mounted a quarter
+//    turn, or in a head-down posture half a turn, otherwise than the robot
+//    file says): no gait, back to the posture and hold, exit 2;
 //  - one stop request (SIGINT/SIGTERM): back to the posture, hold, exit 0;
 //    a second: torque off at once.
 // The log (timeseries.csv, config.yaml, result.json) has the schema of a

@@ -73,9 +73,18 @@ void ControlLoop::measure_pitch(const PlantReading& reading) {
   tick_.goals = control_.hold(control_.posture());
 }
 
+namespace {
+/// Whether a limit is set (infinity: not checked, where not even NaN fails).
+bool checked(double limit) { return limit < std::numeric_limits<double>::infinity(); }
+}  // namespace
+
 bool ControlLoop::tilted_for_reference() const {
-  if (!(plan_.max_reference_roll_deg < std::numeric_limits<double>::infinity())) return false;  // not checked
-  return !(std::fabs(reference_roll_deg_) <= plan_.max_reference_roll_deg);  // NaN refuses
+  // NaN refuses a limit that is checked.
+  const bool rolled = checked(plan_.max_reference_roll_deg) &&
+                      !(std::fabs(reference_roll_deg_) <= plan_.max_reference_roll_deg);
+  const bool head_up = checked(plan_.max_reference_head_up_deg) &&
+                       !(reference_pitch_deg_ <= plan_.max_reference_head_up_deg);
+  return rolled || head_up;
 }
 
 void ControlLoop::gait_goals() {
@@ -133,13 +142,14 @@ void ControlLoop::advance_phase(long ramp_steps) {
         return;
       }
       reference_roll_deg_ = roll_sum_deg_ / static_cast<double>(pitch_samples_);
+      reference_pitch_deg_ = pitch_sum_deg_ / static_cast<double>(pitch_samples_);
       if (tilted_for_reference()) {
         fault_ = LoopFault::TiltedForPitchReference;
         begin_return();
         return;
       }
       // The controller, not yet stepped, starts with the measured theta_r.
-      control_.set_pitch_reference_deg(pitch_sum_deg_ / static_cast<double>(pitch_samples_));
+      control_.set_pitch_reference_deg(reference_pitch_deg_);
       enter_gait();
       return;
     case Phase::Gait:

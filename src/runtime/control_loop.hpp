@@ -48,9 +48,10 @@ enum class LoopFault {
   ImuLost,
   /// Not one fresh IMU sample while the pitch reference was measured.
   NoImuForPitchReference,
-  /// The hold's mean roll beyond the plan's max_reference_roll_deg: the
-  /// robot is tilted in its posture, or its IMU is not mounted as the
-  /// robot file says.
+  /// The hold's mean roll beyond the plan's max_reference_roll_deg, or its
+  /// mean pitch head up beyond max_reference_head_up_deg: the robot is
+  /// tilted in its posture, or its IMU is not mounted as the robot file
+  /// says.
   TiltedForPitchReference,
 };
 
@@ -68,12 +69,19 @@ struct LoopPlan {
   /// ramps back to the posture. On the robot core's kLevelLimitDeg: a robot
   /// placed in its posture stands within it, unless it is tilted or the
   /// robot file's robot.imu.mount_yaw_deg is a quarter turn off the
-  /// sensor's (which reads the posture's head-down pitch as a roll; half a
-  /// turn reads it as head up, which only `scarab robot imu` tells). A
+  /// sensor's (which reads the posture's head-down pitch as a roll). A
   /// simulated trial's IMU is mounted as its robot file says by
   /// construction, so its plan leaves the check off (infinity, where not
   /// even a NaN roll refuses).
   double max_reference_roll_deg = std::numeric_limits<double>::infinity();
+  /// The largest mean pitch head up (pitch > 0) of that hold with which the
+  /// gait may begin, deg; beyond it, as above. Every posture is level or
+  /// head down (the rolling posture on the ball 40-50 degrees), so on the
+  /// robot core's kLevelLimitDeg: a mount half a turn off reads the rolling
+  /// posture as head up (a level posture reads level at any mount, so only
+  /// `scarab robot imu` tells a half turn there). Off (infinity) in
+  /// simulation, as above.
+  double max_reference_head_up_deg = std::numeric_limits<double>::infinity();
   /// Control steps of gait; negative: until stop() (or the caller stops
   /// ticking, as a simulated trial does when its monitors end it).
   long gait_steps = -1;
@@ -122,6 +130,8 @@ class ControlLoop {
   /// The mean roll of the pitch reference's hold (its fresh samples), deg;
   /// NaN until the hold is over.
   double reference_roll_deg() const { return reference_roll_deg_; }
+  /// The mean pitch of that hold, deg (> 0 head up); NaN until it is over.
+  double reference_mean_pitch_deg() const { return reference_pitch_deg_; }
   /// Age of the reading that ended the gait on a lost IMU, s.
   double lost_imu_age_s() const { return lost_imu_age_s_; }
   const ControlStep& control() const { return control_; }
@@ -159,6 +169,7 @@ class ControlLoop {
   double roll_sum_deg_ = 0.0;
   long pitch_samples_ = 0;
   double reference_roll_deg_ = std::numeric_limits<double>::quiet_NaN();
+  double reference_pitch_deg_ = std::numeric_limits<double>::quiet_NaN();
   long gait_steps_ = 0, imu_hold_steps_ = 0;
   double lost_imu_age_s_ = 0.0;
   Tick tick_;

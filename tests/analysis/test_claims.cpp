@@ -160,6 +160,16 @@ TEST(ClaimRules, TheFileIsReadAndABadOneIsRefusedWithTheKeyNamed) {
   EXPECT_NE(error_of(head + claim + "{kind: failure_mode, conditions: [[x]], failure: fell_sideways}]}\n")
                 .find("claims[0].parts[0].conditions: expected a list of names"),
             std::string::npos);
+  // A claim, a part or a selector written as a list or a single value is
+  // named as such, not reported as every key "missing".
+  EXPECT_NE(error_of(head + "claims:\n  - [1, a, F, S]\n").find("claims[0]: expected key: value lines, got a list"),
+            std::string::npos);
+  EXPECT_NE(error_of(head + claim + "[rate, x, [1, 5]]]}\n").find("claims[0].parts[0]: expected key: value lines, got a list"),
+            std::string::npos);
+  EXPECT_NE(error_of(head + claim + "{kind: difference, what: w, metric: tripod_percent, a: soft, b: {}, direction: larger}]}\n")
+                .find("claims[0].parts[0].a: expected key: value lines"),
+            std::string::npos);
+  EXPECT_NE(error_of("rules: [0.95]\nclaims: []\n").find("rules: expected key: value lines, got a list"), std::string::npos);
   // A condition named twice would have its trials counted twice.
   EXPECT_NE(error_of(head + claim + "{kind: failure_mode, conditions: [x, y, x], failure: fell_sideways}]}\n")
                 .find("claims[0].parts[0].conditions: 'x' given twice"),

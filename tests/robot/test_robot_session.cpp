@@ -444,6 +444,41 @@ TEST(RobotSession, ARollBeyondTheLevelLimitInThePostureRefusesTheGaitAndExits2) 
   }
 }
 
+// A sensor mounted half a turn off the file's reads the head-down posture as
+// head up: refused as a roll is, its reason naming the half turn. A robot
+// placed head up beyond the level limit at the file's own mount likewise; a
+// level posture reads level at any mount, so the half turn passes there
+// (only `scarab robot imu` tells it).
+TEST(RobotSession, AHeadDownPostureReadHeadUpRefusesTheGaitAndExits2) {
+  {
+    Rig rig;
+    rig.imu.mount.yaw_deg = 90;  // half a turn off the file's -90
+    const RobotRunReport report = rig.run();
+    EXPECT_EQ(report.exit_code, kExitBadInput);
+    EXPECT_EQ(report.gait_steps, 0);
+    EXPECT_EQ(report.reason.rfind("the IMU reads a mean pitch of +70.0 deg (head up) in the posture", 0), 0u)
+        << report.reason;
+    EXPECT_NE(report.reason.find("robot.imu.mount_yaw_deg (-90) is a half turn off"), std::string::npos)
+        << report.reason;
+    EXPECT_TRUE(goals_are_the_posture(rig));
+  }
+  for (const double pitch : {15.0, 25.0}) {
+    Rig rig;
+    const SensorRpy s = sensor_from_robot_angles_deg({0.0, pitch}, rig.robot.imu);
+    rig.imu.sample = hw::ImuSample{s.roll_deg, s.pitch_deg};
+    const RobotRunReport report = rig.run();
+    EXPECT_EQ(report.exit_code, pitch <= kLevelLimitDeg ? kExitOk : kExitBadInput) << pitch << ": " << report.reason;
+  }
+  {
+    Rig rig;
+    ImuMount half_turn = rig.robot.imu;
+    half_turn.yaw_deg = 90;
+    const SensorRpy s = sensor_from_robot_angles_deg({0.0, 0.0}, half_turn);
+    rig.imu.sample = hw::ImuSample{s.roll_deg, s.pitch_deg};
+    EXPECT_EQ(rig.run().exit_code, kExitOk);
+  }
+}
+
 // After a refused gait, on the way back to the posture: a servo that stops
 // answering is a hardware fault (exit 3) whose reason comes first, the
 // refusal after it; a second stop request turns torque off and keeps the

@@ -179,6 +179,36 @@ TEST(ControlLoop, AMeanRollBeyondThePlansLimitInTheHoldRefusesTheGait) {
   EXPECT_EQ(LoopPlan{}.max_reference_roll_deg, kInf);  // off unless a plan sets it
 }
 
+// The hold's mean pitch head up (> 0) against the plan's limit: a posture is
+// level or head down, so beyond it no gait; head down however far, within
+// it, or with no limit, the gait. NaN is beyond a limit that is set.
+TEST(ControlLoop, AMeanPitchHeadUpBeyondThePlansLimitInTheHoldRefusesTheGait) {
+  struct Case {
+    double pitch_deg, limit_deg;
+    bool gait;
+  };
+  const double kInf = std::numeric_limits<double>::infinity();
+  for (const Case c : {Case{-70.0, 20.0, true}, Case{19.9, 20.0, true}, Case{20.0, 20.0, true},
+                       Case{20.1, 20.0, false}, Case{45.0, 20.0, false}, Case{45.0, kInf, true},
+                       Case{std::nan(""), 20.0, false}, Case{std::nan(""), kInf, true}}) {
+    Rig rig;
+    rig.plant.pitches = {c.pitch_deg};
+    rig.plan.max_reference_head_up_deg = c.limit_deg;
+    ControlLoop loop(rig.params, rig.robot, rig.plan);
+    loop.start(rig.present, rig.body_present, 0.0);
+    const std::vector<Phase> phases = rig.run(loop);
+    EXPECT_EQ(count(phases, Phase::Gait), c.gait ? 30 : 0) << c.pitch_deg;
+    EXPECT_EQ(loop.fault(), c.gait ? LoopFault::None : LoopFault::TiltedForPitchReference) << c.pitch_deg;
+    if (!std::isnan(c.pitch_deg)) {
+      EXPECT_DOUBLE_EQ(loop.reference_mean_pitch_deg(), c.pitch_deg);
+    }
+    if (!c.gait) {
+      EXPECT_DOUBLE_EQ(loop.pitch_reference_deg(), rig.params.roc.pitch_reference_deg);  // not taken
+    }
+  }
+  EXPECT_EQ(LoopPlan{}.max_reference_head_up_deg, kInf);  // off unless a plan sets it
+}
+
 TEST(ControlLoop, ASilentImuHoldsTheGaitALostOneEndsItWithTheFault) {
   Rig rig;
   rig.plan.pitch_reference_s = 0.0;  // the gait starts at read 15
