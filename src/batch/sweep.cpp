@@ -143,7 +143,7 @@ std::string experiment_to_yaml(const Experiment& e) {
 
 Experiment experiment_from_yaml(const std::string& text, const std::string& source) {
   try {
-    const YAML::Node doc = YAML::Load(text);
+    const YAML::Node doc = config::parse_yaml(text, source);
     // Written by experiment_to_yaml, but a file a user may edit: its keys as load_experiment checks them.
     static const std::set<std::string> kKnown = {"name", "trials", "first_seed", "set", "conditions"};
     static const std::set<std::string> kConditionKnown = {"name", "set", "scenario"};

@@ -59,14 +59,7 @@ void check_new_legs_have_joints(const YAML::Node& robot_node, const RobotDescrip
 }
 
 void read_robot_text(const std::string& text, const std::string& source, RobotDescription& robot) {
-  YAML::Node document;
-  try {
-    document = YAML::Load(text);
-  } catch (const YAML::ParserException& e) {
-    throw ConfigError(source + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1) +
-                      ": malformed YAML: " + e.msg);
-  }
-  read_whole_or_over(document, source, robot);
+  read_whole_or_over(parse_yaml(text, source), source, robot);
 }
 
 RobotDescription load_robot_file(const std::string& path) {

@@ -138,7 +138,10 @@ void YamlReader::check_unknown_keys() const {
   const Frame& frame = frames_.back();
   std::set<std::string> given;
   for (const auto& entry : frame.node) {
-    const std::string key = entry.first.as<std::string>();
+    if (!entry.first.IsScalar()) {
+      throw ConfigError(source_ + ": " + (frame.path.empty() ? "" : frame.path + ": ") + "a key must be a single name");
+    }
+    const std::string key = entry.first.Scalar();
     // YAML forbids a key twice in one mapping; yaml-cpp keeps both and
     // reads the first, so the second would be lost without a word.
     if (!given.insert(key).second) throw ConfigError(source_ + ": " + join(key) + ": given twice (each key once)");
@@ -195,15 +198,29 @@ void check_keys(const YAML::Node& map, const std::string& source, const std::str
   }
 }
 
+YAML::Node parse_yaml(const std::string& text, const std::string& source) {
+  std::vector<YAML::Node> documents;
+  try {
+    documents = YAML::LoadAll(text);
+  } catch (const YAML::ParserException& e) {
+    throw ConfigError(source + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1) +
+                      ": malformed YAML: " + e.msg);
+  }
+  if (documents.size() > 1) {
+    throw ConfigError(source + ": holds " + std::to_string(documents.size()) +
+                      " YAML documents (separated by ---); expected one");
+  }
+  return documents.empty() ? YAML::Node() : documents.front();
+}
+
 YAML::Node load_yaml_file(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw ConfigError(path + ": cannot open the file");
-  try {
-    return YAML::Load(in);
-  } catch (const YAML::ParserException& e) {
-    throw ConfigError(path + ":" + std::to_string(e.mark.line + 1) + ":" +
-                      std::to_string(e.mark.column + 1) + ": malformed YAML: " + e.msg);
-  }
+  std::stringstream text;
+  text << in.rdbuf();
+  YAML::Node document = parse_yaml(text.str(), path);
+  if (!document || document.IsNull()) throw ConfigError(path + ": empty (expected key: value lines)");
+  return document;
 }
 
 }  // namespace scarab::config

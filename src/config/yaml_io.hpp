@@ -82,7 +82,8 @@ class YamlReader {
     if (!child.IsMap()) fail(key, "expected a mapping from names to entries");
     std::set<std::string> in_this_file;
     for (const auto& entry : child) {
-      const std::string name = entry.first.as<std::string>();
+      if (!entry.first.IsScalar()) fail(key, "an entry's name must be a single name");
+      const std::string name = entry.first.Scalar();
       // YAML forbids a key twice in one mapping; yaml-cpp keeps both, and
       // the second would silently change the first.
       if (!in_this_file.insert(name).second) fail(key, "'" + name + "' given twice (each entry once)");
@@ -167,6 +168,12 @@ class YamlWriter {
 
 /// Parses a YAML file; a missing file or a syntax error becomes a ConfigError.
 YAML::Node load_yaml_file(const std::string& path);
+/// The one YAML document of `text` (source names it in errors): malformed
+/// YAML, or more than one document (a `---` line; the rest would be lost
+/// unread), is a ConfigError naming the source and line. Empty text gives a
+/// Null node; load_yaml_file refuses an empty file (every file scarab reads
+/// holds key: value lines).
+YAML::Node parse_yaml(const std::string& text, const std::string& source);
 
 /// The keys of one mapping of a file read by hand (an experiment, a
 /// sensitivity study, claims), as YamlReader checks a struct's: a key given

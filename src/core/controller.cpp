@@ -77,7 +77,7 @@ std::string posture_problem(const ControllerParams& params, const LegLayout& leg
     for (Joint joint : kAllJoints) {
       const ServoJoint& limits = legs.joints[joint_index(leg, joint)];
       const double bias_rad = bias[index(joint)];
-      if (bias_rad < limits.min_rad || bias_rad > limits.max_rad) {
+      if (!(limits.min_rad <= bias_rad && bias_rad <= limits.max_rad)) {  // NaN too
         std::ostringstream msg;
         msg << "controller.motor." << name(legs.role[leg]) << "." << (joint == Joint::BC ? "bc" : joint == Joint::CF ? "cf" : "ft")
             << "_bias_rad: " << bias_rad << " rad lies outside " << legs.name[leg]
@@ -108,6 +108,16 @@ void start_up(const ControllerParams& p, const LegLayout& legs, ControllerState&
   }
 }
 
+/// The layout, once its leg count is checked (before anything indexes its
+/// arrays by it).
+const LegLayout& checked_layout(const LegLayout& legs) {
+  if (legs.count == 0 || legs.count > kMaxLegs) {
+    throw std::invalid_argument("robot.legs: " + std::to_string(legs.count) + " legs (allowed: 1 to " +
+                                std::to_string(kMaxLegs) + ")");
+  }
+  return legs;
+}
+
 std::vector<std::string> signal_names_of(const LegLayout& legs) {
   std::vector<std::string> n;
   n.reserve(signal_count(legs.count));
@@ -121,13 +131,9 @@ std::vector<std::string> signal_names_of(const LegLayout& legs) {
 }  // namespace
 
 BallRollingController::BallRollingController(const ControllerParams& params, const LegLayout& legs)
-    : params_(params), legs_(legs), signal_names_(signal_names_of(legs)) {
+    : params_(params), legs_(checked_layout(legs)), signal_names_(signal_names_of(legs_)) {
   if (const std::string problem = validate(params_); !problem.empty()) {
     throw std::invalid_argument(problem);
-  }
-  if (legs_.count == 0 || legs_.count > kMaxLegs) {
-    throw std::invalid_argument("robot.legs: " + std::to_string(legs_.count) + " legs (allowed: 1 to " +
-                                std::to_string(kMaxLegs) + ")");
   }
   if (const std::string problem = posture_problem(params_, legs_); !problem.empty()) {
     throw std::invalid_argument(problem);

@@ -71,4 +71,16 @@ double cpg_period_steps(const CpgParams& params, int transient_steps, int measur
   return static_cast<double>(last - first) / (crossings - 1);
 }
 
+CpgOutputRange cpg_output_range(const CpgParams& params, int transient_steps, int measured_steps) {
+  CpgState state = cpg_initial_state(params);
+  for (int t = 0; t < transient_steps; ++t) cpg_step(params, state);
+  CpgOutputRange range{state.output[0], state.output[0]};
+  for (int t = 0; t < measured_steps; ++t) {
+    cpg_step(params, state);
+    range.min = std::min(range.min, state.output[0]);
+    range.max = std::max(range.max, state.output[0]);
+  }
+  return range;
+}
+
 }  // namespace scarab

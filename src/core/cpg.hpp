@@ -57,4 +57,11 @@ double tripod_phase_offset_rad(const CpgParams& params, int tripod_delay_steps);
 double cpg_period_steps(const CpgParams& params, int transient_steps = 600,
                         int measured_steps = 1200);
 
+/// The lowest and highest o0 of the limit cycle, after the transient, over
+/// the same window (a tool for checks; not called in the control loop).
+struct CpgOutputRange {
+  double min = 0.0, max = 0.0;
+};
+CpgOutputRange cpg_output_range(const CpgParams& params, int transient_steps = 600, int measured_steps = 1200);
+
 }  // namespace scarab

@@ -67,6 +67,24 @@ std::string check_legs(const RobotDescription& r) {
 
 /// The bodies form a tree from the first, each once, with positive mass
 /// and moments; `names` and `joints` collect the bodies' and joints' names.
+/// A shape's rotation is not zero and the sizes its kind uses are positive
+/// (box: three half-sizes; sphere: a radius; capsule and cylinder: a radius
+/// and a half-length).
+std::string check_shapes(const Body& b, const std::string& label) {
+  for (const Shape& shape : b.shapes) {
+    const std::string where = label + ".shapes." + shape.name;
+    if (norm({shape.quat[1], shape.quat[2], shape.quat[3]}) == 0.0 && shape.quat[0] == 0.0) return where + ".quat: zero";
+    const std::size_t used = shape.kind == ShapeKind::Box ? 3 : shape.kind == ShapeKind::Sphere ? 1 : 2;
+    for (std::size_t k = 0; k < used; ++k) {
+      if (!(shape.size_m[k] > 0.0)) {
+        return where + ".size_m: the first " + std::to_string(used) + " must be positive for a " +
+               std::string(kShapeKindNames[static_cast<std::size_t>(shape.kind)]);
+      }
+    }
+  }
+  return "";
+}
+
 std::string check_body_tree(const RobotDescription& r, std::set<std::string>& names, std::set<std::string>& joints) {
   if (r.bodies.empty()) return "bodies: none (a robot file lists its bodies)";
   for (std::size_t k = 0; k < r.bodies.size(); ++k) {
@@ -82,6 +100,7 @@ std::string check_body_tree(const RobotDescription& r, std::set<std::string>& na
       if (!(i > 0.0)) return label + ".inertia_kgm2: every principal moment must be positive";
     }
     if (norm({b.quat[1], b.quat[2], b.quat[3]}) == 0.0 && b.quat[0] == 0.0) return label + ".quat: zero";
+    if (std::string problem = check_shapes(b, label); !problem.empty()) return problem;
     if (!b.joint.empty()) {
       if (k == 0) return label + ".joint: the root has no joint";
       if (!joints.insert(b.joint).second) return label + ".joint: " + b.joint + " attaches two bodies";
@@ -255,7 +274,7 @@ std::string validate(const RobotDescription& r) {
     const HeldJoint& b = r.body[k];
     if (auto p = check_joint(label, b.servo); !p.empty()) return p;
     if (auto p = claim(b.servo.id, label); !p.empty()) return p;
-    if (b.hold_rad < b.servo.min_rad || b.hold_rad > b.servo.max_rad) {
+    if (!(b.servo.min_rad <= b.hold_rad && b.hold_rad <= b.servo.max_rad)) {  // NaN too
       return label + ".hold_rad: outside [" + std::to_string(b.servo.min_rad) + ", " +
              std::to_string(b.servo.max_rad) + "]";
     }
@@ -268,7 +287,7 @@ std::string validate(const RobotDescription& r) {
   }
   for (std::size_t k = 0; k < r.leg_joint_count(); ++k) {
     const ServoJoint& j = r.leg_servos[k];
-    if (j.drawn_rad < j.min_rad || j.drawn_rad > j.max_rad) {
+    if (!(j.min_rad <= j.drawn_rad && j.drawn_rad <= j.max_rad)) {  // NaN too
       return "joints." + leg_joint_label(r, k) + ".drawn_rad: outside [" + std::to_string(j.min_rad) + ", " +
              std::to_string(j.max_rad) + "]";
     }

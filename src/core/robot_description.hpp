@@ -105,7 +105,7 @@ struct ActuatorParams {
 /// in the control table's own units; and what the simulated servo does
 /// with the profile. Profile Velocity 0 means no profile (a goal is a step).
 struct ServoSettings {
-  int operating_mode = 5;           // 3 position, 5 current-based position
+  int operating_mode = 5;           // 3 position, 4 extended position, 5 current-based position
   int profile_velocity = 200;       // 0.229 rev/min per unit
   int profile_acceleration = 50;    // 214.577 rev/min^2 per unit
   int return_delay_time = 0;        // 2 us per unit
@@ -267,7 +267,9 @@ void visit_fields(V& v, ActuatorParams& a) {
 
 template <class V>
 void visit_fields(V& v, ServoSettings& s) {
-  v.integer("operating_mode", s.operating_mode, 0, 16);
+  // The XM430's modes that follow Goal Position (3, 4, 5); the others
+  // (0 current, 1 velocity, 16 PWM) would ignore every goal scarab sends.
+  v.integer("operating_mode", s.operating_mode, 3, 5);
   v.integer("profile_velocity", s.profile_velocity, 0, 32767);
   v.integer("profile_acceleration", s.profile_acceleration, 0, 32767);
   v.integer("return_delay_time", s.return_delay_time, 0, 254);

@@ -201,7 +201,7 @@ struct WorldParams {
   std::string model_file;
   /// Physics time step, s (2 ms or finer). Range [0.0001, 0.002].
   double timestep_s = 0.002;
-  double gravity_mps2 = 9.81;  ///< Range [0, 100].
+  double gravity_mps2 = 9.81;  ///< Range [0.01, 100].
   SolverParams solver;
   /// With none, the world has no ball (and nothing of the ball's: its
   /// contact pairs, its mass); the ball's readings are NaN.

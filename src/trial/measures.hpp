@@ -42,8 +42,10 @@ struct ActivitySplit {
 };
 ActivitySplit activity_around(const std::vector<TrialSample>& samples, double time_s);
 
-/// Counts of the IMU's roll and pitch per bin (the supporting information's
-/// orientation distributions): bins of kOrientationBinDeg from
+/// Counts of the torso's own roll and pitch per bin (the supporting
+/// information's orientation distributions; the torso's angles, as every
+/// record and monitor reads them, not the mounted IMU's, which at -90 read a
+/// smaller roll at the rolling pitch): bins of kOrientationBinDeg from
 /// -kOrientationLimitDeg to +kOrientationLimitDeg; values outside count in
 /// the end bins (a NaN in the first), so every step counts once.
 inline constexpr double kOrientationBinDeg = 5.0;

@@ -198,7 +198,7 @@ void summary_outcome(std::ostream& s, const TrialOutcome& o, const TrialConditio
   // The object by its name (a ball or a cylinder).
   s << (walking ? label("body") + "walked " : label(c.object) + "rolled ")
     << (walking ? r.body_distance_m : r.ball_distance_m) << " m at " << 100.0 * r.mean_speed_mps << " cm/s ("
-    << r.mean_speed_mps / r.leg_length_m << " leg lengths/s), Froude " << std::setprecision(4) << r.froude
+    << r.mean_speed_leg_lengths_per_s << " leg lengths/s), Froude " << std::setprecision(4) << r.froude
     << std::setprecision(2) << "\n";
 }
 

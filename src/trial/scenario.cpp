@@ -92,7 +92,11 @@ void read_with_presets(const YAML::Node& doc, const std::string& source, Scenari
     set_ball(s, probe.ball_kind);
   }
   const RobotDescription robot_before = s.robot;
+  // The field list reads robot_file's text as written; the absolute path
+  // set above is what a config.yaml must carry to replay from anywhere.
+  const std::string resolved_robot_file = s.robot_file;
   config::read_document(doc, source, s);
+  s.robot_file = resolved_robot_file;
   if (doc.IsMap() && doc["robot"]) {
     // The legs themselves first (their joints are keyed by their names).
     if (const std::string problem = validate_legs(s.robot); !problem.empty()) {
@@ -116,12 +120,7 @@ void read_scenario_file(Scenario& s, const std::string& path) {
 }
 
 Scenario scenario_from_yaml(const std::string& text, const std::string& source) {
-  YAML::Node doc;
-  try {
-    doc = YAML::Load(text);
-  } catch (const YAML::ParserException& e) {
-    throw ConfigError(source + ":" + std::to_string(e.mark.line + 1) + ": malformed YAML: " + e.msg);
-  }
+  const YAML::Node doc = config::parse_yaml(text, source);
   Scenario s = default_scenario();
   read_with_presets(doc, source, s);
   check_scenario(s, source);
@@ -205,6 +204,11 @@ std::optional<std::size_t> faulty_servo_index(const FaultParams& f, const RobotD
   return std::nullopt;
 }
 
+StepWindow push_window_steps(const FaultParams& f, double control_rate_hz) {
+  return {std::lround(f.push_time_s * control_rate_hz),
+          std::lround((f.push_time_s + f.push_duration_s) * control_rate_hz)};
+}
+
 void check_scenario(const Scenario& s, const std::string& source) {
   config::check_controller_params(s.controller, source);
   // Walking has no object; rolling rolls the ball or the cylinder.
@@ -243,6 +247,14 @@ void check_scenario(const Scenario& s, const std::string& source) {
                       " must be below the period's " + std::to_string(period_steps) +
                       " control steps (trial.faults.imu_dropout_period_s x controller.control_rate_hz; a longer "
                       "period allows longer dropouts)");
+  }
+  // A push whose window rounds to no control step would silently be none.
+  const StepWindow push = push_window_steps(s.trial.faults, s.controller.control_rate_hz);
+  if (s.trial.faults.push_force_n != 0.0 && push.end <= push.first) {
+    throw ConfigError(source + ": trial.faults.push_duration_s: " + std::to_string(s.trial.faults.push_duration_s) +
+                      " s from trial.faults.push_time_s covers no control step (both edges round to the same "
+                      "step of " + std::to_string(1.0 / s.controller.control_rate_hz) +
+                      " s; allowed: a window that spans one)");
   }
   if (!s.trial.faults.servo.empty() && !faulty_servo_index(s.trial.faults, s.robot)) {
     throw ConfigError(source + ": trial.faults.servo: unknown joint '" + s.trial.faults.servo +

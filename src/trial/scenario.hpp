@@ -242,7 +242,8 @@ void visit_fields(V& v, sim::WorldParams& w) {
   v.choice("terrain", w.terrain_kind, sim::kTerrainKindNames);
   v.choice("legs", w.leg_setup, sim::kLegSetupNames);
   v.number("timestep_s", w.timestep_s, 0.0001, 0.002);
-  v.number("gravity_mps2", w.gravity_mps2, 0.0, 100.0);
+  // Positive: the cost of transport and the load shares divide by the weight.
+  v.number("gravity_mps2", w.gravity_mps2, 0.01, 100.0);
   v.section("solver", [&] { visit_fields(v, w.solver); });
   v.section("ball_params", [&] { visit_fields(v, w.ball); });
   v.section("terrain_params", [&] { visit_fields(v, w.terrain); });
@@ -291,6 +292,13 @@ Scenario default_scenario();
 /// The joint index of trial.faults.servo ("<leg>.<joint>"), none if it is
 /// empty or unknown.
 std::optional<std::size_t> faulty_servo_index(const FaultParams& f, const RobotDescription& robot);
+
+/// The push's window in whole control steps of the gait, [first, end): its
+/// edges each rounded to the nearest step.
+struct StepWindow {
+  long first = 0, end = 0;
+};
+StepWindow push_window_steps(const FaultParams& f, double control_rate_hz);
 
 /// Reads a scenario file: the named ball's preset first, then every value
 /// the file gives. Throws config::ConfigError naming file, key and range.

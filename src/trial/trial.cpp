@@ -195,9 +195,8 @@ void TrialRunner::make_plant() {
   const double rate = s.controller.control_rate_hz;
   plant_ = std::make_unique<sim::MujocoRobot>(*world_, rate, s.trial.imu_noise_deg,
                                               stream_seed(s.seed, kImuNoiseStream));
-  // The push's window in whole control steps (no rounding at its edges).
-  push_ = std::make_unique<sim::TorsoPush>(*plant_, *world_, f.push_force_n, std::lround(f.push_time_s * rate),
-                                           std::lround((f.push_time_s + f.push_duration_s) * rate));
+  const StepWindow push = push_window_steps(f, rate);
+  push_ = std::make_unique<sim::TorsoPush>(*plant_, *world_, f.push_force_n, push.first, push.end);
   latency_ = std::make_unique<runtime::ControlLatency>(*push_, f.control_latency_steps);
   imu_dropout_ = std::make_unique<runtime::ImuDropout>(*latency_, f.imu_dropout_steps,
                                                        std::lround(f.imu_dropout_period_s * rate), rate);

@@ -112,7 +112,7 @@ struct TrialResult {
   /// Mean vertical loads per foot on the ball and the ground, and the share
   /// of steps the body leans on the ball (mean_loads).
   LoadShares loads;
-  /// IMU roll and pitch distributions (orientation_histogram).
+  /// The torso's roll and pitch distributions (orientation_histogram).
   OrientationHistogram orientation;
   /// Wall scenario only.
   std::optional<WallResult> wall;

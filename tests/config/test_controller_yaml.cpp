@@ -150,9 +150,14 @@ TEST(ControllerYaml, InconsistentValuesAreRejected) {
   const auto file = (dir / "c.yaml").string();
   write_file(file, "controller:\n  pfn:\n    pc2_threshold: 0.85\n");
   EXPECT_NE(error_of(file).find("controller.pfn.pc2_threshold"), std::string::npos);
-  write_file(file, "controller:\n  motor:\n    hind:\n      bc_range_rad: {min: 0.5, max: 0.1}\n");
-  EXPECT_NE(error_of(file).find("controller.motor.hind.bc_range_rad"), std::string::npos)
+  // Each value within its own range, but o0 never reaches the pair.
+  write_file(file, "controller:\n  pfn:\n    pc1_threshold: 0.99\n    pc2_threshold: 0.98\n");
+  EXPECT_NE(error_of(file).find("controller.pfn: pc2_threshold 0.98 and pc1_threshold 0.99 must lie within the CPG's "
+                                "output o0"),
+            std::string::npos)
       << error_of(file);
+  write_file(file, "controller:\n  pfn:\n    pc1_threshold: -0.98\n    pc2_threshold: -0.99\n");
+  EXPECT_NE(error_of(file).find("must lie within the CPG's output o0"), std::string::npos) << error_of(file);
 }
 
 TEST(ControllerYaml, MissingAndMalformedFilesAreReported) {

@@ -107,6 +107,16 @@ TEST(RobotYaml, BadFilesNameFileAndField) {
   expect_error("robot:\n  imu:\n    mount_yaw_deg: 45\n", "imu.mount_yaw_deg: 45 (allowed: -90, 0, 90, 180)");
   expect_error("robot:\n  imu:\n    mount_yaw_deg: 270\n", "robot.imu.mount_yaw_deg");
   expect_error("robot:\n  imu:\n    yaw: -90\n", "robot.imu.yaw: unknown key");
+  // A shape's rotation of zero and a size its kind uses of zero (a NaN in
+  // the model, or a shape MuJoCo cannot build).
+  expect_error("robot:\n  bodies:\n    base_link:\n      shapes:\n        visuals.mesh_1: {quat: [0, 0, 0, 0]}\n",
+               "robot.bodies.base_link.shapes.visuals.mesh_1.quat: zero");
+  expect_error("robot:\n  bodies:\n    base_link:\n      shapes:\n        visuals.mesh_1: {size_m: [0.01, 0, 0]}\n",
+               "robot.bodies.base_link.shapes.visuals.mesh_1.size_m: the first 2 must be positive for a cylinder");
+  // A key, or an entry's name, that is a list: named, not an internal error.
+  expect_error("robot:\n  ? [a, b]\n  : 1\n", "robot: a key must be a single name");
+  expect_error("robot:\n  legs:\n    ? [L1]\n    : {side: left}\n", "robot.legs: an entry's name must be a single name");
+  expect_error("robot:\n  name: a\n---\nrobot:\n  name: b\n", "holds 2 YAML documents");
 }
 
 TEST(RobotYaml, AlphasLegsAreInTheOrderTheTestsNameThem) {

@@ -373,6 +373,26 @@ TEST(Controller, RejectsInconsistentParameters) {
   p = ControllerParams{};
   p.motor.groups[0].cf_bias_rad = 0.0;  // outside the front CF range
   EXPECT_THROW((BallRollingController{p, alpha::layout()}), std::invalid_argument);
+  p.motor.groups[0].cf_bias_rad = std::nan("");  // NaN is outside every range
+  EXPECT_NE(posture_problem(p, alpha::layout()).find("cf_bias_rad"), std::string::npos);
+  // More legs than the arrays hold: refused before anything indexes them.
+  LegLayout seven = alpha::layout();
+  seven.count = kMaxLegs + 1;
+  EXPECT_THROW((BallRollingController{ControllerParams{}, seven}), std::invalid_argument);
+}
+
+TEST(Controller, ThresholdsTheCpgsOutputNeverCrossesAreRefused) {
+  const CpgOutputRange o0 = cpg_output_range(ControllerParams{}.cpg);
+  EXPECT_LT(o0.min, -0.8);  // the rolling MI's cycle spans most of (-1, 1)
+  EXPECT_GT(o0.max, 0.8);
+  ControllerParams p;
+  p.pfn.pc1_threshold = o0.max + 0.01;  // PC1 never fires: no leg would lift
+  p.pfn.pc2_threshold = o0.max + 0.005;
+  EXPECT_NE(validate(p).find("must lie within the CPG's output o0"), std::string::npos) << validate(p);
+  p.pfn.pc1_threshold = o0.min - 0.005;  // PC2 never falls: always high
+  p.pfn.pc2_threshold = o0.min - 0.01;
+  EXPECT_NE(validate(p).find("must lie within the CPG's output o0"), std::string::npos) << validate(p);
+  EXPECT_EQ(validate(ControllerParams{}), "");
 }
 
 TEST(Controller, RejectsAStartUpThatDoesNotGiveAntiPhase) {
