@@ -75,16 +75,11 @@ void print_claims(const nlohmann::json& claims) {
   std::printf("claims: %s\n", counts.c_str());
 }
 
-/// The records of the experiment's planned trials (a directory run before
-/// with more trials per condition holds more).
+/// The records of the experiment's planned trials, each once (a directory
+/// run before with more trials per condition holds more).
 std::vector<experiments::TrialRecord> planned_records(const ExperimentRun& run) {
-  std::set<std::string> planned;
-  for (const auto& key : experiments::all_trials(run.experiment)) planned.insert(experiments::trial_id(run.experiment, key));
-  std::vector<experiments::TrialRecord> out;
-  for (auto& r : experiments::TrialLog(run.out_dir + "/trials.jsonl").read().records) {
-    if (planned.count(r.id)) out.push_back(std::move(r));
-  }
-  return out;
+  return experiments::planned_records(run.experiment,
+                                      experiments::TrialLog(run.out_dir + "/trials.jsonl").read().records);
 }
 
 /// Fig. 2 and the wall; with --robustness also the faults and the

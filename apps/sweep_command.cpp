@@ -15,6 +15,7 @@
 #include "apps/commands.hpp"
 #include "apps/parallel_sweep.hpp"
 #include "batch/sweep.hpp"
+#include "trial/results.hpp"
 #include "config/yaml_io.hpp"
 
 namespace scarab::app {
@@ -86,7 +87,7 @@ int run_merge(const MergeOptions& o) {
   if (std::filesystem::exists(o.out + "/trials.jsonl")) {
     throw UsageError(o.out + "/trials.jsonl exists already; merge into a new directory");
   }
-  std::ofstream(o.out + "/experiment.yaml") << exp_text;
+  experiments::write_file_atomically(o.out + "/experiment.yaml", exp_text);
   const experiments::TrialLog log(o.out + "/trials.jsonl");
   for (const auto& key : experiments::all_trials(e)) {
     const auto it = records.find(experiments::trial_id(e, key));

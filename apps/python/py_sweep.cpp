@@ -111,11 +111,14 @@ struct Sweep {
   std::vector<int> damaged_lines;
 };
 
-Sweep sweep_of(const std::string& out, const ex::TrialLog::Contents& contents, const Json& summary) {
+/// The sweep's planned records, each once (as the summary counts them), its
+/// summary and the damaged lines of its log.
+Sweep sweep_of(const std::string& out, const std::vector<ex::TrialRecord>& planned,
+               const ex::TrialLog::Contents& contents, const Json& summary) {
   Sweep s;
   s.out = out;
   std::vector<Json> records;
-  for (const ex::TrialRecord& r : contents.records) {
+  for (const ex::TrialRecord& r : planned) {
     records.push_back(ex::record_to_json(r));
     s.records.append(from_json(records.back()));
   }
@@ -184,12 +187,14 @@ Sweep run_sweep(const ex::Experiment& e, const std::string& out, const py::handl
   const ex::SweepReport report = interruptible_sweep(fixed, out, options);
   ex::TrialLog::Contents contents;
   Json summary;
+  std::vector<ex::TrialRecord> planned;
   {
     py::gil_scoped_release free_python;
     contents = ex::TrialLog(out + "/trials.jsonl").read();
     summary = ex::summarize(fixed, contents.records);
+    planned = ex::planned_records(fixed, contents.records);
   }
-  Sweep s = sweep_of(out, contents, summary);
+  Sweep s = sweep_of(out, planned, contents, summary);
   s.planned = report.planned;
   s.skipped = report.skipped;
   s.ran = report.ran;
@@ -200,8 +205,16 @@ Sweep run_sweep(const ex::Experiment& e, const std::string& out, const py::handl
 Sweep load_sweep(const std::string& out) {
   const std::string path = out + "/experiment.yaml";
   const ex::Experiment e = ex::experiment_from_yaml(scarab::config::read_text_file(path, "a sweep's experiment.yaml"), path);
-  const ex::TrialLog::Contents contents = ex::TrialLog(out + "/trials.jsonl").read();
-  return sweep_of(out, contents, ex::summarize(e, contents.records));
+  ex::TrialLog::Contents contents;
+  Json summary;
+  std::vector<ex::TrialRecord> planned;
+  {
+    py::gil_scoped_release free_python;  // a long log takes a while to read
+    contents = ex::TrialLog(out + "/trials.jsonl").read();
+    summary = ex::summarize(e, contents.records);
+    planned = ex::planned_records(e, contents.records);
+  }
+  return sweep_of(out, planned, contents, summary);
 }
 
 ex::Scenario condition_scenario(const ex::Experiment& e, const std::string& condition, const py::handle& seed) {

@@ -107,11 +107,23 @@ def check_schema(record, where):
                          f"schema {SCHEMA} (rerun the trials with this scarab)")
 
 
+def planned_ids(summary):
+    """The ids of the trials summary.json counts ("NAME#SEED"), or None for a
+    summary written before it gave its first seed."""
+    if "first_seed" not in summary:
+        return None
+    first = summary["first_seed"]
+    return {f"{c['name']}#{first + t}" for c in summary["conditions"] for t in range(c["planned_trials"])}
+
+
 def load_sweep(sweep_dir):
-    """summary.json and the trials of a sweep directory."""
+    """summary.json and the trials it counts: the planned ones, each id once
+    (its first record), as the summary and the claims count them (a log may
+    hold more trials per condition from an earlier run, or a trial twice)."""
     with open(os.path.join(sweep_dir, "summary.json")) as f:
         summary = json.load(f)
-    trials = []
+    planned = planned_ids(summary)
+    trials, seen = [], set()
     with open(os.path.join(sweep_dir, "trials.jsonl")) as f:
         for n, line in enumerate(f, start=1):
             try:
@@ -119,6 +131,10 @@ def load_sweep(sweep_dir):
             except ValueError:
                 continue  # a damaged line: summary.json lists it
             check_schema(record, f"{sweep_dir}/trials.jsonl:{n}")
+            trial_id = record.get("id")
+            if trial_id in seen or (planned is not None and trial_id not in planned):
+                continue
+            seen.add(trial_id)
             trials.append(record)
     return summary, trials
 

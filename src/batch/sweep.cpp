@@ -99,6 +99,10 @@ Experiment load_experiment(const std::string& path) {
     for (const auto& partial : conditions) {
       for (const auto& level : factor.second) {
         const std::string lname = level.first.as<std::string>();
+        // '#' joins a condition's name and a seed in a trial's id.
+        if (lname.empty() || lname.find('#') != std::string::npos) {
+          throw ConfigError(path + ": factors." + fname + ": level '" + lname + "': a name must be non-empty, without '#'");
+        }
         ExperimentCondition c = partial;
         c.name += (c.name.empty() ? "" : "/") + lname;
         for (auto& o : overrides_of(level.second, path, "factors." + fname + "." + lname)) c.overrides.push_back(o);
@@ -106,6 +110,15 @@ Experiment load_experiment(const std::string& path) {
       }
     }
     conditions = std::move(next);
+  }
+  // Level names may hold '/' (NL/LCPG), so two products can join to one name:
+  // their trials would share ids.
+  std::set<std::string> names;
+  for (const ExperimentCondition& c : conditions) {
+    if (!names.insert(c.name).second) {
+      throw ConfigError(path + ": factors: two conditions are both named '" + c.name +
+                        "' (the levels' names joined by '/'; rename a level)");
+    }
   }
   e.conditions = std::move(conditions);
   // Resolve every condition now: a bad key or value fails before any trial.
@@ -415,23 +428,37 @@ struct ConditionTally {
 
 }  // namespace
 
+std::vector<TrialRecord> planned_records(const Experiment& e, std::vector<TrialRecord> records) {
+  std::map<std::string, TrialRecord*> by_id;
+  for (auto& r : records) by_id.emplace(r.id, &r);
+  std::vector<TrialRecord> out;
+  for (const TrialKey& key : all_trials(e)) {
+    const auto it = by_id.find(trial_id(e, key));
+    if (it != by_id.end()) out.push_back(std::move(*it->second));
+  }
+  return out;
+}
+
 nlohmann::json summarize(const Experiment& e, const std::vector<TrialRecord>& records) {
-  std::map<std::string, const TrialRecord*> by_id;
-  for (const auto& r : records) by_id.emplace(r.id, &r);
+  std::map<std::string, std::vector<const TrialRecord*>> by_condition;
+  const std::vector<TrialRecord> planned_trials = planned_records(e, records);
+  for (const TrialRecord& r : planned_trials) by_condition[r.condition_name].push_back(&r);
   nlohmann::json conditions = nlohmann::json::array();
   int done = 0;
   for (std::size_t c = 0; c < e.conditions.size(); ++c) {
     ConditionTally tally;
-    for (int t = 0; t < e.trials; ++t) {
-      const auto it = by_id.find(trial_id(e, {c, e.first_seed + t}));
-      if (it != by_id.end()) tally.add(*it->second);
-    }
+    for (const TrialRecord* r : by_condition[e.conditions[c].name]) tally.add(*r);
     done += tally.trials;
     conditions.push_back(tally.to_json(e.conditions[c].name, e.trials));
   }
   const int planned = static_cast<int>(e.conditions.size()) * e.trials;
-  return {{"schema", kTrialRecordSchema}, {"experiment", e.name},     {"trials_done", done},
-          {"trials_planned", planned},     {"monitors", monitors_json(e)}, {"conditions", conditions}};
+  return {{"schema", kTrialRecordSchema},
+          {"experiment", e.name},
+          {"first_seed", e.first_seed},
+          {"trials_done", done},
+          {"trials_planned", planned},
+          {"monitors", monitors_json(e)},
+          {"conditions", conditions}};
 }
 
 namespace {
@@ -455,10 +482,7 @@ void prepare_output_dir(const Experiment& e, const std::string& out_dir, int ran
     }
     if (!same) throw ConfigError(out_dir + ": holds results of a different experiment (see its experiment.yaml)");
   }
-  if (rank == 0) {
-    std::ofstream(exp_path + ".tmp") << experiment_to_yaml(e);
-    fs::rename(exp_path + ".tmp", exp_path, ec);
-  }
+  if (rank == 0) write_file_atomically(exp_path, experiment_to_yaml(e));
 }
 
 /// This shard's and rank's trials not yet in the log, in the experiment's

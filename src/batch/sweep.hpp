@@ -94,8 +94,15 @@ class TrialLog {
 /// The record of one finished trial, with its id and the condition's name.
 TrialRecord trial_record(const Experiment& e, const TrialKey& key, const TrialOutcome& outcome, double wall_time_s);
 
-/// Per-condition statistics, in the experiment's condition order. Records
-/// are matched by id; duplicates count once. Nothing depends on wall time.
+/// The records of the experiment's planned trials, in its order (condition
+/// by condition, seed by seed), each id once (its first record in `records`):
+/// a log holds more when run before with more trials per condition, and a
+/// trial twice when two processes appended to one directory. The summary,
+/// the claims and a merge all count these.
+std::vector<TrialRecord> planned_records(const Experiment& e, std::vector<TrialRecord> records);
+
+/// Per-condition statistics, in the experiment's condition order, of the
+/// planned records (planned_records). Nothing depends on wall time.
 nlohmann::json summarize(const Experiment& e, const std::vector<TrialRecord>& records);
 
 struct SweepOptions {

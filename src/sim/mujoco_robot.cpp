@@ -35,9 +35,14 @@ void MujocoRobot::write(const JointArray& leg_goals_rad) {
   world_.set_joint_targets(leg_goals_rad);
   const double next = t0_ + static_cast<double>(steps_ + 1) / control_rate_hz_;
   const double dt = world_.model()->opt.timestep;
+  const int warnings_before = world_.warning_count();
   while (world_.time() < next - kInstantSlackS) {
     world_.step();
     positive_work_j_ += world_.actuator_positive_power_w() * dt;
+    // A warning ends the trial on this step. A bad state's warning has also
+    // reset the data (time 0, the model's pose): stepping on would replay
+    // the trial's time from there.
+    if (world_.warning_count() > warnings_before) break;
   }
   ++steps_;
 }

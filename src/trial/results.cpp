@@ -1,6 +1,6 @@
 #include "trial/results.hpp"
 
-#include "trial/record.hpp"
+#include <unistd.h>
 
 #include <algorithm>
 #include <array>
@@ -11,6 +11,8 @@
 #include <iomanip>
 #include <sstream>
 #include <stdexcept>
+
+#include "trial/record.hpp"
 
 namespace scarab::experiments {
 namespace {
@@ -26,17 +28,26 @@ void write_text(const std::string& path, const std::string& text) {
 
 }  // namespace
 
-void write_json_file(const std::string& path, const nlohmann::json& j) {
+void write_file_atomically(const std::string& path, const std::string& text) {
+  const std::string temporary = path + ".tmp." + std::to_string(::getpid());
   {
-    std::ofstream out(path + ".tmp");
-    out << j.dump(2) << "\n";
+    std::ofstream out(temporary);
+    out << text;
     out.close();
-    if (!out) throw std::runtime_error(path + ": cannot write");
+    if (!out) {
+      std::filesystem::remove(temporary);
+      throw std::runtime_error(path + ": cannot write");
+    }
   }
   std::error_code ec;
-  std::filesystem::rename(path + ".tmp", path, ec);
-  if (ec) throw std::runtime_error(path + ": cannot write: " + ec.message());
+  std::filesystem::rename(temporary, path, ec);
+  if (ec) {
+    std::filesystem::remove(temporary);
+    throw std::runtime_error(path + ": cannot write: " + ec.message());
+  }
 }
+
+void write_json_file(const std::string& path, const nlohmann::json& j) { write_file_atomically(path, j.dump(2) + "\n"); }
 
 nlohmann::json result_to_json(const TrialOutcome& o) { return record_to_json(make_record(o, 0.0)); }
 

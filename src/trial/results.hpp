@@ -43,5 +43,10 @@ std::string trial_summary(const TrialOutcome& outcome);
 /// Writes j (indented) to path through a temporary file and a rename, so a
 /// reader never sees half a file. Throws std::runtime_error if it cannot.
 void write_json_file(const std::string& path, const nlohmann::json& j);
+/// Writes text to path whole or not at all: to a temporary file of this
+/// process beside it, checked, then renamed over path (a full disk, or two
+/// processes writing one directory, never leave a half-written file).
+/// Throws std::runtime_error naming the path.
+void write_file_atomically(const std::string& path, const std::string& text);
 
 }  // namespace scarab::experiments

@@ -148,7 +148,15 @@ TrialRunner::TrialRunner(const Scenario& scenario)
       wall_(WallRule{scenario.trial.parallel_tolerance_deg, scenario.trial.parallel_window_s,
                      scenario.trial.parallel_hold_s, scenario.trial.parallel_spread_deg}) {
   Scenario& s = scenario_;
-  place_for_task(*world_, s);
+  // A MuJoCo error (its solver's stack outgrown, ...) while placing or
+  // settling ends the trial as unstable with its record, as a warning does,
+  // so that a sweep goes on (its message: "MuJoCo error: ...").
+  std::string sim_error;
+  try {
+    place_for_task(*world_, s);
+  } catch (const sim::SimError& e) {
+    sim_error = std::string(e.what()) + " while placing the robot";
+  }
   make_plant();
   loop_ = std::make_unique<runtime::ControlLoop>(s.controller, s.robot, trial_loop_plan(s));
   BodyGoals body{};  // fixed in the model at their hold angles
@@ -156,8 +164,18 @@ TrialRunner::TrialRunner(const Scenario& scenario)
   loop_->start(plant_->joint_angles(), body, clock_.now_s());
   // As on the robot: the ramp to the posture (from the placed one, so a
   // settling) and the hold that measures theta_r, through the plant.
-  while (loop_->phase() == runtime::Phase::ToPosture || loop_->phase() == runtime::Phase::PitchReference) {
-    loop_->tick(*imu_dropout_, clock_);
+  try {
+    while (sim_error.empty() &&
+           (loop_->phase() == runtime::Phase::ToPosture || loop_->phase() == runtime::Phase::PitchReference)) {
+      loop_->tick(*imu_dropout_, clock_);
+    }
+  } catch (const sim::SimError& e) {
+    sim_error = std::string(e.what()) + " while settling";
+  }
+  if (!sim_error.empty()) {
+    end(TrialEnd::Unstable);
+    result_.failure_detail = sim_error;
+    return;
   }
   s.controller.roc.pitch_reference_deg = result_.pitch_reference_deg = loop_->pitch_reference_deg();
   if (const auto servo = faulty_servo_index(s.trial.faults, s.robot)) {
@@ -221,7 +239,13 @@ bool TrialRunner::finished() const {
 const TrialSample& TrialRunner::step() {
   const Scenario& s = scenario_;
   sim::World& world = *world_;
-  const runtime::Tick& tick = loop_->tick(*imu_dropout_, clock_);
+  std::string sim_error;  // a MuJoCo error in this step's physics
+  try {
+    loop_->tick(*imu_dropout_, clock_);
+  } catch (const sim::SimError& e) {
+    sim_error = e.what();
+  }
+  const runtime::Tick& tick = loop_->last_tick();
   const bool imu_lost = loop_->fault() == runtime::LoopFault::ImuLost;
   result_.imu_hold_steps = loop_->imu_hold_steps();
   const JointArray& targets = tick.goals;
@@ -256,7 +280,10 @@ const TrialSample& TrialRunner::step() {
 
   // Monitors: the simulation's sanity and the loop's faults, then the task's.
   const bool finite = std::isfinite(sample.body.x) && world.state_is_finite();
-  if (!finite || world.warning_count() > warnings_after_settle_) {
+  if (!sim_error.empty()) {
+    end(TrialEnd::Unstable);
+    result_.failure_detail = sim_error;
+  } else if (!finite || world.warning_count() > warnings_after_settle_) {
     end(TrialEnd::Unstable);
     result_.failure_detail = finite ? world.first_warning() : "non-finite state";
   } else if (world.ball_horizontal_speed_mps() > s.trial.max_ball_speed_mps) {

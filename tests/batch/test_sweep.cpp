@@ -90,6 +90,52 @@ TEST(LoadExperiment, RefusesAnyKeyGivenTwice) {
   }
 }
 
+// Level names may hold '/', so two products can join to one condition name
+// (x/y + z and x + y/z): their trials would share ids. A '#' in a level's
+// name would make a trial's id ambiguous.
+TEST(LoadExperiment, RefusesTwoConditionsOfOneNameAndAHashInALevel) {
+  const auto dir = scarab::testing::make_temp_dir();
+  const std::pair<std::string, std::string> cases[] = {
+      {"name: a\nfactors:\n  f:\n    x/y: {}\n    x: {}\n  g:\n    z: {}\n    y/z: {}\n",
+       "factors: two conditions are both named 'x/y/z'"},
+      {"name: a\nfactors:\n  f:\n    'x#1': {}\n", "factors.f: level 'x#1': a name must be non-empty, without '#'"}};
+  for (const auto& [text, expected] : cases) {
+    scarab::testing::write_file(dir / "e.yaml", text);
+    try {
+      load_experiment((dir / "e.yaml").string());
+      ADD_FAILURE() << "accepted:\n" << text;
+    } catch (const config::ConfigError& e) {
+      EXPECT_NE(std::string(e.what()).find(expected), std::string::npos) << e.what();
+    }
+  }
+}
+
+// The records the summary, the claims and a merge count: the planned trials
+// in the experiment's order, each id once (its first record), whatever else
+// the log holds (a trial appended twice, one of an earlier, longer run).
+TEST(PlannedRecords, AreThePlannedTrialsEachOnceInTheExperimentsOrder) {
+  Experiment e = experiment_of_scenarios(two_scenarios(), {"a", "b"}, 2, 10, "two");
+  const auto record = [&](std::size_t condition, long seed, double distance) {
+    TrialRecord r;
+    r.id = trial_id(e, {condition, seed});
+    r.condition_name = e.conditions[condition].name;
+    r.seed = seed;
+    r.result.ball_distance_m = distance;
+    return r;
+  };
+  const std::vector<TrialRecord> log = {record(1, 11, 1.0), record(0, 10, 2.0), record(0, 10, 3.0),
+                                        record(0, 12, 4.0), record(1, 10, 5.0), record(0, 11, 6.0)};
+  const std::vector<TrialRecord> planned = planned_records(e, log);
+  std::vector<std::string> ids;
+  for (const TrialRecord& r : planned) ids.push_back(r.id);
+  EXPECT_EQ(ids, (std::vector<std::string>{"a#10", "a#11", "b#10", "b#11"}));
+  EXPECT_EQ(planned[0].result.ball_distance_m, 2.0);  // the first of the two a#10
+  const nlohmann::json summary = summarize(e, log);
+  EXPECT_EQ(summary["trials_done"], 4);
+  EXPECT_EQ(summary["first_seed"], 10);
+  EXPECT_EQ(summary["conditions"][0]["trials"], 2);
+}
+
 // The resolved experiment.yaml a sweep writes is read back on resume; a
 // hand edit that repeats a condition or a key, or adds an unknown one, is
 // refused in one line instead of running two conditions of one name.

@@ -27,6 +27,32 @@ class TheReportSaysWhatALostBallIs(unittest.TestCase):
         self.assertIn("the body on the ground", meaning)
 
 
+class TheReportCountsTheTrialsTheSummaryCounts(unittest.TestCase):
+    """load_sweep keeps the planned trials, each id once (its first record),
+    as summary.json and the claims count them."""
+
+    def test_a_trial_twice_and_one_beyond_the_plan_are_left_out(self):
+        import tempfile
+        with tempfile.TemporaryDirectory() as sweep_dir:
+            summary = {"first_seed": 10, "conditions": [{"name": "a", "planned_trials": 2},
+                                                         {"name": "b", "planned_trials": 2}]}
+            with open(os.path.join(sweep_dir, "summary.json"), "w") as f:
+                json.dump(summary, f)
+            log = [("a#10", 1), ("a#10", 2), ("a#12", 3), ("b#11", 4), ("a#11", 5)]
+            with open(os.path.join(sweep_dir, "trials.jsonl"), "w") as f:
+                for trial_id, mark in log:
+                    f.write(json.dumps({"schema": records.SCHEMA, "id": trial_id, "mark": mark}) + "\n")
+                f.write("{damaged\n")
+            _, trials = records.load_sweep(sweep_dir)
+            self.assertEqual([(t["id"], t["mark"]) for t in trials], [("a#10", 1), ("b#11", 4), ("a#11", 5)])
+            # A summary written before it gave its first seed: each id once.
+            del summary["first_seed"]
+            with open(os.path.join(sweep_dir, "summary.json"), "w") as f:
+                json.dump(summary, f)
+            _, trials = records.load_sweep(sweep_dir)
+            self.assertEqual([t["id"] for t in trials], ["a#10", "a#12", "b#11", "a#11"])
+
+
 class ReportReadsTheKeysScarabWrites(unittest.TestCase):
     def setUp(self):
         with open(RESULT) as f:

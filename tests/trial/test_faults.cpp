@@ -4,9 +4,12 @@
 
 #include <algorithm>
 #include <deque>
+#include <regex>
+#include <string>
 #include <vector>
 
 #include "config/yaml_io.hpp"
+#include "support/temp_dir.hpp"
 #include "trial/trial.hpp"
 
 namespace scarab::experiments {
@@ -143,6 +146,52 @@ TEST(Faults, NoneIsOnByDefault) {
   EXPECT_EQ(f.control_latency_steps, 0);
   EXPECT_TRUE(f.servo.empty());
   EXPECT_EQ(f.push_force_n, 0.0);
+}
+
+// A MuJoCo error (not a warning) in the physics, here its stack outgrown by
+// a model given too small a one, ends the trial as unstable with its
+// record, whether it strikes while placing the robot, while settling or in
+// the gait: a trial that throws would stop a sweep, and stop it again on
+// every resume. The stack sizes are scanned, since where each stage
+// outgrows it moves with the model; a stack too small to compile is the
+// model file's error.
+TEST(Faults, AMujocoErrorEndsTheTrialAsUnstableWithItsRecord) {
+  const auto dir = testing::make_temp_dir();
+  Scenario s = short_default(0.5);
+  const std::string model = (dir / "model.xml").string();
+  make_world(s)->save_model(model);
+  const std::string xml = testing::read_file(model);
+  const std::regex stack("nstack=\"[0-9]+\"");
+  ASSERT_TRUE(std::regex_search(xml, stack));
+  int placing = 0, settling = 0, gait = 0, whole = 0;
+  for (int words = 4000; words <= 7000; words += 40) {
+    const std::string file = (dir / ("m" + std::to_string(words) + ".xml")).string();
+    testing::write_file(file, std::regex_replace(xml, stack, "nstack=\"" + std::to_string(words) + "\""));
+    s.world.model_file = file;
+    TrialOutcome out;
+    try {
+      out = run_trial(s);
+    } catch (const sim::SimError& e) {
+      // Only the model's loading may throw: it does not compile.
+      ASSERT_NE(std::string(e.what()).find(": malformed model: "), std::string::npos) << words << ": " << e.what();
+      continue;
+    }
+    const TrialResult& r = out.result;
+    if (r.failure != Failure::SimUnstable) {
+      ++whole;
+      continue;
+    }
+    ASSERT_EQ(r.failure_detail.rfind("MuJoCo error: ", 0), 0u) << words << ": " << r.failure_detail;
+    const bool before_gait = out.samples.empty();
+    if (r.failure_detail.find("while placing the robot") != std::string::npos) ++placing;
+    else if (r.failure_detail.find("while settling") != std::string::npos) ++settling;
+    else ++gait;
+    EXPECT_EQ(before_gait, r.failure_detail.find("while") != std::string::npos) << words << ": " << r.failure_detail;
+  }
+  EXPECT_GT(placing, 0);
+  EXPECT_GT(settling, 0);
+  EXPECT_GT(gait, 0);
+  EXPECT_GT(whole, 0);  // a stack large enough runs the trial
 }
 
 }  // namespace
