@@ -6,6 +6,8 @@
 #include <gtest/gtest.h>
 
 #include <stdexcept>
+#include <utility>
+#include <vector>
 
 #include "config/yaml_io.hpp"
 #include "support/temp_dir.hpp"
@@ -67,18 +69,9 @@ TEST(LoadExperiment, RefusesALevelGivenTwice) {
   }
 }
 
-// Every mapping of an experiment file takes each key once: yaml-cpp keeps a
-// second one, and a lookup would read the first (trials) or both would be
-// applied in turn, the last winning unseen (set).
-TEST(LoadExperiment, RefusesAnyKeyGivenTwice) {
+/// Each experiment file text is refused with an error holding its expected part.
+void expect_each_refused(const std::vector<std::pair<std::string, std::string>>& cases) {
   const auto dir = scarab::testing::make_temp_dir();
-  const std::string factor = "factors:\n  legs:\n    FL: {world.legs: FL}\n";
-  const std::pair<std::string, std::string> cases[] = {
-      {"name: a\ntrials: 1\ntrials: 2\n" + factor, "e.yaml: trials: given twice"},
-      {"name: a\nset: {trial.time_limit_s: 1, trial.time_limit_s: 2}\n" + factor, "set.trial.time_limit_s: given twice"},
-      {"name: a\n" + factor + "  legs:\n    NL: {world.legs: NL}\n", "factors.legs: given twice"},
-      {"name: a\nfactors:\n  legs:\n    FL: {world.legs: FL, world.legs: NL}\n", "factors.legs.FL.world.legs: given twice"},
-      {"name: a\ntrails: 2\n" + factor, "trails: unknown key (known here: factors, first_seed, name, set, trials)"}};
   for (const auto& [text, expected] : cases) {
     scarab::testing::write_file(dir / "e.yaml", text);
     try {
@@ -90,24 +83,29 @@ TEST(LoadExperiment, RefusesAnyKeyGivenTwice) {
   }
 }
 
+// Every mapping of an experiment file takes each key once: yaml-cpp keeps a
+// second one, and a lookup would read the first (trials) or both would be
+// applied in turn, the last winning unseen (set).
+TEST(LoadExperiment, RefusesAnyKeyGivenTwice) {
+  const std::string factor = "factors:\n  legs:\n    FL: {world.legs: FL}\n";
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"name: a\ntrials: 1\ntrials: 2\n" + factor, "e.yaml: trials: given twice"},
+      {"name: a\nset: {trial.time_limit_s: 1, trial.time_limit_s: 2}\n" + factor, "set.trial.time_limit_s: given twice"},
+      {"name: a\n" + factor + "  legs:\n    NL: {world.legs: NL}\n", "factors.legs: given twice"},
+      {"name: a\nfactors:\n  legs:\n    FL: {world.legs: FL, world.legs: NL}\n", "factors.legs.FL.world.legs: given twice"},
+      {"name: a\ntrails: 2\n" + factor, "trails: unknown key (known here: factors, first_seed, name, set, trials)"}};
+  expect_each_refused(cases);
+}
+
 // Level names may hold '/', so two products can join to one condition name
 // (x/y + z and x + y/z): their trials would share ids. A '#' in a level's
 // name would make a trial's id ambiguous.
 TEST(LoadExperiment, RefusesTwoConditionsOfOneNameAndAHashInALevel) {
-  const auto dir = scarab::testing::make_temp_dir();
-  const std::pair<std::string, std::string> cases[] = {
+  const std::vector<std::pair<std::string, std::string>> cases = {
       {"name: a\nfactors:\n  f:\n    x/y: {}\n    x: {}\n  g:\n    z: {}\n    y/z: {}\n",
        "factors: two conditions are both named 'x/y/z'"},
       {"name: a\nfactors:\n  f:\n    'x#1': {}\n", "factors.f: level 'x#1': a name must be non-empty, without '#'"}};
-  for (const auto& [text, expected] : cases) {
-    scarab::testing::write_file(dir / "e.yaml", text);
-    try {
-      load_experiment((dir / "e.yaml").string());
-      ADD_FAILURE() << "accepted:\n" << text;
-    } catch (const config::ConfigError& e) {
-      EXPECT_NE(std::string(e.what()).find(expected), std::string::npos) << e.what();
-    }
-  }
+  expect_each_refused(cases);
 }
 
 // The records the summary, the claims and a merge count: the planned trials
