@@ -50,8 +50,8 @@ constexpr int kDefaultImuPort = 5005;
 constexpr double kMicrosPerMilli = 1000.0;
 /// `robot emulate --seconds`: at most a day (0: until Ctrl-C).
 constexpr double kMaxEmulateS = 86400.0;
-/// `--wire-baud`: the XM430's fastest, 4.5 Mbaud, with room (0: no delay).
-constexpr long kMaxWireBaud = 10'000'000;
+/// How often `robot emulate` looks for a stop request or a failed bus, s.
+constexpr double kEmulatePollS = 0.05;
 
 struct RobotOptions {
   std::string port;
@@ -134,6 +134,7 @@ std::unique_ptr<hw::SerialPort> open_port(const std::string& device, long baud) 
 int run_scan(const RobotOptions& o) {
   if (o.port.empty()) throw UsageError("robot scan: --port is required");
   const long baud = o.baud > 0 ? o.baud : alpha_robot_description().baud;
+  experiments::check_baud(baud);
   auto port = open_port(o.port, baud);
   hw::BusOptions options = bus_options(o.scan_timeout_ms);
   options.log = {};  // silence is the normal answer of an absent ID
@@ -149,7 +150,7 @@ int run_scan(const RobotOptions& o) {
     }
   }
   std::printf("%d servo(s) found on %s at %ld baud\n", found, o.port.c_str(), baud);
-  return found > 0 ? kExitOk : kExitHardwareFault;
+  return found > 0 ? kExitOk : kExitBadInput;  // a bus that does not answer
 }
 
 int run_check(const RobotOptions& o) {
@@ -257,8 +258,13 @@ int run_emulate(const RobotOptions& o) {
   }
   std::fflush(stdout);
   const double start = hw::RealTimeClock::now_s();
+  const auto failure = [&] { return bridge ? bridge->failure() : bus->failure(); };
   while (g_stop_requests.load() == 0 && (o.seconds <= 0.0 || hw::RealTimeClock::now_s() - start < o.seconds)) {
-    hw::RealTimeClock::sleep_until(hw::RealTimeClock::now_s() + 0.05);
+    if (const std::string why = failure(); !why.empty()) {
+      std::fprintf(stderr, "scarab: robot emulate: the emulated bus stopped answering: %s\n", why.c_str());
+      return kExitHardwareFault;
+    }
+    hw::RealTimeClock::sleep_until(hw::RealTimeClock::now_s() + kEmulatePollS);
   }
   if (bridge && std::isfinite(bridge->ball_distance_m())) {
     std::printf("ball rolled %.3f m since it was placed (the ramps and the pitch reference included), in %ld control steps\n",
@@ -335,19 +341,26 @@ Command add_robot_command(CLI::App& app) {
   emulate->add_flag("--sim", o.sim, "Hardware in the loop: the servos are the simulated ALPHA's, the IMU goes to --imu-port");
   emulate->add_option("--imu-port", o.imu_port, "UDP port the simulated IMU sends to")->check(CLI::Range(1, 65535));
   emulate->add_option("--wire-baud", o.wire_baud, "Delay replies as a wire at this baud rate would (0: no delay)")
-      ->check(CLI::Range(0L, kMaxWireBaud));
+      ->check(CLI::Range(0L, hw::kMaxEmulatedWireBaud));
   emulate->add_option("--seconds", o.seconds, "Serve this long (default, 0: until Ctrl-C)")
       ->check(finite_range(0.0, kMaxEmulateS));
 
   auto runner = [options, scan, check, imu, pose, run, emulate]() -> int {
     const RobotOptions& o = *options;
-    if (scan->parsed()) return run_scan(o);
-    if (check->parsed()) return run_check(o);
-    if (imu->parsed()) return run_imu_check(o);
-    if (pose->parsed()) return run_on_robot(o, experiments::RobotTask::Pose);
-    if (run->parsed()) return run_on_robot(o, experiments::RobotTask::Run);
-    if (emulate->parsed()) return run_emulate(o);
-    return 2;
+    // A bus or port that fails outside a run's own handling (scan, check,
+    // the emulator's device) is a hardware fault: exit 3, in one line.
+    try {
+      if (scan->parsed()) return run_scan(o);
+      if (check->parsed()) return run_check(o);
+      if (imu->parsed()) return run_imu_check(o);
+      if (pose->parsed()) return run_on_robot(o, experiments::RobotTask::Pose);
+      if (run->parsed()) return run_on_robot(o, experiments::RobotTask::Run);
+      if (emulate->parsed()) return run_emulate(o);
+    } catch (const hw::HardwareFault& fault) {
+      std::fprintf(stderr, "scarab: robot fault: %s\n", fault.what());
+      return kExitHardwareFault;
+    }
+    return kExitBadInput;
   };
   return {robot, runner};
 }

@@ -152,9 +152,10 @@ Command add_view_command(CLI::App& app) {
   auto o = std::make_shared<ViewOptions>();
   CLI::App* cmd = app.add_subcommand("view", "Open an interactive MuJoCo window on a scenario");
   add_scenario_options(cmd, o->scenario);
-  cmd->add_option("--quit-after", o->quit_after_s, "Close after S seconds of wall time (for scripts)")
-      ->check(finite_range(0.1, 3600.0));
-  cmd->add_option("--screenshot", o->screenshot, "With --quit-after: save the last frame as PNG");
+  CLI::Option* quit_after = cmd->add_option("--quit-after", o->quit_after_s, "Close after S seconds of wall time (for scripts)")
+                                ->check(finite_range(0.1, 3600.0));
+  // The frame is saved as the window closes itself; closed by hand, none is.
+  cmd->add_option("--screenshot", o->screenshot, "With --quit-after: save the last frame as PNG")->needs(quit_after);
   cmd->add_flag("--stand", o->stand,
                 "The robot standing on the ground in the pose its robot file draws it in (ALPHA: the walking pose), no controller");
   return {cmd, [o] { return run_view(*o); }};

@@ -16,8 +16,6 @@
 namespace scarab::python {
 namespace {
 
-constexpr long kMaxWireBaud = 4000000;  // the XM430's fastest rate, baud
-
 /// The bus emulator of `scarab robot emulate`: the robot file's servos on a
 /// pseudo-terminal, served from a thread while the object lives.
 class BusEmulator {
@@ -25,7 +23,7 @@ class BusEmulator {
   BusEmulator(const ex::Scenario& scenario, const py::handle& wire_baud) {
     // 0: no wire delay; else a Dynamixel rate's delays.
     bus_ = std::make_unique<scarab::hw::PtyBusEmulator>(
-        static_cast<long>(int_argument(wire_baud, "wire_baud", 0, kMaxWireBaud)));
+        static_cast<long>(int_argument(wire_baud, "wire_baud", 0, scarab::hw::kMaxEmulatedWireBaud)));
     bus_->with([&](scarab::hw::BusEmulator& e) {
       scarab::hw::add_robot_servos(e, scenario.robot);
       return 0;

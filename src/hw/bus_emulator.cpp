@@ -315,7 +315,13 @@ void PtyBusEmulator::serve() {
       double wire_s = 0.0;
       {
         std::lock_guard<std::mutex> lock(mutex_);
-        out = emulator_.handle(*packet);
+        try {
+          out = emulator_.handle(*packet);
+        } catch (const std::exception& e) {
+          failure_ = e.what();  // told by failure(); nothing more is answered
+          running_ = false;
+          return;
+        }
         if (wire_baud_ > 0) wire_s = transaction_wire_time_s(emulator_, *packet, out.size(), wire_baud_);
       }
       if (wire_baud_ > 0) sleep_us(kMicrosPerSecond * wire_s);

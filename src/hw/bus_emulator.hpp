@@ -120,6 +120,10 @@ class EmulatorLink final : public ByteLink {
   protocol2::Bytes pending_;  // replies not read yet
 };
 
+/// The fastest wire an emulator paces its replies by, baud: above the
+/// XM430's fastest rate (4.5 Mbaud), so that any bus rate can be emulated.
+inline constexpr long kMaxEmulatedWireBaud = 10'000'000;
+
 /// Serves a BusEmulator on a pseudo-terminal from a thread. With
 /// `wire_baud` > 0 each reply is delayed by the time its request and its
 /// bytes take on a wire at that rate (10 bits per byte) plus the servo's
@@ -140,6 +144,14 @@ class PtyBusEmulator {
     std::lock_guard<std::mutex> lock(mutex_);
     return fn(emulator_);
   }
+  /// Why the serving thread stopped answering, empty while it serves: an
+  /// exception from handling a packet (the simulation behind the servos,
+  /// say), which a thread cannot throw to its owner. The client then times
+  /// out as on a dead bus.
+  std::string failure() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return failure_;
+  }
 
  private:
   BusEmulator emulator_;
@@ -148,6 +160,7 @@ class PtyBusEmulator {
   std::string device_;
   std::mutex mutex_;
   std::atomic<bool> running_{true};
+  std::string failure_;  // under mutex_
   std::thread thread_;
   void serve();
 };

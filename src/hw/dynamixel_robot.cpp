@@ -146,6 +146,7 @@ std::array<double, kBodyJointCount> DynamixelRobot::read_body_angles() {
                                                                           xm430::kPresentPosition)));
   }
   body_read_ = true;
+  body_present_ = angles;
   return angles;
 }
 
@@ -224,12 +225,29 @@ void DynamixelRobot::enable_torque() {
   if (!legs_read_ || !body_read_) {
     throw std::logic_error("DynamixelRobot: torque enabled before the present positions were read");
   }
-  for (std::uint8_t id : all_ids_) {
-    if (dry_run_) {
-      ++writes_suppressed_;
-    } else {
-      bus_.write(id, xm430::kTorqueEnable, 1);
+  // Where the joints are, within the limits written to the servos (a goal
+  // beyond them is refused in position mode; a joint a little outside them
+  // at start moves to the limit, as the ramp's first goal would).
+  JointArray legs = last_angles_;
+  for (std::size_t k = 0; k < robot_.leg_joint_count(); ++k) {
+    legs[k] = std::clamp(legs[k], robot_.leg_servos[k].min_rad, robot_.leg_servos[k].max_rad);
+  }
+  std::array<double, kBodyJointCount> body = body_present_;
+  for (std::size_t k = 0; k < kBodyJointCount; ++k) {
+    body[k] = std::clamp(body[k], robot_.body[k].servo.min_rad, robot_.body[k].servo.max_rad);
+  }
+  try {
+    send_goals(legs, body);
+    for (std::uint8_t id : all_ids_) {
+      if (dry_run_) {
+        ++writes_suppressed_;
+      } else {
+        bus_.write(id, xm430::kTorqueEnable, 1);
+      }
     }
+  } catch (const HardwareFault&) {
+    torque_off_all();
+    throw;
   }
 }
 

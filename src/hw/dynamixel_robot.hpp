@@ -81,7 +81,12 @@ class DynamixelRobot final : public Plant {
   std::vector<SettingMismatch> setting_mismatches();
   /// Torque on for every servo; only after read_leg_angles() and
   /// read_body_angles() succeeded (std::logic_error otherwise), so that the
-  /// first goals can start where the joints are.
+  /// first goals can start where the joints are. Goal Position is first
+  /// set to those present positions (a servo drives to whatever its
+  /// register holds the moment its torque comes on, say an earlier run's
+  /// posture after the robot was moved by hand). A write that fails on the
+  /// way turns torque off on every servo again before the HardwareFault
+  /// goes on (none is left torqued with no one holding it).
   void enable_torque();
   /// Torque off, best effort (used on the way out of a fault).
   void torque_off(int id) noexcept;
@@ -120,6 +125,7 @@ class DynamixelRobot final : public Plant {
   bool legs_read_ = false, body_read_ = false;
   long writes_suppressed_ = 0;
   JointArray last_angles_{};
+  std::array<double, kBodyJointCount> body_present_{};  // the last read_body_angles()
 
   const ServoJoint& joint_of_id(int id, std::string* label) const;
   struct Setting {

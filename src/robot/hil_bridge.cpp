@@ -61,6 +61,14 @@ void HilBridge::send_imu() {
 }
 
 void HilBridge::advance(hw::BusEmulator& bus) {
+  // The physics steps with the control loop's ticks, which begin with
+  // torque on: the Goal Position written before it (the present positions,
+  // DynamixelRobot::enable_torque) is no tick.
+  bool any_torque = false;
+  for (std::size_t k = 0; k < scenario_.robot.leg_joint_count(); ++k) {
+    any_torque = any_torque || bus.servo(static_cast<std::uint8_t>(scenario_.robot.leg_servos[k].id))->torque_on();
+  }
+  if (!any_torque) return;
   JointArray targets = plant_->joint_angles();
   for (std::size_t k = 0; k < scenario_.robot.leg_joint_count(); ++k) {
     const ServoJoint& j = scenario_.robot.leg_servos[k];

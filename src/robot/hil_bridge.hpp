@@ -33,6 +33,9 @@ class HilBridge {
 
   /// The pseudo-terminal to give `scarab robot run --port`.
   const std::string& device() const;
+  /// Why the emulated bus stopped answering (a MuJoCo error behind a
+  /// servo, ...), empty while it serves (hw::PtyBusEmulator::failure).
+  std::string failure() { return bus_->failure(); }
   /// Horizontal distance the ball has rolled since the bridge started, m.
   double ball_distance_m();
   /// Control periods simulated (SYNC_WRITEs received).

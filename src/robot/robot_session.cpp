@@ -28,6 +28,12 @@ constexpr double kNotMeasured = std::numeric_limits<double>::quiet_NaN();
 /// Thrown inside the session when a second stop request asks for torque off.
 struct EmergencyStop {};
 
+/// Thrown before anything moved when the bus does not hold the robot file's
+/// servos (one that does not answer, another model): bad input, exit 2.
+struct NotTheRobotFilesServos {
+  std::string reason;
+};
+
 /// Why the gait was refused: the posture's mean roll or head-up pitch, and
 /// what to check.
 std::string tilted_reason(double roll_deg, double pitch_deg, double mount_yaw_deg) {
@@ -94,6 +100,9 @@ class RobotSession {
   void write_log(const RobotRunReport& report) const;
 
  private:
+  /// The report with the loop's counts.
+  RobotRunReport finish_report();
+
   hw::DynamixelRobot& robot_;
   Clock& clock_;
   const RobotRunOptions& options_;
@@ -134,9 +143,9 @@ void RobotSession::check_servos() {
   if (!missing.empty()) {
     std::string ids;
     for (int id : missing) ids += (ids.empty() ? "" : ", ") + std::to_string(id);
-    throw hw::HardwareFault("servo(s) " + ids + " do not answer (check wiring, power, IDs and baud rate)");
+    throw NotTheRobotFilesServos{"servo(s) " + ids + " do not answer (check wiring, power, IDs and baud rate)"};
   }
-  if (!wrong_model.empty()) throw hw::HardwareFault(wrong_model.front());
+  if (!wrong_model.empty()) throw NotTheRobotFilesServos{wrong_model.front()};
 }
 
 /// The first goal may lie at most one rate-limit step from where a joint
@@ -231,6 +240,9 @@ void RobotSession::hold_after_fault() {
     run_ticks();
   } catch (const hw::HardwareFault&) {
     // The bus no longer answers: nothing more can be commanded.
+  } catch (const NotTheRobotFilesServos& refused) {
+    report_.reason = refused.reason;  // nothing has moved
+    report_.exit_code = kExitBadInput;
   } catch (const EmergencyStop&) {
     robot_.torque_off_all();
   }
@@ -311,13 +323,22 @@ void RobotSession::write_log(const RobotRunReport& report) const {
 RobotRunReport RobotSession::run() {
   start_s_ = clock_.now_s();
   bool torque_on = false;
+  // A stop request before torque on ends the run there: nothing has moved
+  // (setting up may take seconds on a slow bus).
+  const auto stopped_before_torque = [this] {
+    if (stop_.load() < 1) return false;
+    report_.reason = "stopped by a signal before torque on: nothing moved";
+    return true;
+  };
   try {
     check_servos();
     check_health();
+    if (stopped_before_torque()) return finish_report();
     robot_.configure_servos();  // torque is off: mode, limits, profile, read back
     const JointArray present = robot_.read_leg_angles();
     body_present_ = robot_.read_body_angles();
     check_start_positions(present);
+    if (stopped_before_torque()) return finish_report();
     loop_.start(present, body_present_, clock_.now_s());
     robot_.enable_torque();
     torque_on = true;
@@ -338,12 +359,19 @@ RobotRunReport RobotSession::run() {
     }
     report_.exit_code = kExitHardwareFault;
     if (torque_on && !returning) hold_after_fault();
+  } catch (const NotTheRobotFilesServos& refused) {
+    report_.reason = refused.reason;  // nothing has moved
+    report_.exit_code = kExitBadInput;
   } catch (const EmergencyStop&) {
     robot_.torque_off_all();
     // The loop's own fault (a refused gait, the IMU) stays the reason, the torque-off told after it.
     report_.reason = loop_fault_seen_ ? report_.reason + "; then a second stop request: torque off"
                                       : "second stop request: torque off";
   }
+  return finish_report();
+}
+
+RobotRunReport RobotSession::finish_report() {
   report_.gait_steps = loop_.gait_steps();
   report_.imu_hold_steps = loop_.imu_hold_steps();
   report_.rate_limited_steps = loop_.control().guard().limited_steps();
@@ -393,7 +421,7 @@ void check_log_dir(const std::string& dir) {
 void check_baud(long baud) {
   if (hw::xm430::baud_register(baud) < 0 || !hw::supported_baud(baud)) {
     throw config::ConfigError("baud " + std::to_string(baud) +
-                              ": not a Dynamixel rate (allowed: 57600, 115200, 1000000, 2000000, 3000000, 4000000)");
+                              ": not a Dynamixel rate this port offers (allowed: 9600, 57600, 115200, 1000000, 2000000, 3000000, 4000000)");
   }
 }
 

@@ -178,6 +178,9 @@ TEST(RunCommand, BadInputGivesOneLineAndExitCodeTwo) {
       {"signals --profile sine --profile-period-s 0 --out " + (dir / "s.csv").string(), "--profile-period-s"},
       {"view --quit-after nan", "--quit-after: Value nan is not a finite number"},
       {"robot emulate --seconds -1", "--seconds: Value -1 is not a finite number in [0, 86400]"},
+      // Without --quit-after the window is closed by hand and no frame is saved.
+      {"view --screenshot " + (dir / "x.png").string(), "--screenshot requires --quit-after"},
+      {"robot emulate --wire-baud 20000000", "--wire-baud"},
       {"robot emulate --seconds nan", "--seconds: Value nan"},
       {"robot emulate --wire-baud -5", "--wire-baud"},
       {"robot run --duration nan --imu udp:5", "--duration: Value nan"},

@@ -4,6 +4,8 @@
 // port code.
 #include <gtest/gtest.h>
 
+#include <stdexcept>
+
 #include <chrono>
 
 #include "hw/bus_emulator.hpp"
@@ -149,6 +151,27 @@ TEST(Bus, TheSerialPortCodeTalksToTheEmulatorOnAPseudoTerminal) {
   EXPECT_EQ(positions.at(11), 2048u);
   EXPECT_EQ(positions.at(12), 3000u);
   EXPECT_THROW(bus.write(12, xm430::kOperatingMode, 5), HardwareFault);  // EEPROM locked, torque on
+}
+
+// What behind a servo throws (the simulation of `robot emulate --sim`)
+// stops the serving thread, which cannot throw to its owner: it answers
+// nothing more, and says why (failure()), instead of ending the process.
+TEST(Bus, AnEmulatorWhoseServoThrowsStopsAnsweringAndSaysWhy) {
+  PtyBusEmulator emulator;
+  emulator.with([](BusEmulator& e) {
+    e.add_servo(12);
+    e.on_sync_write([] { throw std::runtime_error("MuJoCo error: Stack overflow"); });
+    return 0;
+  });
+  SerialPort port(emulator.device(), 4000000);
+  WallClock clock;
+  DynamixelBus bus(port, BusOptions{200ms, 1, {}}, clock);
+  ASSERT_TRUE(bus.ping(12));
+  EXPECT_EQ(emulator.failure(), "");
+  const std::pair<std::uint8_t, std::uint32_t> goals[] = {{12, 3000}};
+  bus.sync_write(xm430::kGoalPosition, goals);  // no reply is expected to it
+  EXPECT_FALSE(bus.ping(12));
+  EXPECT_EQ(emulator.failure(), "MuJoCo error: Stack overflow");
 }
 
 TEST(Bus, WireTimeOnTheSimulatedClock) {

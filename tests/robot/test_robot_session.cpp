@@ -206,6 +206,14 @@ TEST(RobotSession, TorqueOnlyAfterPositionsAndTheFirstGoalsStartThere) {
   }
   ASSERT_LT(first_torque_on, journal.size());
   EXPECT_LT(first_position_read, first_torque_on);
+  // Goal Position holds the present positions before any torque comes on:
+  // a servo drives to its register's goal the moment it is torqued.
+  std::size_t first_goal_write = journal.size();
+  for (std::size_t k = 0; k < journal.size() && first_goal_write == journal.size(); ++k) {
+    if (journal[k].address == hw::xm430::kGoalPosition.address) first_goal_write = k;
+  }
+  EXPECT_LT(first_position_read, first_goal_write);
+  EXPECT_LT(first_goal_write, first_torque_on);
   // The first goal of every leg servo is within one ramp step of its start.
   const double ramp_steps = rig.robot.safety.pose_duration_s * 60.0;
   for (std::size_t k = 0; k < rig.robot.leg_joint_count(); ++k) {
@@ -223,6 +231,61 @@ TEST(RobotSession, TorqueOnlyAfterPositionsAndTheFirstGoalsStartThere) {
     }
     return 0;
   });
+}
+
+// The first Goal Position each servo holds when torqued is its present
+// position, read before; a torque write that fails on the way turns every
+// servo off again (none left torqued with no loop holding it), exit 3.
+TEST(RobotSession, TorqueComesOnAtThePresentPositionsOrNotAtAll) {
+  {
+    Rig rig;
+    rig.options.task = RobotTask::Pose;
+    std::map<std::uint8_t, std::uint32_t> start, goal_at_torque_on;
+    rig.on_emulator([&](hw::BusEmulator& e) {
+      for (const auto& [id, s] : e.servos()) start[id] = s.get(hw::xm430::kPresentPosition);
+      e.on_sync_write([&] {
+        if (!goal_at_torque_on.empty()) return;
+        for (const auto& [id, s] : e.servos()) goal_at_torque_on[id] = s.get(hw::xm430::kGoalPosition);
+      });
+      return 0;
+    });
+    EXPECT_EQ(rig.run().exit_code, kExitOk);
+    ASSERT_FALSE(goal_at_torque_on.empty());
+    for (const auto& [id, count] : start) EXPECT_EQ(goal_at_torque_on.at(id), count) << int(id);
+  }
+  {
+    Rig rig;
+    rig.options.task = RobotTask::Pose;
+    rig.on_emulator([&](hw::BusEmulator& e) {
+      // After the goals' write, servo 62 (R1.CF) stops answering: the
+      // torque writes to the servos before it went through.
+      e.on_sync_write([&e] { e.servo(62)->faults.drop_replies = -1; });
+      return 0;
+    });
+    const RobotRunReport report = rig.run();
+    EXPECT_EQ(report.exit_code, kExitHardwareFault);
+    EXPECT_EQ(report.reason.rfind("servo 62", 0), 0u) << report.reason;
+    rig.on_emulator([](hw::BusEmulator& e) {
+      for (const auto& [id, s] : e.servos()) EXPECT_FALSE(s.torque_on()) << int(id);
+      return 0;
+    });
+  }
+}
+
+// Ctrl-C while the servos are checked and set (seconds on a slow bus): the
+// run ends there, torque never on, no goal written, exit 0.
+TEST(RobotSession, AStopRequestBeforeTorqueOnMovesNothing) {
+  Rig rig;
+  rig.stop = 1;
+  const RobotRunReport report = rig.run();
+  EXPECT_EQ(report.exit_code, kExitOk);
+  EXPECT_EQ(report.reason, "stopped by a signal before torque on: nothing moved");
+  EXPECT_EQ(report.gait_steps, 0);
+  const auto journal = rig.on_emulator([](hw::BusEmulator& e) { return e.journal(); });
+  for (const auto& j : journal) {
+    EXPECT_NE(j.address, hw::xm430::kTorqueEnable.address);
+    EXPECT_NE(j.address, hw::xm430::kGoalPosition.address);
+  }
 }
 
 TEST(RobotSession, TheServosAreSetAsTheRobotFileSaysAndReadBackBeforeTorqueOn) {
@@ -594,7 +657,7 @@ TEST(RobotSession, AMissingServoOrAJointFarOutsideItsLimitsMovesNothing) {
     Rig rig;
     rig.on_emulator([](hw::BusEmulator& e) { return e.servo(43)->faults.drop_replies = -1; });
     const RobotRunReport report = rig.run();
-    EXPECT_EQ(report.exit_code, kExitHardwareFault);
+    EXPECT_EQ(report.exit_code, kExitBadInput);  // a device that does not answer at the start
     EXPECT_NE(report.reason.find("43 do not answer"), std::string::npos) << report.reason;
     EXPECT_FALSE(torque_ever_enabled(rig));
   }
