@@ -128,6 +128,10 @@ JointArray DynamixelRobot::read_leg_angles() {
   bus_.sync_read_into(xm430::kPresentPosition, leg_ids_, leg_counts_, answered);
   JointArray angles{};
   for (std::size_t k = 0; k < robot_.leg_joint_count(); ++k) {
+    if (!answered[k] && keep_silent_) {
+      angles[k] = last_angles_[k];
+      continue;
+    }
     if (!answered[k]) {
       throw HardwareFault(servo_label(leg_ids_[k], leg_joint_label(robot_, k)) + ": no reply to SYNC_READ Present Position");
     }
@@ -249,6 +253,10 @@ void DynamixelRobot::enable_torque() {
     torque_off_all();
     throw;
   }
+}
+
+bool DynamixelRobot::alert_raised() const {
+  return std::any_of(all_ids_.begin(), all_ids_.end(), [this](std::uint8_t id) { return bus_.alert(id); });
 }
 
 void DynamixelRobot::torque_off(int id) noexcept {

@@ -88,6 +88,15 @@ class DynamixelRobot final : public Plant {
   /// way turns torque off on every servo again before the HardwareFault
   /// goes on (none is left torqued with no one holding it).
   void enable_torque();
+  /// After a fault: a servo that does not answer a position read keeps its
+  /// last angle instead of ending the read (HardwareFault), so that the way
+  /// back can still command the servos that answer; goals go out by
+  /// SYNC_WRITE, which needs no reply.
+  void keep_last_angles_of_silent_servos() { keep_silent_ = true; }
+  /// Whether a servo's last status packet (each tick's position read
+  /// answers for the legs) carried the hardware alert bit: the servo has
+  /// latched an error and turned its own torque off.
+  bool alert_raised() const;
   /// Torque off, best effort (used on the way out of a fault).
   void torque_off(int id) noexcept;
   void torque_off_all() noexcept;
@@ -125,6 +134,7 @@ class DynamixelRobot final : public Plant {
   bool legs_read_ = false, body_read_ = false;
   long writes_suppressed_ = 0;
   JointArray last_angles_{};
+  bool keep_silent_ = false;  // keep_last_angles_of_silent_servos()
   std::array<double, kBodyJointCount> body_present_{};  // the last read_body_angles()
 
   const ServoJoint& joint_of_id(int id, std::string* label) const;

@@ -98,17 +98,28 @@ SerialPort::~SerialPort() {
 }
 
 void SerialPort::write(std::span<const std::uint8_t> bytes) {
+  using Clock = std::chrono::steady_clock;
+  // A device that takes no byte for this long has stopped draining its
+  // output (a packet is at most a few hundred bytes, under 1 ms on the
+  // wire): a fault, not a wait that Ctrl-C could not end.
+  constexpr auto kStall = std::chrono::seconds(1);
+  constexpr int kPollMs = 100;
   std::size_t done = 0;
+  auto last_progress = Clock::now();
   while (done < bytes.size()) {
     const ssize_t n = ::write(fd_, bytes.data() + done, bytes.size() - done);
     if (n > 0) {
       done += static_cast<std::size_t>(n);
-    } else if (n < 0 && errno == EAGAIN) {
-      pollfd p{fd_, POLLOUT, 0};
-      (void)poll(&p, 1, 100);
-    } else if (n < 0 && errno != EINTR) {
-      throw HardwareFault(device_ + ": write failed (" + errno_text() + ")");
+      last_progress = Clock::now();
+      continue;
     }
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0 && errno != EAGAIN) throw HardwareFault(device_ + ": write failed (" + errno_text() + ")");
+    if (Clock::now() - last_progress > kStall) {
+      throw HardwareFault(device_ + ": write stalled (the device took no byte for 1 s)");
+    }
+    pollfd p{fd_, POLLOUT, 0};
+    (void)poll(&p, 1, kPollMs);
   }
 }
 

@@ -226,7 +226,11 @@ void RobotSession::run_ticks() {
     const runtime::Tick& tick = loop_.tick(robot_, clock_);
     log_sample(tick.reading, tick.goals);
     note_loop_fault();
-    if (tick.phase == runtime::Phase::Gait && loop_.gait_steps() % health_every == 0) check_health();
+    // The health read every health_every steps, and at once when a servo's
+    // reply carries the alert bit (its own torque already off).
+    if (tick.phase == runtime::Phase::Gait && (loop_.gait_steps() % health_every == 0 || robot_.alert_raised())) {
+      check_health();
+    }
     report_.timing.record(tick.start_s, clock_.now_s());  // the health check's reads included
   }
 }
@@ -235,6 +239,7 @@ void RobotSession::hold_after_fault() {
   // Hold the posture if the bus still answers; a servo torqued off by its
   // own error stays off.
   try {
+    robot_.keep_last_angles_of_silent_servos();  // the servos that answer still ramp back
     loop_.return_after_fault();
     told_.reset();
     run_ticks();

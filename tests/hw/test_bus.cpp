@@ -4,7 +4,12 @@
 // port code.
 #include <gtest/gtest.h>
 
+#include <fcntl.h>
+#include <stdlib.h>
+#include <unistd.h>
+
 #include <stdexcept>
+#include <vector>
 
 #include <chrono>
 
@@ -172,6 +177,25 @@ TEST(Bus, AnEmulatorWhoseServoThrowsStopsAnsweringAndSaysWhy) {
   bus.sync_write(xm430::kGoalPosition, goals);  // no reply is expected to it
   EXPECT_FALSE(bus.ping(12));
   EXPECT_EQ(emulator.failure(), "MuJoCo error: Stack overflow");
+}
+
+// A device that stops draining its output (a pseudo-terminal nobody reads)
+// is a HardwareFault after a second without progress, not a write that
+// spins for ever where Ctrl-C cannot end it.
+TEST(Bus, AWriteThatMakesNoProgressForASecondIsAFault) {
+  const int master = ::posix_openpt(O_RDWR | O_NOCTTY);
+  ASSERT_GE(master, 0);
+  ASSERT_EQ(::grantpt(master), 0);
+  ASSERT_EQ(::unlockpt(master), 0);
+  SerialPort port(::ptsname(master), 4000000);
+  const std::vector<std::uint8_t> bytes(1 << 20, 0xFF);  // far more than the terminal buffers
+  try {
+    port.write(bytes);
+    ADD_FAILURE() << "a megabyte went into a pseudo-terminal nobody reads";
+  } catch (const HardwareFault& e) {
+    EXPECT_NE(std::string(e.what()).find("write stalled"), std::string::npos) << e.what();
+  }
+  ::close(master);
 }
 
 TEST(Bus, WireTimeOnTheSimulatedClock) {

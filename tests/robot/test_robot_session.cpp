@@ -372,14 +372,17 @@ TEST(RobotSession, ServosThatHoldTheirSettingsAreNotWrittenAgainEvenWithTorqueOn
 TEST(RobotSession, AServoHardwareErrorStopsHoldsTurnsThatServoOffAndExits3) {
   Rig rig;
   rig.options.duration_s = 3.0;
-  // Raised during gait step 40; the health check after every 30th step
-  // finds it after step 60.
+  // Raised between gait ticks 40 and 41; the alert bit of the next tick's
+  // position reply calls the health check at once, not after step 60 (the
+  // health check every 30th step): at 600 steps it would be 10 s of gait
+  // with that joint limp.
+  rig.options.robot.safety.health_every_steps = 600;
   rig.at(between_ticks(kGaitStartTick + 40),
          [](hw::BusEmulator& e) { e.servo(52)->raise_hardware_error(hw::xm430::kOverloadError); });
   const RobotRunReport report = rig.run();
   EXPECT_EQ(report.exit_code, kExitHardwareFault);
   EXPECT_NE(report.reason.find("servo 52 (L1.CF): hardware error (overload)"), std::string::npos) << report.reason;
-  EXPECT_EQ(report.gait_steps, 60);
+  EXPECT_EQ(report.gait_steps, 42);
   rig.on_emulator([](hw::BusEmulator& e) {
     EXPECT_FALSE(e.servo(52)->torque_on());
     EXPECT_TRUE(e.servo(51)->torque_on());  // the others hold the posture
@@ -472,6 +475,25 @@ bool goals_are_the_posture(Rig& rig) {
       }
     }
     return true;
+  });
+}
+
+// A leg servo that stops answering in the gait: exit 3, and the others
+// ramp back to the posture and hold it (the way back writes by SYNC_WRITE,
+// which needs no reply; the silent servo's joint keeps its last angle),
+// instead of stopping mid-stride with a leg in the air.
+TEST(RobotSession, AServoThatStopsAnsweringLeavesTheOthersHoldingThePosture) {
+  Rig rig;
+  rig.options.duration_s = 3.0;
+  rig.at(between_ticks(kGaitStartTick + 20), [](hw::BusEmulator& e) { e.servo(43)->faults.drop_replies = -1; });
+  const RobotRunReport report = rig.run();
+  EXPECT_EQ(report.exit_code, kExitHardwareFault);
+  EXPECT_EQ(report.reason.rfind("servo 43 (R2.FT): no reply", 0), 0u) << report.reason;
+  EXPECT_LT(report.gait_steps, 30);
+  EXPECT_TRUE(goals_are_the_posture(rig));  // the silent servo's too: its goal was written, unanswered
+  rig.on_emulator([](hw::BusEmulator& e) {
+    EXPECT_TRUE(e.servo(51)->torque_on());
+    return 0;
   });
 }
 
