@@ -141,7 +141,12 @@ std::uint8_t BusEmulator::write_data(EmulatedServo& servo, std::uint16_t address
   if (read_only) return static_cast<std::uint8_t>(StatusError::AccessError);
   EmulatedServo candidate = servo;
   std::copy(data.begin(), data.end(), candidate.table.begin() + address);
-  if (overlaps(address, data.size(), xm430::kGoalPosition)) {
+  // The position limits bound goals in Position Control Mode (3) only: the
+  // e-Manual says they are not used in Extended Position (4) and
+  // Current-based Position (5) Control Mode, ALPHA's. There, only scarab's
+  // own guard keeps goals within the joint limits.
+  const bool limits_bound_goals = servo.get(xm430::kOperatingMode) == xm430::kPositionControlMode;
+  if (limits_bound_goals && overlaps(address, data.size(), xm430::kGoalPosition)) {
     const auto goal = static_cast<std::int32_t>(candidate.get(xm430::kGoalPosition));
     if (goal < static_cast<std::int32_t>(servo.get(xm430::kMinPositionLimit)) ||
         goal > static_cast<std::int32_t>(servo.get(xm430::kMaxPositionLimit))) {

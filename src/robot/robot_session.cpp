@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 #include <memory>
+#include <new>
 #include <limits>
 #include <optional>
 #include <sstream>
@@ -24,6 +25,10 @@ namespace {
 
 /// What the robot cannot measure (the ball, the body's position, the loads).
 constexpr double kNotMeasured = std::numeric_limits<double>::quiet_NaN();
+
+/// The longest run whose log is reserved before it starts, s (10 min: some
+/// tens of MB of samples).
+constexpr double kReservedLogS = 600.0;
 
 /// Thrown inside the session when a second stop request asks for torque off.
 struct EmergencyStop {};
@@ -84,14 +89,17 @@ class RobotSession {
         report_{} {
     report_.timing = hw::LoopTiming(1.0 / options.controller.control_rate_hz);
     // A run of known length records its ticks without allocating: the
-    // ramps, the pitch hold and the gait, with a second's margin.
+    // ramps, the pitch hold and the gait, with a second's margin. Up to
+    // kReservedLogS of them: a longer run's log grows as it goes (a day's
+    // reserved up front would be gigabytes before anything moved).
     const runtime::LoopPlan plan = robot_loop_plan(options);
     if (plan.gait_steps >= 0) {
       const double rate = plan.control_rate_hz;
-      const auto ticks = static_cast<std::size_t>(
-          std::ceil((2.0 * plan.ramp_s + plan.pitch_reference_s + 1.0) * rate) + static_cast<double>(plan.gait_steps));
-      report_.timing.reserve(ticks);
-      if (!options.log_dir.empty()) samples_.reserve(ticks);
+      const double ticks = std::ceil((2.0 * plan.ramp_s + plan.pitch_reference_s + 1.0) * rate) +
+                           static_cast<double>(plan.gait_steps);
+      const auto reserved = static_cast<std::size_t>(std::min(ticks, kReservedLogS * rate));
+      report_.timing.reserve(reserved);
+      if (!options.log_dir.empty()) samples_.reserve(reserved);
     }
   }
 
@@ -245,9 +253,8 @@ void RobotSession::hold_after_fault() {
     run_ticks();
   } catch (const hw::HardwareFault&) {
     // The bus no longer answers: nothing more can be commanded.
-  } catch (const NotTheRobotFilesServos& refused) {
-    report_.reason = refused.reason;  // nothing has moved
-    report_.exit_code = kExitBadInput;
+  } catch (const std::bad_alloc&) {
+    // Out of memory on the way back: the robot holds its last goals.
   } catch (const EmergencyStop&) {
     robot_.torque_off_all();
   }
@@ -364,6 +371,11 @@ RobotRunReport RobotSession::run() {
     }
     report_.exit_code = kExitHardwareFault;
     if (torque_on && !returning) hold_after_fault();
+  } catch (const std::bad_alloc&) {
+    // The log outgrew memory: the robot is brought back like after a fault.
+    report_.reason = "out of memory (the log of a long run; run shorter, or without --log)";
+    report_.exit_code = kExitHardwareFault;
+    if (torque_on) hold_after_fault();
   } catch (const NotTheRobotFilesServos& refused) {
     report_.reason = refused.reason;  // nothing has moved
     report_.exit_code = kExitBadInput;

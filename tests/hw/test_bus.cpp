@@ -62,6 +62,13 @@ TEST(Bus, ReadWriteAndTheEmulatorsControlTable) {
   EXPECT_THROW(b.bus.write(21, xm430::kPresentTemperature, 1), HardwareFault);
   EXPECT_THROW(b.bus.write(21, xm430::kGoalPosition, 5000), HardwareFault);
   EXPECT_EQ(b.bus.stats().status_errors, 3);
+  // In Current-based Position Control Mode (5, ALPHA's) the position limits
+  // bound no goal (the e-Manual: not used in modes 4 and 5).
+  b.bus.write(21, xm430::kTorqueEnable, 0);
+  b.bus.write(21, xm430::kOperatingMode, 5);
+  b.bus.write(21, xm430::kTorqueEnable, 1);
+  b.bus.write(21, xm430::kGoalPosition, 5000);
+  EXPECT_EQ(b.bus.read(21, xm430::kPresentPosition), 5000u);
 }
 
 TEST(Bus, SyncWriteThenSyncReadOfEveryServo) {
