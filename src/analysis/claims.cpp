@@ -752,8 +752,11 @@ Claim judge_claim(const ClaimSpec& spec, const PaperRecords& records, const Clai
       case PartKind::FailureMode: c.parts.push_back(failure_mode_part(s, ctx)); break;
       case PartKind::Difference: c.parts.push_back(difference_part(s, ctx)); break;
       case PartKind::SpeedRange: {
+        // Its k-th condition resampled with seed ctx.seed + k: the parts
+        // after it start beyond those, so no two parts share a stream.
         const std::vector<ClaimPart> more = speed_parts(s, ctx);
         c.parts.insert(c.parts.end(), more.begin(), more.end());
+        if (!more.empty()) ctx.seed += more.size() - 1;
         break;
       }
     }

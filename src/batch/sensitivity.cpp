@@ -6,6 +6,15 @@
 
 namespace scarab::experiments {
 
+namespace {
+/// "KEY=*FACTOR", the factor written exactly (%.17g): checked as it runs.
+std::string scaling_override(const std::string& key, double factor) {
+  char text[32];
+  std::snprintf(text, sizeof(text), "%.17g", factor);
+  return key + "=*" + text;
+}
+}  // namespace
+
 using config::ConfigError;
 using nlohmann::json;
 
@@ -59,7 +68,7 @@ std::vector<Variation> load_variations(const std::string& path) {
     for (const auto& [level, f] : factors) {
       Scenario check = default_scenario();
       try {
-        apply_override(check, key + "=*" + std::to_string(f));
+        apply_override(check, scaling_override(key, f));  // as the run will apply it
       } catch (const ConfigError& e) {
         throw ConfigError(path + ": parameters[" + std::to_string(k) + "]: " + e.what());
       }
@@ -75,9 +84,7 @@ namespace {
 /// override last: it scales the condition's own value, e.g. a ball preset's).
 std::vector<ExperimentCondition> varied_conditions(const Experiment& figure2, const Experiment& wall,
                                                    const Variation& v) {
-  char factor[32];
-  std::snprintf(factor, sizeof(factor), "%.17g", v.factor);
-  const std::string scaled = v.parameter + "=*" + factor;
+  const std::string scaled = scaling_override(v.parameter, v.factor);
   std::vector<ExperimentCondition> out;
   for (const auto* source : {&figure2, &wall}) {
     for (const ExperimentCondition& c : source->conditions) {

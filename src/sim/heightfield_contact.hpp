@@ -7,10 +7,11 @@
 // (two triangular prisms per cell, libccd's MPR for each) and returns one
 // contact for every prism the sphere overlaps. The soft ball's flattening
 // spreads over about six cells (its 7 cm patch on 5 cm cells), so it gets
-// six soft contacts in parallel where the plane gives it one: it sinks
+// six soft contacts in parallel where the plane gives it one: it sank
 // 1.3 mm into a flat heightfield against 3.5 mm into the plane (the sag its
-// material gives, BallParams), i.e. it is 2.7 times stiffer on the uneven
-// ground than on the flat. Here every contact is a local minimum of the
+// material gave, BallParams, at the contact time constant of 2026-12-15;
+// 7.95 mm on the plane at today's), i.e. it was 2.7 times stiffer on the
+// uneven ground than on the flat. Here every contact is a local minimum of the
 // distance from the sphere's centre to the same triangulated surface (the
 // closest point of a triangle that no nearer triangle shares), so a flat
 // patch gives one contact, a sphere in a fold two, and the soft ball's

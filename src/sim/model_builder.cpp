@@ -22,6 +22,14 @@ namespace {
 constexpr int kMaxContacts = 100;
 constexpr int kMaxConstraintRows = 600;
 constexpr int kStackWords = 500000;  // 4 MB
+// The uneven field stores elevations within this many bump deviations
+// either side of the mean (beyond is clipped), plus a margin so that a flat
+// field's range is not zero, m.
+constexpr double kFieldHalfRangeSigmas = 4.0;
+constexpr double kFieldRangeMarginM = 1e-4;
+// The wall: a board 5 cm thick, 6 m wide and 0.8 m high (above the 60 cm
+// ball), standing on the floor, m.
+constexpr double kWallThicknessM = 0.05, kWallHalfWidthM = 3.0, kWallHalfHeightM = 0.4;
 
 // The model's joint stops lie this far outside the joint limits, so the
 // servos, not the stops, hold the legs at the ends of their ranges.
@@ -521,10 +529,12 @@ std::string terrain_and_ball(const WorldParams& p) {
     << "    <light directional=\"true\" pos=\"0 0 6\" dir=\"-0.3 -0.2 -1\" diffuse=\"0.3 0.3 0.3\" "
        "castshadow=\"false\"/>\n";
   if (p.terrain_kind == TerrainKind::Uneven) {
-    // Elevations are stored in [0, 1] over 8 bump deviations; lowered by half
-    // of that so the mean surface lies at z = 0.
+    // Elevations are stored in [0, 1] over the field's range; lowered by
+    // kFieldHalfRangeSigmas bump deviations, so the mean surface lies at
+    // z = 0 but for half the range's margin (0.05 mm above it).
     x << "    <geom name=\"" << kFloorGeom << "\" type=\"hfield\" hfield=\"" << kTerrainField << "\" pos=\""
-      << text(Vec{0, 0, -4.0 * p.terrain.bump_height_m}) << "\" material=\"floor\" rgba=\"0.6 0.5 0.38 1\"/>\n";
+      << text(Vec{0, 0, -kFieldHalfRangeSigmas * p.terrain.bump_height_m})
+      << "\" material=\"floor\" rgba=\"0.6 0.5 0.38 1\"/>\n";
   } else {
     x << "    <geom name=\"" << kFloorGeom << "\" type=\"plane\" size=\"0 0 0.05\" material=\"floor\"/>\n";
   }
@@ -532,10 +542,10 @@ std::string terrain_and_ball(const WorldParams& p) {
     // The pair rolls towards -x. Wall face at distance d from the ball's
     // start, its normal turned by the wall angle about z.
     const double a = deg_to_rad(p.terrain.wall_angle_deg);
-    const double thick = 0.05;
-    const double d = p.terrain.wall_distance_m + ball_r + 0.5 * thick;
-    x << "    <geom name=\"" << kWallGeom << "\" type=\"box\" size=\"" << text(Vec{0.5 * thick, 3.0, 0.4})
-      << "\" pos=\"" << text(Vec{-d, 0.0, 0.4}) << "\" quat=\"" << text(axis_angle({0, 0, 1}, a))
+    const double d = p.terrain.wall_distance_m + ball_r + 0.5 * kWallThicknessM;
+    x << "    <geom name=\"" << kWallGeom << "\" type=\"box\" size=\""
+      << text(Vec{0.5 * kWallThicknessM, kWallHalfWidthM, kWallHalfHeightM}) << "\" pos=\""
+      << text(Vec{-d, 0.0, kWallHalfHeightM}) << "\" quat=\"" << text(axis_angle({0, 0, 1}, a))
       << "\" rgba=\"0.75 0.75 0.8 1\"/>\n";
   }
   if (p.object == ObjectKind::None) return x.str();
@@ -571,7 +581,9 @@ std::string actuators(const RobotDescription& robot) {
 
 }  // namespace
 
-double terrain_elevation_range_m(const TerrainParams& t) { return 8.0 * t.bump_height_m + 1e-4; }
+double terrain_elevation_range_m(const TerrainParams& t) {
+  return 2.0 * kFieldHalfRangeSigmas * t.bump_height_m + kFieldRangeMarginM;
+}
 
 BallParams ball_preset(BallKind kind) {
   BallParams b;

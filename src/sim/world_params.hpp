@@ -138,9 +138,10 @@ struct TerrainParams {
   double wall_angle_deg = 30.0;   ///< Range [-80, 80].
   /// How a sphere (the ball; the middle and hind feet) touches the
   /// heightfield: one contact per patch of touching surface, as on the
-  /// plane (the soft ball then sags 3.5 mm on both grounds), or MuJoCo's
-  /// one per triangular prism under it (six for the soft ball, which then
-  /// sags 1.3 mm). heightfield_contact.hpp; ARCHITECTURE, "Contacts with
+  /// plane (the soft ball then sags as much on both grounds: 7.95 mm at the
+  /// default contact time constant), or MuJoCo's one per triangular prism
+  /// under it (six for the soft ball, which then sagged 1.3 mm where the
+  /// plane gave 3.5, at the constant of 2026-12-15). heightfield_contact.hpp; ARCHITECTURE, "Contacts with
   /// the heightfield".
   HeightfieldContacts sphere_contacts = HeightfieldContacts::OnePerPatch;
 };
