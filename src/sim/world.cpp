@@ -21,8 +21,18 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 std::string one_line(std::string text);
 void throw_on_error(const char* message) { throw SimError("MuJoCo error: " + one_line(message)); }
-void ignore_warning(const char*) {
-  // Counted in mjData::warning; the trial fails on any of them.
+/// MuJoCo's warnings through mju_warning, this thread's: those of mj_warning
+/// (also counted in mjData::warning) and any the engine raises directly,
+/// which no per-data counter holds. A World counts those since it was made.
+struct UserWarnings {
+  long count = 0;
+  std::string last;
+};
+thread_local UserWarnings t_user_warnings;
+
+void count_warning(const char* message) {
+  ++t_user_warnings.count;
+  t_user_warnings.last = one_line(message);
 }
 
 /// MuJoCo's messages may span lines; ours are one line.
@@ -96,7 +106,7 @@ void install_mujoco_handlers() {
   static std::once_flag once;
   std::call_once(once, [] {
     mju_user_error = throw_on_error;
-    mju_user_warning = ignore_warning;
+    mju_user_warning = count_warning;
     keep_freed_memory_in_the_heap();
   });
   install_heightfield_contacts();
@@ -105,6 +115,7 @@ void install_mujoco_handlers() {
 World::World(const WorldParams& params, const RobotDescription& robot, std::uint64_t terrain_seed) {
   set_imu_mount(robot.imu);
   install_mujoco_handlers();
+  user_warnings_at_start_ = t_user_warnings.count;
   mjcf_ = build_world_mjcf(params, robot);
   model_ = compiled_copy(mjcf_);
   if (params.terrain_kind == TerrainKind::Uneven) {
@@ -119,6 +130,7 @@ World::World(const WorldParams& params, const RobotDescription& robot, std::uint
 
 World::World(const std::string& model_path) {
   install_mujoco_handlers();
+  user_warnings_at_start_ = t_user_warnings.count;
   char error[1024] = "";
   if (!std::ifstream(model_path)) throw SimError(model_path + ": cannot open the model file");
   model_ = mj_loadXML(model_path.c_str(), nullptr, error, sizeof(error));
@@ -484,7 +496,12 @@ double World::actuator_positive_power_w() const {
 
 int World::warning_count() const {
   int n = 0;
-  for (int k = 0; k < mjNWARNING; ++k) n += data_->warning[k].number;
+  for (int k = 0; k < mjNWARNING; ++k) {
+    // A full scene is the renderer's (mjv_updateScene on this data for a
+    // video), not the physics': a trial with a video fails as one without.
+    if (k != mjWARN_VGEOMFULL) n += data_->warning[k].number;
+  }
+  if (n == 0) n += static_cast<int>(t_user_warnings.count - user_warnings_at_start_);
   return n;
 }
 
@@ -493,8 +510,9 @@ std::string World::first_warning() const {
                                           "visual geoms full", "bad qpos", "bad qvel", "bad qacc",
                                           "bad ctrl"};
   for (int k = 0; k < mjNWARNING; ++k) {
-    if (data_->warning[k].number > 0) return std::string("MuJoCo warning: ") + names[k];
+    if (k != mjWARN_VGEOMFULL && data_->warning[k].number > 0) return std::string("MuJoCo warning: ") + names[k];
   }
+  if (t_user_warnings.count > user_warnings_at_start_) return "MuJoCo warning: " + t_user_warnings.last;
   return {};
 }
 

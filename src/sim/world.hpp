@@ -202,7 +202,10 @@ class World {
   double actuator_positive_power_w() const;
 
   /// MuJoCo warnings raised so far (any is a failure of the trial), and the
-  /// name of the first one.
+  /// name of the first one: mjData's counters (but a full scene, which is
+  /// the renderer's) and, where they hold none, what mju_warning was called
+  /// with on this thread since this World was made (the engine's direct
+  /// warnings, which no counter holds).
   int warning_count() const;
   std::string first_warning() const;
 
@@ -241,6 +244,7 @@ class World {
 
   mjModel* model_ = nullptr;
   mjData* data_ = nullptr;
+  long user_warnings_at_start_ = 0;  // this thread's mju_warning calls before this World
   std::string mjcf_;
   std::array<int, kMaxJoints> actuator_{};
   std::array<int, kMaxJoints> joint_qpos_{};
@@ -264,7 +268,7 @@ class World {
 };
 
 /// Installs MuJoCo error and warning handlers that never wait for input:
-/// errors throw SimError, warnings are left to the per-data counters.
+/// errors throw SimError; warnings are counted (World::warning_count).
 void install_mujoco_handlers();
 
 }  // namespace scarab::sim

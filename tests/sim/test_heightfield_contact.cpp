@@ -89,7 +89,7 @@ struct Scene {
   double sag_m(double x, double y, double surface_z) {
     contacts_at(x, y, surface_z + kBallRadiusM + 0.002);
     for (int k = 0; k < 1000; ++k) mj_step(model.get(), data.get());
-    EXPECT_EQ(data->warning[mjWARN_CONTACTFULL].number + data->warning[mjWARN_BADQACC].number, 0);
+    for (int k = 0; k < mjNWARNING; ++k) EXPECT_EQ(data->warning[k].number, 0) << "MuJoCo warning " << k;
     return surface_z + kBallRadiusM - data->qpos[2];
   }
 };

@@ -151,6 +151,24 @@ World make(BallKind ball, TerrainKind terrain, LegSetup legs) {
   return World(s.world, s.robot, 7);
 }
 
+// Every MuJoCo warning fails a trial: those mjData counts, and one the
+// engine raises through mju_warning alone; a full scene is the renderer's
+// (a video's), not the physics', and fails nothing.
+TEST(WorldModel, EveryPhysicsWarningCountsAndARenderersDoesNot) {
+  World world(experiments::default_scenario().world, alpha_robot_description(), 1);
+  EXPECT_EQ(world.warning_count(), 0);
+  world.data()->warning[mjWARN_VGEOMFULL].number = 1;
+  EXPECT_EQ(world.warning_count(), 0);
+  EXPECT_EQ(world.first_warning(), "");
+  mju_warning("an engine warning\nwith two lines");
+  EXPECT_EQ(world.warning_count(), 1);
+  EXPECT_EQ(world.first_warning(), "MuJoCo warning: an engine warning with two lines");
+  World later(experiments::default_scenario().world, alpha_robot_description(), 1);
+  EXPECT_EQ(later.warning_count(), 0);  // counted from its making on
+  later.data()->warning[mjWARN_BADQACC].number = 1;
+  EXPECT_EQ(later.first_warning(), "MuJoCo warning: bad qacc");
+}
+
 TEST(WorldModel, FootFrictionDependsOnWhatItTouches) {
   World soft = make(BallKind::Soft, TerrainKind::Flat, LegSetup::FLSM);
   World rigid = make(BallKind::Rigid, TerrainKind::Uneven, LegSetup::FLSM);
