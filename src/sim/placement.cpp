@@ -26,6 +26,12 @@ double geom_bottom(const mjModel* m, const mjData* d, int geom) {
 constexpr double kApproachStepM = 0.002;
 /// Start of the approach beyond the ball's radius, m.
 constexpr double kApproachStartM = 1.2;
+/// The ball is raised clear of the ground in steps of this, m, at most
+/// kMaxBallRaiseSteps of them (0.4 m: far above any bump).
+constexpr double kBallRaiseStepM = 0.001;
+constexpr int kMaxBallRaiseSteps = 400;
+/// Where the robot waits, along x, while the ball is placed, m: far from it.
+constexpr double kParkedRobotXM = 50.0;
 
 /// Whether a part of the robot (not the ground) comes within the gap of the
 /// ball in the current state.
@@ -71,6 +77,26 @@ double first_touching_x(World& world, double gap_m, std::size_t stride) {
   return x;
 }
 
+/// Raises the ball (at rest on the ground at its radius plus a step) in
+/// steps of kBallRaiseStepM until none of its contacts remains: on uneven
+/// ground it clears the bumps and then drops less than a step.
+void raise_ball_until_clear(World& world, mjtNum* ball) {
+  const mjModel* m = world.model();
+  mjData* d = world.data();
+  const auto touches_ball = [&](const mjContact& c) {
+    return m->geom_bodyid[c.geom1] == world.ball_body() || m->geom_bodyid[c.geom2] == world.ball_body();
+  };
+  for (int iter = 0; iter < kMaxBallRaiseSteps; ++iter) {
+    mj_forward(m, d);
+    bool touching = false;
+    for (int c = 0; c < d->ncon && !touching; ++c) touching = touches_ball(d->contact[c]);
+    if (!touching) return;
+    ball[2] += kBallRaiseStepM;
+  }
+  throw SimError("the ball cannot be placed clear of the ground within " +
+                 std::to_string(kBallRaiseStepM * kMaxBallRaiseSteps) + " m");
+}
+
 }  // namespace
 
 void place_robot(World& world, const JointArray& posture, const Placement& placement, const PerLeg<bool>& ground_feet) {
@@ -89,14 +115,10 @@ void place_robot(World& world, const JointArray& posture, const Placement& place
   mjtNum* ball = d->qpos + world.ball_qpos();
   ball[0] = 0.0;
   ball[1] = 0.0;
-  ball[2] = r + 0.001;
+  ball[2] = r + kBallRaiseStepM;
   // Park the robot far away while the ball is placed.
-  d->qpos[world.torso_qpos()] = 50.0;
-  for (int iter = 0; iter < 400; ++iter) {
-    mj_forward(m, d);
-    if (d->ncon == 0) break;
-    ball[2] += 0.001;
-  }
+  d->qpos[world.torso_qpos()] = kParkedRobotXM;
+  raise_ball_until_clear(world, ball);
   // Torso pitched head down about y, head pointing +x (away from the ball).
   mjtNum* torso = d->qpos + world.torso_qpos();
   const double half = 0.5 * deg_to_rad(placement.initial_pitch_deg);

@@ -299,18 +299,27 @@ void World::stand_on_ground(const JointArray& angles, double x_m) {
 
 void World::raise_until_clear(ClearOf what) {
   mjtNum* torso = data_->qpos + torso_qpos_;
+  const auto in_robot = [this](int geom) { return model_->body_rootid[model_->geom_bodyid[geom]] == torso_body_; };
   for (int iter = 0; iter < kMaxRaiseSteps; ++iter) {
     mj_forward(model_, data_);
     double deepest = 0.0;
     for (int c = 0; c < data_->ncon; ++c) {
       const mjContact& con = data_->contact[c];
-      const bool counts = what == ClearOf::Everything || con.geom1 == floor_geom_ || con.geom2 == floor_geom_;
+      // The robot's own contacts move with it: raising clears none of them.
+      const bool with_itself = in_robot(con.geom1) && in_robot(con.geom2);
+      const bool counts = what == ClearOf::Everything ? !with_itself
+                                                      : con.geom1 == floor_geom_ || con.geom2 == floor_geom_;
       if (counts) deepest = std::min(deepest, con.dist);
     }
-    if (deepest > -kStartPenetrationM) break;
+    if (deepest > -kStartPenetrationM) {
+      mj_forward(model_, data_);
+      return;
+    }
     torso[2] += kRaiseStepM;
   }
-  mj_forward(model_, data_);
+  throw SimError("the robot cannot be raised clear of " +
+                 std::string(what == ClearOf::Everything ? "the ground and the object" : "the ground") + " within " +
+                 std::to_string(kRaiseStepM * kMaxRaiseSteps) + " m");
 }
 
 std::vector<PerLeg<Vec3>> World::foot_positions_at(const std::vector<JointArray>& angle_sets) const {

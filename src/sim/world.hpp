@@ -120,15 +120,14 @@ class World {
   void stand_on_ground(const JointArray& angles, double x_m);
   static constexpr double kStandGapM = 0.002;
 
-  /// Which contacts must start clear: the ground's (standing) or all of them
-  /// (the rolling placement: the ground's and the ball's, and the robot's
-  /// with itself, which raising cannot clear: those would raise it the
-  /// whole kMaxRaiseSteps).
+  /// Which contacts must start clear: the ground's (standing) or all but
+  /// the robot's with itself, which raising cannot clear (the rolling
+  /// placement: the ground's, the ball's and the wall's).
   enum class ClearOf { Ground, Everything };
   /// Raises the robot in steps of kRaiseStepM (at most kMaxRaiseSteps) until
   /// no contact of `what` is deeper than kStartPenetrationM, so that nothing
   /// starts inside the uneven ground's bumps (or the ball); then MuJoCo's
-  /// forward pass.
+  /// forward pass. SimError if it is not clear within the steps.
   void raise_until_clear(ClearOf what);
   static constexpr double kRaiseStepM = 0.002;
   static constexpr int kMaxRaiseSteps = 200;
