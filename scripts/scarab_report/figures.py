@@ -42,6 +42,11 @@ def bar_figure(conditions, values, errors, ylabel, title, out_dir, name, band=No
     ax.bar(range(len(conditions)), values, yerr=errors, color="#55a868", capsize=3)
     if band:
         ax.axhspan(band[0], band[1], color="gray", alpha=0.15)
+    # A condition without a value (no successful trial) says so, not 0.
+    for i, v in enumerate(values):
+        if v != v:  # nan
+            ax.text(i, 0.02, "none", transform=ax.get_xaxis_transform(), ha="center", va="bottom",
+                    rotation=90, fontsize=7, color="gray")
     names_axis(ax, conditions)
     ax.set_ylabel(ylabel)
     ax.set_title(title)
@@ -62,7 +67,8 @@ def grouped_bars(conditions, series, ylabel, title, out_dir, name):
 
 
 def rate(c):
-    return c["successes"] / max(1, c["trials"])
+    """The success rate; none (nan, not drawn) for a condition with no trial yet."""
+    return c["successes"] / c["trials"] if c["trials"] else float("nan")
 
 
 def paper_beside_us(conditions, paper, out_dir, name="paper_beside_us", title=None):
@@ -125,24 +131,29 @@ def wall_figure(trials, out_dir):
     return save(fig, out_dir, "wall")
 
 
+def value(x):
+    """A summary's number; a mean over no trial (JSON null) is not drawn."""
+    return float("nan") if x is None else x
+
+
 def standard_figures(conditions, trials, out_dir, speed_band):
     """Fig. 1E, 2C-G, 6F-H from a sweep's conditions and trials."""
     figures = [("Success and failure kinds (Fig. 2D-F)", success_figure(conditions, out_dir))]
     sp = [c["speed_cm_per_s"] for c in conditions]
     figures.append(("Speed of successful trials (Fig. 2C)", bar_figure(
-        conditions, [s["mean"] for s in sp], [s["std"] for s in sp], "cm/s",
+        conditions, [value(s["mean"]) for s in sp], [s["std"] for s in sp], "cm/s",
         "Mean speed of successful trials (band: the paper's range)", out_dir, "speed", band=speed_band)))
     cot = [c["cost_of_transport"] for c in conditions]
     figures.append(("Cost of transport (Fig. 2G)", bar_figure(
-        conditions, [s["mean"] for s in cot], [s["std"] for s in cot], "COT", "Cost of transport", out_dir,
+        conditions, [value(s["mean"]) for s in cot], [s["std"] for s in cot], "COT", "Cost of transport", out_dir,
         "cost_of_transport")))
     figures.append(("Support patterns (Fig. 1E)", grouped_bars(
-        conditions, [("tripod", [c["tripod_share"]["mean"] for c in conditions]),
-                     ("atypical tripod", [c["atypical_tripod_share"]["mean"] for c in conditions])],
+        conditions, [("tripod", [value(c["tripod_share"]["mean"]) for c in conditions]),
+                     ("atypical tripod", [value(c["atypical_tripod_share"]["mean"]) for c in conditions])],
         "share of control steps", "Support patterns (Fig. 1E)", out_dir, "support")))
     figures.append(("ROC activation (Fig. 6F-G)", grouped_bars(
-        conditions, [("roll", [c["roll_activation_percent"]["mean"] for c in conditions]),
-                     ("pitch", [c["pitch_activation_percent"]["mean"] for c in conditions])],
+        conditions, [("roll", [value(c["roll_activation_percent"]["mean"]) for c in conditions]),
+                     ("pitch", [value(c["pitch_activation_percent"]["mean"]) for c in conditions])],
         "% of control steps", "ROC activation (Fig. 6F-G)", out_dir, "activation")))
     wall = wall_figure(trials, out_dir)
     if wall:

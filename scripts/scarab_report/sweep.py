@@ -126,10 +126,15 @@ def condition_table(conditions, paper):
         speed = f"{sp['mean']:.1f} +- {sp['std']:.1f}" if ok else "-"
         lines.append(f"| {c['name']} | {c['trials']} | {c['successes']} ({100 * interval['lower']:.0f}-"
                      f"{100 * interval['upper']:.0f} %) | {paper_text} | {fails} | {speed} | {num(spl, 2)} | "
-                     f"{num(c['cost_of_transport'], 2)} | {num(c['froude'], 4)} | {c['tripod_share']['mean']:.2f} | "
-                     f"{c['atypical_tripod_share']['mean']:.2f} | {c['roll_activation_percent']['mean']:.1f} | "
-                     f"{c['pitch_activation_percent']['mean']:.1f} |")
+                     f"{num(c['cost_of_transport'], 2)} | {num(c['froude'], 4)} | {over_all(c['tripod_share'], 2)} | "
+                     f"{over_all(c['atypical_tripod_share'], 2)} | {over_all(c['roll_activation_percent'], 1)} | "
+                     f"{over_all(c['pitch_activation_percent'], 1)} |")
     return lines
+
+
+def over_all(stat, digits):
+    """A mean over every trial of a condition; "-" for one with none yet."""
+    return "-" if stat["mean"] is None else f"{stat['mean']:.{digits}f}"
 
 
 def scale_lines(conditions):

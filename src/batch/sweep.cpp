@@ -14,6 +14,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <mutex>
 #include <set>
@@ -54,8 +55,11 @@ std::vector<std::string> overrides_of(const YAML::Node& map, const std::string& 
   return out;
 }
 
-/// The summary's mean: 0 for a condition without values (e.g. no success).
-double mean_or_zero(const std::vector<double>& v) { return v.empty() ? 0.0 : mean(v); }
+/// The summary's mean: none (NaN, JSON null) for a condition without values
+/// (e.g. no success, whose speed is not 0 but not there).
+double mean_or_none(const std::vector<double>& v) {
+  return v.empty() ? std::numeric_limits<double>::quiet_NaN() : mean(v);
+}
 
 double stddev(const std::vector<double>& v) {
   if (v.size() < 2) return 0.0;
@@ -66,7 +70,7 @@ double stddev(const std::vector<double>& v) {
 }
 
 nlohmann::json stats(const std::vector<double>& v) {
-  return {{"mean", mean_or_zero(v)}, {"std", stddev(v)}, {"n", v.size()}};
+  return {{"mean", mean_or_none(v)}, {"std", stddev(v)}, {"n", v.size()}};
 }
 
 }  // namespace
@@ -400,7 +404,8 @@ struct ConditionTally {
                          {"trials", trials},
                          {"planned_trials", planned_trials},
                          {"successes", successes},
-                         {"success_rate", trials ? static_cast<double>(successes) / trials : 0.0},
+                         {"success_rate", trials ? static_cast<double>(successes) / trials
+                                                 : std::numeric_limits<double>::quiet_NaN()},  // none yet: null
                          {"success_interval", interval_json(wilson_interval(successes, trials))},
                          {"failures", failures},
                          {"speed_cm_per_s", stats(speed_cm_per_s)},

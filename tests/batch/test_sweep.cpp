@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <stdexcept>
 #include <utility>
 #include <vector>
@@ -132,6 +133,13 @@ TEST(PlannedRecords, AreThePlannedTrialsEachOnceInTheExperimentsOrder) {
   EXPECT_EQ(summary["trials_done"], 4);
   EXPECT_EQ(summary["first_seed"], 10);
   EXPECT_EQ(summary["conditions"][0]["trials"], 2);
+  // What is not there is not 0: no success has no speed, no trial no rate
+  // (NaN here, null in summary.json).
+  EXPECT_TRUE(std::isnan(summary["conditions"][0]["speed_cm_per_s"]["mean"].get<double>()));
+  EXPECT_EQ(summary["conditions"][0]["success_rate"].get<double>(), 0.0);
+  const nlohmann::json only_a = summarize(e, {record(0, 10, 2.0)});
+  EXPECT_TRUE(std::isnan(only_a["conditions"][1]["success_rate"].get<double>()));
+  EXPECT_NE(only_a.dump().find("\"success_rate\":null"), std::string::npos);
 }
 
 // The resolved experiment.yaml a sweep writes is read back on resume; a
