@@ -92,7 +92,7 @@ Experiment load_experiment(const std::string& path) {
     throw ConfigError(path + ": factors: expected a mapping of factors, each a mapping of levels");
   }
   config::check_keys(factors, path, "factors");
-  std::vector<ExperimentCondition> conditions = {{"", {}, {}}};
+  std::vector<ExperimentCondition> conditions = {{"", {}, {}, {}}};
   for (const auto& factor : factors) {
     const std::string fname = factor.first.as<std::string>();
     if (!factor.second.IsMap() || factor.second.size() == 0) {
@@ -152,6 +152,8 @@ std::string experiment_to_yaml(const Experiment& e) {
     for (const auto& o : c.overrides) out << o;
     out << YAML::EndSeq;
     if (!c.scenario_yaml.empty()) out << YAML::Key << "scenario" << YAML::Value << YAML::Literal << c.scenario_yaml;
+    out << YAML::Key << "resolved" << YAML::Value
+        << resolved_fingerprint(e, static_cast<std::size_t>(&c - e.conditions.data()));
     out << YAML::EndMap;
   }
   out << YAML::EndSeq << YAML::EndMap;
@@ -163,7 +165,7 @@ Experiment experiment_from_yaml(const std::string& text, const std::string& sour
     const YAML::Node doc = config::parse_yaml(text, source);
     // Written by experiment_to_yaml, but a file a user may edit: its keys as load_experiment checks them.
     static const std::set<std::string> kKnown = {"name", "trials", "first_seed", "set", "conditions"};
-    static const std::set<std::string> kConditionKnown = {"name", "set", "scenario"};
+    static const std::set<std::string> kConditionKnown = {"name", "set", "scenario", "resolved"};
     config::check_keys(doc, source, "", &kKnown);
     Experiment e;
     e.name = doc["name"].as<std::string>();
@@ -174,12 +176,13 @@ Experiment experiment_from_yaml(const std::string& text, const std::string& sour
     std::set<std::string> names;
     for (const auto& c : doc["conditions"]) {
       config::check_keys(c, source, "conditions[" + std::to_string(e.conditions.size()) + "]", &kConditionKnown);
-      ExperimentCondition cond{c["name"].as<std::string>(), {}, {}};
+      ExperimentCondition cond{c["name"].as<std::string>(), {}, {}, {}};
       if (!names.insert(cond.name).second) {
         throw ConfigError(source + ": conditions: '" + cond.name + "' given twice (each condition once)");
       }
       for (const auto& o : c["set"]) cond.overrides.push_back(o.as<std::string>());
       if (c["scenario"]) cond.scenario_yaml = c["scenario"].as<std::string>();
+      if (c["resolved"]) cond.resolved = c["resolved"].as<std::string>();
       e.conditions.push_back(std::move(cond));
     }
     return e;
@@ -238,6 +241,16 @@ Experiment experiment_of_scenarios(const std::vector<Scenario>& scenarios, const
     e.conditions.push_back(std::move(c));
   }
   return e;
+}
+
+std::string resolved_fingerprint(const Experiment& e, std::size_t condition) {
+  const std::string text = scenario_to_yaml(scenario_for(e, {condition, e.first_seed}));
+  constexpr std::uint64_t kFnvOffset = 14695981039346656037ull, kFnvPrime = 1099511628211ull;
+  std::uint64_t h = kFnvOffset;
+  for (const unsigned char byte : text) h = (h ^ byte) * kFnvPrime;
+  char hex[17];
+  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(h));
+  return hex;
 }
 
 Scenario scenario_for(const Experiment& e, const TrialKey& key) {
@@ -486,6 +499,14 @@ void prepare_output_dir(const Experiment& e, const std::string& out_dir, int ran
              old.conditions[c].scenario_yaml == e.conditions[c].scenario_yaml;
     }
     if (!same) throw ConfigError(out_dir + ": holds results of a different experiment (see its experiment.yaml)");
+    for (std::size_t c = 0; c < e.conditions.size(); ++c) {
+      const std::string& then = old.conditions[c].resolved;
+      if (!then.empty() && then != resolved_fingerprint(e, c)) {
+        throw ConfigError(out_dir + ": condition " + e.conditions[c].name +
+                          " resolves to another scenario than when its trials ran (a changed default, robot file "
+                          "or build): its trials would mix two models; run it into a new directory");
+      }
+    }
   }
   if (rank == 0) write_file_atomically(exp_path, experiment_to_yaml(e));
 }

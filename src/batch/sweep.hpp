@@ -30,7 +30,20 @@ struct ExperimentCondition {
   /// A whole scenario (config.yaml's text) the overrides start from; empty:
   /// the defaults. The Python module's sweeps of scenarios use it.
   std::string scenario_yaml;
+  /// The fingerprint of the condition's resolved scenario when its
+  /// experiment.yaml was written (resolved_fingerprint), read back on resume;
+  /// empty in a file written before 2026-12-18 (then nothing is compared).
+  std::string resolved;
 };
+
+/// A fingerprint (FNV-1a, 64 bits, in hex) of condition c's scenario as it
+/// resolves now, at the experiment's first seed: every value a trial reads
+/// (the compiled-in defaults, the robot file's contents, the overrides). A
+/// resume whose fingerprint differs from the one its experiment.yaml holds
+/// would mix trials of two models, and is refused. What the values do not
+/// describe (a change in the code itself) it cannot see.
+struct Experiment;
+std::string resolved_fingerprint(const Experiment& e, std::size_t condition);
 
 struct Experiment {
   std::string name;

@@ -17,8 +17,8 @@ Experiment two_conditions(const std::string& name, const std::vector<std::string
   Experiment e;
   e.name = name;
   e.base = base;
-  e.conditions = {{"FL/LCPG", {"world.legs=FL", "controller.variant=lcpg"}, {}},
-                  {"NL/LCPG", {"world.legs=NL", "controller.variant=lcpg"}, {}}};
+  e.conditions = {{"FL/LCPG", {"world.legs=FL", "controller.variant=lcpg"}, {}, {}},
+                  {"NL/LCPG", {"world.legs=NL", "controller.variant=lcpg"}, {}, {}}};
   return e;
 }
 

@@ -189,6 +189,49 @@ TEST(RunSweep, AStopBeforeTheFirstTrialRunsNoneAndKeepsThePlan) {
   EXPECT_TRUE(TrialLog(dir.string() + "/trials.jsonl").read().records.empty());
 }
 
+// A resume checks that each condition still resolves to the scenario its
+// trials ran with (the fingerprint its experiment.yaml keeps): after a
+// changed default, robot file or build the old and new trials would mix.
+TEST(RunSweep, AResumeWhoseConditionResolvesOtherwiseIsRefused) {
+  const auto dir = scarab::testing::make_temp_dir();
+  const Experiment e = experiment_of_scenarios(two_scenarios(), {}, 2, 1001, "x");
+  EXPECT_EQ(resolved_fingerprint(e, 0), resolved_fingerprint(e, 0));
+  EXPECT_NE(resolved_fingerprint(e, 0), resolved_fingerprint(e, 1));
+  Experiment heavier = e;
+  heavier.base = {"world.ball_params.mass_kg=2.5"};
+  EXPECT_NE(resolved_fingerprint(heavier, 0), resolved_fingerprint(e, 0));
+  const std::atomic<bool> stop{true};
+  SweepOptions options;
+  options.stop = &stop;
+  run_sweep(e, dir.string(), options);
+  const std::string path = (dir / "experiment.yaml").string();
+  const std::string written = scarab::testing::read_file(path);
+  const std::string fingerprint = resolved_fingerprint(e, 1);
+  ASSERT_NE(written.find("resolved: " + fingerprint), std::string::npos) << written;
+  EXPECT_NO_THROW(run_sweep(e, dir.string(), options));  // the same model resumes
+  // As if the trials had run under another model: the file keeps its fingerprint.
+  std::string edited = written;
+  edited.replace(edited.find(fingerprint), fingerprint.size(), "0123456789abcdef");
+  scarab::testing::write_file(path, edited);
+  try {
+    run_sweep(e, dir.string(), options);
+    ADD_FAILURE() << "resumed under another model";
+  } catch (const config::ConfigError& err) {
+    EXPECT_NE(std::string(err.what()).find("resolves to another scenario than when its trials ran"), std::string::npos)
+        << err.what();
+  }
+  // A file written before the fingerprint (no resolved key) resumes as before.
+  std::string old;
+  for (std::size_t at = 0, next; at < written.size(); at = next + 1) {
+    next = written.find('\n', at);
+    if (next == std::string::npos) next = written.size();
+    const std::string line = written.substr(at, next - at);
+    if (line.find("resolved:") == std::string::npos) old += line + "\n";
+  }
+  scarab::testing::write_file(path, old);
+  EXPECT_NO_THROW(run_sweep(e, dir.string(), options));
+}
+
 // The faults experiment must test what it names: its push and its IMU
 // dropouts come while the robot still rolls (until 2026-12-18 they came at
 // 5 s of gait, after every trial of the lab's ALPHA had ended, so those
