@@ -140,7 +140,11 @@ class Env {
   py::tuple reset(py::object seed) {
     ex::Scenario s = scenario_;
     if (!seed.is_none()) set_seed(s, seed);
-    auto runner = std::make_unique<ex::TrialRunner>(s);  // a throw leaves the environment as it was
+    std::unique_ptr<ex::TrialRunner> runner;  // a throw leaves the environment as it was
+    {
+      py::gil_scoped_release free_python;  // the model's building and the 2.5 s settling
+      runner = std::make_unique<ex::TrialRunner>(s);
+    }
     scenario_ = std::move(s);
     runner_ = std::move(runner);
     last_distance_m_ = 0.0;
