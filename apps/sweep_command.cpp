@@ -73,7 +73,8 @@ int run_merge(const MergeOptions& o) {
   std::map<std::string, experiments::TrialRecord> records;
   int damaged = 0;
   for (const std::string& dir : o.inputs) {
-    if (config::read_text_file(dir + "/experiment.yaml", "a shard's experiment.yaml") != exp_text) {
+    const std::string path = dir + "/experiment.yaml";
+    if (!experiments::same_plan(experiments::experiment_from_yaml(config::read_text_file(path, "a shard's experiment.yaml"), path), e)) {
       throw UsageError(dir + ": holds a different experiment than " + o.inputs.front());
     }
     const auto contents = experiments::TrialLog(dir + "/trials.jsonl").read();

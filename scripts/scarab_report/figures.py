@@ -39,9 +39,14 @@ def names_axis(ax, conditions):
 
 def bar_figure(conditions, values, errors, ylabel, title, out_dir, name, band=None):
     fig, ax = plt.subplots(figsize=(max(6, 0.45 * len(conditions) + 2), 4))
-    ax.bar(range(len(conditions)), values, yerr=errors, color="#55a868", capsize=3)
+    # Bars only where there is a value (a nan bar, or all-nan error bars,
+    # trouble this matplotlib); the others say "none" below.
+    shown = [i for i, v in enumerate(values) if v == v]
+    ax.bar(shown, [values[i] for i in shown], yerr=[0.0 if errors[i] != errors[i] else errors[i] for i in shown],
+           color="#55a868", capsize=3)
     if band:
         ax.axhspan(band[0], band[1], color="gray", alpha=0.15)
+    ax.set_xlim(-0.6, len(conditions) - 0.4)  # every condition's place, with a bar or none
     # A condition without a value (no successful trial) says so, not 0.
     for i, v in enumerate(values):
         if v != v:  # nan
@@ -58,7 +63,10 @@ def grouped_bars(conditions, series, ylabel, title, out_dir, name):
     fig, ax = plt.subplots(figsize=(max(6, 0.45 * len(conditions) + 2), 4))
     width = 0.8 / len(series)
     for k, (label, values) in enumerate(series):
-        ax.bar([i + (k - (len(series) - 1) / 2) * width for i in range(len(conditions))], values, width=width, label=label)
+        shown = [i for i, v in enumerate(values) if v == v]  # no bar for a condition without trials
+        ax.bar([i + (k - (len(series) - 1) / 2) * width for i in shown], [values[i] for i in shown], width=width,
+               label=label)
+    ax.set_xlim(-0.6, len(conditions) - 0.4)
     names_axis(ax, conditions)
     ax.set_ylabel(ylabel)
     ax.set_title(title)
@@ -141,11 +149,11 @@ def standard_figures(conditions, trials, out_dir, speed_band):
     figures = [("Success and failure kinds (Fig. 2D-F)", success_figure(conditions, out_dir))]
     sp = [c["speed_cm_per_s"] for c in conditions]
     figures.append(("Speed of successful trials (Fig. 2C)", bar_figure(
-        conditions, [value(s["mean"]) for s in sp], [s["std"] for s in sp], "cm/s",
+        conditions, [value(s["mean"]) for s in sp], [value(s["std"]) for s in sp], "cm/s",
         "Mean speed of successful trials (band: the paper's range)", out_dir, "speed", band=speed_band)))
     cot = [c["cost_of_transport"] for c in conditions]
     figures.append(("Cost of transport (Fig. 2G)", bar_figure(
-        conditions, [value(s["mean"]) for s in cot], [s["std"] for s in cot], "COT", "Cost of transport", out_dir,
+        conditions, [value(s["mean"]) for s in cot], [value(s["std"]) for s in cot], "COT", "Cost of transport", out_dir,
         "cost_of_transport")))
     figures.append(("Support patterns (Fig. 1E)", grouped_bars(
         conditions, [("tripod", [value(c["tripod_share"]["mean"]) for c in conditions]),

@@ -70,7 +70,9 @@ double stddev(const std::vector<double>& v) {
 }
 
 nlohmann::json stats(const std::vector<double>& v) {
-  return {{"mean", mean_or_none(v)}, {"std", stddev(v)}, {"n", v.size()}};
+  // No value: neither mean nor spread (null); one value: no spread (0).
+  const double spread = v.empty() ? std::numeric_limits<double>::quiet_NaN() : stddev(v);
+  return {{"mean", mean_or_none(v)}, {"std", spread}, {"n", v.size()}};
 }
 
 }  // namespace
@@ -253,6 +255,19 @@ std::string resolved_fingerprint(const Experiment& e, std::size_t condition) {
   return hex;
 }
 
+bool same_plan(const Experiment& a, const Experiment& b) {
+  if (a.name != b.name || a.trials != b.trials || a.first_seed != b.first_seed || a.base != b.base ||
+      a.conditions.size() != b.conditions.size()) {
+    return false;
+  }
+  for (std::size_t c = 0; c < a.conditions.size(); ++c) {
+    const ExperimentCondition &x = a.conditions[c], &y = b.conditions[c];
+    if (x.name != y.name || x.overrides != y.overrides || x.scenario_yaml != y.scenario_yaml) return false;
+    if (!x.resolved.empty() && !y.resolved.empty() && x.resolved != y.resolved) return false;
+  }
+  return true;
+}
+
 Scenario scenario_for(const Experiment& e, const TrialKey& key) {
   if (key.seed < 0 || key.seed > kMaxSeed) {
     throw ConfigError("seed " + std::to_string(key.seed) + " (allowed: 0 to " + std::to_string(kMaxSeed) + ")");
@@ -411,6 +426,13 @@ struct ConditionTally {
     }
   }
 
+  /// The Wilson interval; with no trial [0, 1] and no estimate (null).
+  nlohmann::json success_interval_json() const {
+    Interval w = wilson_interval(successes, trials);
+    if (trials == 0) w.estimate = std::numeric_limits<double>::quiet_NaN();
+    return interval_json(w);
+  }
+
   nlohmann::json to_json(const std::string& name, int planned_trials) const {
     nlohmann::json cj = {{"name", name},
                          {"condition", condition_json(condition)},
@@ -419,7 +441,7 @@ struct ConditionTally {
                          {"successes", successes},
                          {"success_rate", trials ? static_cast<double>(successes) / trials
                                                  : std::numeric_limits<double>::quiet_NaN()},  // none yet: null
-                         {"success_interval", interval_json(wilson_interval(successes, trials))},
+                         {"success_interval", success_interval_json()},
                          {"failures", failures},
                          {"speed_cm_per_s", stats(speed_cm_per_s)},
                          {"speed_leg_lengths_per_s", stats(speed_leg_lengths_per_s)},

@@ -45,6 +45,11 @@ struct ExperimentCondition {
 struct Experiment;
 std::string resolved_fingerprint(const Experiment& e, std::size_t condition);
 
+/// Whether two experiments plan the same trials of the same conditions (the
+/// same name, trials, first seed, settings and conditions; their
+/// fingerprints equal where both have one): shards of one experiment.
+bool same_plan(const Experiment& a, const Experiment& b);
+
 struct Experiment {
   std::string name;
   int trials = 5;

@@ -127,6 +127,10 @@ JointArray DynamixelRobot::read_leg_angles() {
   const std::span<bool> answered(leg_answered_.get(), leg_ids_.size());
   bus_.sync_read_into(xm430::kPresentPosition, leg_ids_, leg_counts_, answered);
   JointArray angles{};
+  // Kept angles stand in for a few silent servos, not for a dead bus.
+  if (keep_silent_ && std::none_of(answered.begin(), answered.end(), [](bool a) { return a; })) {
+    throw HardwareFault("no leg servo answers SYNC_READ Present Position");
+  }
   for (std::size_t k = 0; k < robot_.leg_joint_count(); ++k) {
     if (!answered[k] && keep_silent_) {
       angles[k] = last_angles_[k];

@@ -18,6 +18,7 @@ HilBridge::HilBridge(const Scenario& scenario, int imu_port, long wire_baud)
                                               scenario_.trial.imu_noise_deg,
                                               stream_seed(scenario_.seed, kImuNoiseStream));
   ball_start_ = world.ball_position();
+  warnings_after_placing_ = world.warning_count();
   bus_ = std::make_unique<hw::PtyBusEmulator>(wire_baud);
   bus_->with([&](hw::BusEmulator& bus) {
     const RobotDescription& robot = scenario_.robot;
@@ -79,6 +80,11 @@ void HilBridge::advance(hw::BusEmulator& bus) {
     }
   }
   plant_->write(targets);
+  // A MuJoCo warning ends a trial; here it ends the emulated bus (which then
+  // answers nothing, and `robot emulate` exits 3 with it): the write has
+  // stopped its physics at the warning, so stepping on would run the robot
+  // in slow motion, or replay time after a bad state's reset.
+  if (world_->warning_count() > warnings_after_placing_) throw sim::SimError(world_->first_warning());
   for (auto& [step, position] : kept_) {
     if (step == plant_->control_steps()) position = KeptPositions{world_->ball_position(), world_->torso_position(), world_->torso_yaw_deg()};
   }

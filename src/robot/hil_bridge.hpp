@@ -54,6 +54,7 @@ class HilBridge {
   std::optional<KeptPositions> positions_at(long control_step);
 
  private:
+  int warnings_after_placing_ = 0;  // the World's MuJoCo warnings when the bus began
   Scenario scenario_;
   std::unique_ptr<sim::World> world_;
   std::unique_ptr<sim::MujocoRobot> plant_;

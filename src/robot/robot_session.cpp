@@ -111,6 +111,8 @@ class RobotSession {
   /// The report with the loop's counts.
   RobotRunReport finish_report();
 
+  bool log_full_ = false;  // out of memory: no more samples
+
   hw::DynamixelRobot& robot_;
   Clock& clock_;
   const RobotRunOptions& options_;
@@ -279,7 +281,7 @@ void RobotSession::log_sample(const PlantReading& reading, const JointArray& goa
   s.feet.fill({kNotMeasured, kNotMeasured, kNotMeasured});
   s.ball_distance_m = kNotMeasured;
   s.body_distance_m = kNotMeasured;
-  if (!options_.log_dir.empty()) samples_.push_back(s);
+  if (!options_.log_dir.empty() && !log_full_) samples_.push_back(s);
 }
 
 void RobotSession::write_log(const RobotRunReport& report) const {
@@ -372,7 +374,9 @@ RobotRunReport RobotSession::run() {
     report_.exit_code = kExitHardwareFault;
     if (torque_on && !returning) hold_after_fault();
   } catch (const std::bad_alloc&) {
-    // The log outgrew memory: the robot is brought back like after a fault.
+    // The log outgrew memory: it takes no more samples, and the robot is
+    // brought back as after a fault (the way back allocates nothing more).
+    log_full_ = true;
     report_.reason = "out of memory (the log of a long run; run shorter, or without --log)";
     report_.exit_code = kExitHardwareFault;
     if (torque_on) hold_after_fault();
@@ -415,7 +419,11 @@ RobotRunReport run_robot(hw::DynamixelRobot& robot, const hw::DynamixelBus& bus,
   RobotSession session(robot, options, stop_requests, clock);
   RobotRunReport report = session.run();
   report.bus = bus.stats();
-  session.write_log(report);
+  try {
+    session.write_log(report);
+  } catch (const std::bad_alloc&) {
+    report.reason += "; the log could not be written (out of memory)";
+  }
   return report;
 }
 

@@ -116,8 +116,9 @@ struct RobotPortResult {
 /// a posture outside the joint limits, no or a malformed IMU source, a log
 /// directory that cannot be written, a port that does not open) throws
 /// config::ConfigError before anything moves; a hardware fault
-/// is the report's exit 3; a gait refused for the posture's roll (the
-/// robot holding its posture, torque on) the report's exit 2.
+/// is the report's exit 3; a servo that does not answer at the start
+/// (nothing moved), or a gait refused for the posture's roll or head-up
+/// pitch (the robot holding its posture, torque on), the report's exit 2.
 RobotPortResult run_robot_on_port(const RobotPortSession& session, const std::atomic<int>& stop_requests);
 
 }  // namespace scarab::experiments

@@ -23,7 +23,8 @@ std::string one_line(std::string text);
 void throw_on_error(const char* message) { throw SimError("MuJoCo error: " + one_line(message)); }
 /// MuJoCo's warnings through mju_warning, this thread's: those of mj_warning
 /// (also counted in mjData::warning) and any the engine raises directly,
-/// which no per-data counter holds. A World counts those since it was made.
+/// which no per-data counter holds. A World counts those its own physics
+/// steps raise (World::step), on whatever thread it steps.
 struct UserWarnings {
   long count = 0;
   std::string last;
@@ -115,7 +116,6 @@ void install_mujoco_handlers() {
 World::World(const WorldParams& params, const RobotDescription& robot, std::uint64_t terrain_seed) {
   set_imu_mount(robot.imu);
   install_mujoco_handlers();
-  user_warnings_at_start_ = t_user_warnings.count;
   mjcf_ = build_world_mjcf(params, robot);
   model_ = compiled_copy(mjcf_);
   if (params.terrain_kind == TerrainKind::Uneven) {
@@ -130,7 +130,6 @@ World::World(const WorldParams& params, const RobotDescription& robot, std::uint
 
 World::World(const std::string& model_path) {
   install_mujoco_handlers();
-  user_warnings_at_start_ = t_user_warnings.count;
   char error[1024] = "";
   if (!std::ifstream(model_path)) throw SimError(model_path + ": cannot open the model file");
   model_ = mj_loadXML(model_path.c_str(), nullptr, error, sizeof(error));
@@ -227,7 +226,12 @@ void World::step() {
       data_->ctrl[actuator_[k]] = set_point_[k];
     }
   }
+  const long before = t_user_warnings.count;
   mj_step(model_, data_);
+  if (t_user_warnings.count != before) {
+    direct_warnings_ += t_user_warnings.count - before;
+    last_direct_warning_ = t_user_warnings.last;
+  }
 }
 
 void World::scale_servo_torque(std::size_t joint, double factor) {
@@ -510,7 +514,7 @@ int World::warning_count() const {
     // video), not the physics': a trial with a video fails as one without.
     if (k != mjWARN_VGEOMFULL) n += data_->warning[k].number;
   }
-  if (n == 0) n += static_cast<int>(t_user_warnings.count - user_warnings_at_start_);
+  if (n == 0) n += static_cast<int>(direct_warnings_);
   return n;
 }
 
@@ -521,7 +525,7 @@ std::string World::first_warning() const {
   for (int k = 0; k < mjNWARNING; ++k) {
     if (k != mjWARN_VGEOMFULL && data_->warning[k].number > 0) return std::string("MuJoCo warning: ") + names[k];
   }
-  if (t_user_warnings.count > user_warnings_at_start_) return "MuJoCo warning: " + t_user_warnings.last;
+  if (direct_warnings_ > 0) return "MuJoCo warning: " + last_direct_warning_;
   return {};
 }
 

@@ -203,8 +203,8 @@ class World {
   /// MuJoCo warnings raised so far (any is a failure of the trial), and the
   /// name of the first one: mjData's counters (but a full scene, which is
   /// the renderer's) and, where they hold none, what mju_warning was called
-  /// with on this thread since this World was made (the engine's direct
-  /// warnings, which no counter holds).
+  /// with within this World's steps (the engine's direct warnings, which no
+  /// counter holds).
   int warning_count() const;
   std::string first_warning() const;
 
@@ -243,7 +243,8 @@ class World {
 
   mjModel* model_ = nullptr;
   mjData* data_ = nullptr;
-  long user_warnings_at_start_ = 0;  // this thread's mju_warning calls before this World
+  long direct_warnings_ = 0;         // mju_warning calls within this World's steps
+  std::string last_direct_warning_;  // the last one's message
   std::string mjcf_;
   std::array<int, kMaxJoints> actuator_{};
   std::array<int, kMaxJoints> joint_qpos_{};

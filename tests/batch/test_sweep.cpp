@@ -140,6 +140,8 @@ TEST(PlannedRecords, AreThePlannedTrialsEachOnceInTheExperimentsOrder) {
   const nlohmann::json only_a = summarize(e, {record(0, 10, 2.0)});
   EXPECT_TRUE(std::isnan(only_a["conditions"][1]["success_rate"].get<double>()));
   EXPECT_NE(only_a.dump().find("\"success_rate\":null"), std::string::npos);
+  EXPECT_TRUE(only_a["conditions"][1]["success_interval"]["estimate"].is_null());
+  EXPECT_TRUE(std::isnan(only_a["conditions"][1]["speed_cm_per_s"]["std"].get<double>()));
 }
 
 // The resolved experiment.yaml a sweep writes is read back on resume; a
@@ -230,6 +232,23 @@ TEST(RunSweep, AResumeWhoseConditionResolvesOtherwiseIsRefused) {
   }
   scarab::testing::write_file(path, old);
   EXPECT_NO_THROW(run_sweep(e, dir.string(), options));
+}
+
+// Shards merge when they plan the same trials: a shard resumed since (its
+// experiment.yaml now with fingerprints) still matches one written before
+// them, but not one whose fingerprint differs.
+TEST(SamePlan, ComparesFingerprintsOnlyWhereBothHaveOne) {
+  const Experiment e = experiment_of_scenarios(two_scenarios(), {"a", "b"}, 2, 10, "two");
+  Experiment with = experiment_from_yaml(experiment_to_yaml(e), "with");
+  ASSERT_FALSE(with.conditions[0].resolved.empty());
+  EXPECT_TRUE(same_plan(with, e));
+  EXPECT_TRUE(same_plan(e, with));
+  Experiment other = with;
+  other.conditions[0].resolved = "0123456789abcdef";
+  EXPECT_FALSE(same_plan(other, with));
+  other = with;
+  other.trials = 3;
+  EXPECT_FALSE(same_plan(other, with));
 }
 
 // The faults experiment must test what it names: its push and its IMU

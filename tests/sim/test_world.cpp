@@ -152,21 +152,29 @@ World make(BallKind ball, TerrainKind terrain, LegSetup legs) {
 }
 
 // Every MuJoCo warning fails a trial: those mjData counts, and one the
-// engine raises through mju_warning alone; a full scene is the renderer's
-// (a video's), not the physics', and fails nothing.
+// engine raises through mju_warning alone within a step; a full scene is
+// the renderer's (a video's), not the physics', and fails nothing, though
+// MuJoCo also passes it to mju_warning.
 TEST(WorldModel, EveryPhysicsWarningCountsAndARenderersDoesNot) {
   World world(experiments::default_scenario().world, alpha_robot_description(), 1);
   EXPECT_EQ(world.warning_count(), 0);
-  world.data()->warning[mjWARN_VGEOMFULL].number = 1;
+  mj_warning(world.data(), mjWARN_VGEOMFULL, 2000);  // as mjv_updateScene does
   EXPECT_EQ(world.warning_count(), 0);
   EXPECT_EQ(world.first_warning(), "");
-  mju_warning("an engine warning\nwith two lines");
+  mju_warning("a warning of another World or of no step");
+  world.step();
+  EXPECT_EQ(world.warning_count(), 0);
+  // A warning the engine raises directly in this World's step: a user
+  // callback stands in for it (MuJoCo calls it from mj_step).
+  mjcb_control = [](const mjModel*, mjData*) { mju_warning("an engine warning\nwith two lines"); };
+  world.step();
+  mjcb_control = nullptr;
   EXPECT_EQ(world.warning_count(), 1);
   EXPECT_EQ(world.first_warning(), "MuJoCo warning: an engine warning with two lines");
-  World later(experiments::default_scenario().world, alpha_robot_description(), 1);
-  EXPECT_EQ(later.warning_count(), 0);  // counted from its making on
-  later.data()->warning[mjWARN_BADQACC].number = 1;
-  EXPECT_EQ(later.first_warning(), "MuJoCo warning: bad qacc");
+  World other(experiments::default_scenario().world, alpha_robot_description(), 1);
+  EXPECT_EQ(other.warning_count(), 0);  // another World's warnings are not its own
+  other.data()->warning[mjWARN_BADQACC].number = 1;
+  EXPECT_EQ(other.first_warning(), "MuJoCo warning: bad qacc");
 }
 
 TEST(WorldModel, FootFrictionDependsOnWhatItTouches) {
