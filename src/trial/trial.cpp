@@ -147,7 +147,16 @@ TrialRunner::TrialRunner(const Scenario& scenario)
       strokes_(ground_legs(supports_), legs_.count),
       wall_(WallRule{scenario.trial.parallel_tolerance_deg, scenario.trial.parallel_window_s,
                      scenario.trial.parallel_hold_s, scenario.trial.parallel_spread_deg}) {
-  Scenario& s = scenario_;
+  if (const std::string sim_error = place_and_settle(); !sim_error.empty()) {
+    end(TrialEnd::Unstable);
+    result_.failure_detail = sim_error;
+    return;
+  }
+  begin_gait();
+}
+
+std::string TrialRunner::place_and_settle() {
+  const Scenario& s = scenario_;
   // A MuJoCo error (its solver's stack outgrown, ...) while placing or
   // settling ends the trial as unstable with its record, as a warning does,
   // so that a sweep goes on (its message: "MuJoCo error: ...").
@@ -172,11 +181,11 @@ TrialRunner::TrialRunner(const Scenario& scenario)
   } catch (const sim::SimError& e) {
     sim_error = std::string(e.what()) + " while settling";
   }
-  if (!sim_error.empty()) {
-    end(TrialEnd::Unstable);
-    result_.failure_detail = sim_error;
-    return;
-  }
+  return sim_error;
+}
+
+void TrialRunner::begin_gait() {
+  Scenario& s = scenario_;
   s.controller.roc.pitch_reference_deg = result_.pitch_reference_deg = loop_->pitch_reference_deg();
   if (const auto servo = faulty_servo_index(s.trial.faults, s.robot)) {
     world_->scale_servo_torque(*servo, s.trial.faults.servo_torque_factor);

@@ -239,6 +239,12 @@ class TrialRunner {
   void walking_monitors(const TrialSample& sample);
   /// The simulated ALPHA behind the decorators of trial.faults.
   void make_plant();
+  /// Places the robot, makes the plant and the loop, and runs the ramp to
+  /// the posture and the pitch reference's hold; a MuJoCo error on the way,
+  /// named with its stage, or empty.
+  std::string place_and_settle();
+  /// theta_r taken, the faults armed, the gait's starting figures kept.
+  void begin_gait();
   /// The failure signals of the samples so far (the ball's NaN in walking).
   FailureSignals task_signals() const;
   /// Ends the trial as `how`: success, or the failure its signals give.
