@@ -162,8 +162,10 @@ int run_check(const RobotOptions& o) {
   hw::DynamixelRobot plant(bus, robot, nullptr, /*dry_run=*/true, clock);
   std::vector<std::string> problems;
   std::vector<std::string> wrong_model;
-  for (int id : plant.missing_servos(&wrong_model)) problems.push_back("servo " + std::to_string(id) + ": no reply");
+  const std::vector<int> missing = plant.missing_servos(&wrong_model);
+  for (int id : missing) problems.push_back("servo " + std::to_string(id) + ": no reply");
   problems.insert(problems.end(), wrong_model.begin(), wrong_model.end());
+  for (const std::string& p : plant.status_return_problems(missing)) problems.push_back(p);
   const auto health = plant.read_health();
   for (const auto& h : health) {
     if (!h.answered) continue;

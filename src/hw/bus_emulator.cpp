@@ -96,6 +96,7 @@ EmulatedServo& BusEmulator::add_servo(std::uint8_t id, double present_position_r
   s.set(xm430::kMaxPositionLimit, xm430::kMaxPositionCount);
   s.set(xm430::kMinPositionLimit, xm430::kMinPositionCount);
   s.set(xm430::kPositionPGain, kFactoryPositionPGain);
+  s.set(xm430::kStatusReturnLevel, xm430::kStatusReturnAll);
   const auto count = static_cast<std::uint32_t>(position_count(present_position_rad));
   s.set(xm430::kPresentPosition, count);
   s.set(xm430::kGoalPosition, count);
@@ -175,7 +176,7 @@ Bytes BusEmulator::handle_sync_read(const protocol2::Packet& p) {
   const auto length = static_cast<std::uint16_t>(protocol2::read_le(std::span(p.params).subspan(2), 2));
   Bytes out;
   for (std::size_t k = 4; k < p.params.size(); ++k) {
-    if (EmulatedServo* s = servo(p.params[k])) {
+    if (EmulatedServo* s = servo(p.params[k]); s && s->get(xm430::kStatusReturnLevel) > 0) {
       const Bytes r = read_reply(*s, address, length);
       out.insert(out.end(), r.begin(), r.end());
     }
@@ -188,7 +189,7 @@ Bytes BusEmulator::handle_bulk_read(const protocol2::Packet& p) {
   Bytes out;
   for (std::size_t k = 0; k + kEntrySize <= p.params.size(); k += kEntrySize) {
     const auto entry = std::span(p.params).subspan(k, kEntrySize);
-    if (EmulatedServo* s = servo(entry[0])) {
+    if (EmulatedServo* s = servo(entry[0]); s && s->get(xm430::kStatusReturnLevel) > 0) {
       const Bytes r = read_reply(*s, static_cast<std::uint16_t>(protocol2::read_le(entry.subspan(1), 2)),
                                  static_cast<std::uint16_t>(protocol2::read_le(entry.subspan(3), 2)));
       out.insert(out.end(), r.begin(), r.end());
@@ -232,6 +233,7 @@ Bytes BusEmulator::handle(const protocol2::Packet& p) {
       return reply(*s, 0, params);
     }
     case Instruction::Read: {
+      if (s->get(xm430::kStatusReturnLevel) == 0) return {};  // PING only
       if (p.params.size() != 4) return reply(*s, static_cast<std::uint8_t>(StatusError::DataLengthError), {});
       return read_reply(*s, static_cast<std::uint16_t>(protocol2::read_le(p.params, 2)),
                         static_cast<std::uint16_t>(protocol2::read_le(std::span(p.params).subspan(2), 2)));
@@ -239,7 +241,9 @@ Bytes BusEmulator::handle(const protocol2::Packet& p) {
     case Instruction::Write: {
       if (p.params.size() < 3) return reply(*s, static_cast<std::uint8_t>(StatusError::DataLengthError), {});
       const auto address = static_cast<std::uint16_t>(protocol2::read_le(p.params, 2));
-      return reply(*s, write_data(*s, address, std::span(p.params).subspan(2)), {});
+      const std::uint8_t error = write_data(*s, address, std::span(p.params).subspan(2));
+      // Below level 2 a WRITE is done but not answered.
+      return s->get(xm430::kStatusReturnLevel) >= xm430::kStatusReturnAll ? reply(*s, error, {}) : Bytes{};
     }
     case Instruction::Reboot: {
       Bytes r = reply(*s, 0, {});

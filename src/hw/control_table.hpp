@@ -31,6 +31,10 @@ inline constexpr Entry kMinPositionLimit{"Min Position Limit", 52, 4};  // defau
 inline constexpr Entry kTorqueEnable{"Torque Enable", 64, 1};
 /// Entries below this address are EEPROM: locked while torque is on.
 inline constexpr std::uint16_t kRamStart = kTorqueEnable.address;
+/// Which instructions a servo answers: 0 PING only, 1 PING and READs, 2
+/// every one (the factory's; scarab waits for a reply to each WRITE).
+inline constexpr Entry kStatusReturnLevel{"Status Return Level", 68, 1};
+inline constexpr std::uint32_t kStatusReturnAll = 2;
 inline constexpr Entry kHardwareErrorStatus{"Hardware Error Status", 70, 1};
 inline constexpr Entry kPositionDGain{"Position D Gain", 80, 2};
 inline constexpr Entry kPositionIGain{"Position I Gain", 82, 2};

@@ -203,6 +203,25 @@ std::vector<SettingMismatch> DynamixelRobot::setting_mismatches() {
   return out;
 }
 
+std::vector<std::string> DynamixelRobot::status_return_problems(const std::vector<int>& skip) {
+  std::vector<std::string> out;
+  for (std::uint8_t id : all_ids_) {
+    if (std::find(skip.begin(), skip.end(), static_cast<int>(id)) != skip.end()) continue;
+    std::uint32_t level = 0;
+    try {
+      level = bus_.read(id, xm430::kStatusReturnLevel);
+    } catch (const HardwareFault&) {
+      level = 0;  // it answered PING (missing_servos) but not READ
+    }
+    if (level == xm430::kStatusReturnAll) continue;
+    std::string joint;
+    joint_of_id(id, &joint);
+    out.push_back(servo_label(id, joint) + ": Status Return Level " + std::to_string(level) +
+                  " (scarab needs 2, a reply to every instruction: set it with the Dynamixel Wizard)");
+  }
+  return out;
+}
+
 void DynamixelRobot::configure_servos() {
   for (std::uint8_t id : all_ids_) {
     const bool torque_on = bus_.read(id, xm430::kTorqueEnable) != 0;

@@ -79,6 +79,12 @@ class DynamixelRobot final : public Plant {
   void configure_servos();
   /// Every setting that differs from the robot file's now (reads only).
   std::vector<SettingMismatch> setting_mismatches();
+  /// Servos whose Status Return Level is not 2 (every instruction answered),
+  /// one line each: scarab waits for each WRITE's reply, so a servo at 1
+  /// would time out on the first setting written and one at 0 on any READ.
+  /// Reads only (a READ that gets no reply is read as level 0); the ids in
+  /// `skip` (servos already known not to answer) are not read.
+  std::vector<std::string> status_return_problems(const std::vector<int>& skip = {});
   /// Torque on for every servo; only after read_leg_angles() and
   /// read_body_angles() succeeded (std::logic_error otherwise), so that the
   /// first goals can start where the joints are. Goal Position is first

@@ -156,6 +156,7 @@ void RobotSession::check_servos() {
     throw NotTheRobotFilesServos{"servo(s) " + ids + " do not answer (check wiring, power, IDs and baud rate)"};
   }
   if (!wrong_model.empty()) throw NotTheRobotFilesServos{wrong_model.front()};
+  if (const auto silent = robot_.status_return_problems(); !silent.empty()) throw NotTheRobotFilesServos{silent.front()};
 }
 
 /// The first goal may lie at most one rate-limit step from where a joint

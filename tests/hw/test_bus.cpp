@@ -71,6 +71,20 @@ TEST(Bus, ReadWriteAndTheEmulatorsControlTable) {
   EXPECT_EQ(b.bus.read(21, xm430::kPresentPosition), 5000u);
 }
 
+// The emulator answers as its Status Return Level says: 2 every
+// instruction, 1 PING and READs (a WRITE is done, unanswered), 0 PING only.
+TEST(Bus, TheEmulatorAnswersAsItsStatusReturnLevelSays) {
+  BusInProcess b({21});
+  EXPECT_EQ(b.bus.read(21, xm430::kStatusReturnLevel), 2u);  // the factory's
+  b.emulator.servo(21)->set(xm430::kStatusReturnLevel, 1);
+  EXPECT_EQ(b.bus.read(21, xm430::kStatusReturnLevel), 1u);
+  EXPECT_THROW(b.bus.write(21, xm430::kTorqueEnable, 1), HardwareFault);  // done, but no reply
+  EXPECT_EQ(b.bus.read(21, xm430::kTorqueEnable), 1u);
+  b.emulator.servo(21)->set(xm430::kStatusReturnLevel, 0);
+  EXPECT_TRUE(b.bus.ping(21));
+  EXPECT_THROW(b.bus.read(21, xm430::kStatusReturnLevel), HardwareFault);
+}
+
 TEST(Bus, SyncWriteThenSyncReadOfEveryServo) {
   BusInProcess b({11, 12, 13});
   for (std::uint8_t id : {11, 12, 13}) b.bus.write(id, xm430::kTorqueEnable, 1);

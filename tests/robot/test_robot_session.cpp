@@ -674,6 +674,24 @@ bool torque_ever_enabled(Rig& rig) {
   });
 }
 
+// A servo that answers PING but not every instruction (Status Return Level
+// 1 or 0, a common tweak for speed) would time out on the first setting
+// written, its cause hidden: refused at the start, nothing moved, exit 2.
+TEST(RobotSession, AServoThatDoesNotAnswerEveryInstructionIsRefusedAtTheStart) {
+  for (const std::uint32_t level : {1u, 0u}) {
+    Rig rig;
+    rig.on_emulator([level](hw::BusEmulator& e) {
+      e.servo(33)->set(hw::xm430::kStatusReturnLevel, level);
+      return 0;
+    });
+    const RobotRunReport report = rig.run();
+    EXPECT_EQ(report.exit_code, kExitBadInput) << level;
+    EXPECT_NE(report.reason.find("servo 33 (L2.FT): Status Return Level " + std::to_string(level)), std::string::npos)
+        << report.reason;
+    EXPECT_FALSE(torque_ever_enabled(rig));
+  }
+}
+
 TEST(RobotSession, AMissingServoOrAJointFarOutsideItsLimitsMovesNothing) {
   {
     Rig rig;
