@@ -113,8 +113,11 @@ struct Node {
   /// both, and the first would silently win).
   /// A node written as a list or a single value where keys belong is named
   /// as such (else every key would read as "missing").
-  void only(const std::set<std::string>& known) const {
+  void require_map() const {
     if (!node.IsMap()) fail("", node.IsSequence() ? "expected key: value lines, got a list" : "expected key: value lines");
+  }
+  void only(const std::set<std::string>& known) const {
+    require_map();
     config::check_keys(node, source, where, &known);
   }
   bool has(const std::string& key) const { return node[key].IsDefined() && !node[key].IsNull(); }
@@ -328,7 +331,7 @@ void read_speed_range(const Node& n, PartSpec& p) {
 }
 
 PartKind read_part_kind(const Node& n) {
-  if (!n.node.IsMap()) n.fail("", n.node.IsSequence() ? "expected key: value lines, got a list" : "expected key: value lines");
+  n.require_map();  // its keys depend on its kind: only() comes after
   const std::string kind = n.text("kind");
   const auto it = std::find(kPartKindNames.begin(), kPartKindNames.end(), kind);
   if (it == kPartKindNames.end()) {

@@ -148,14 +148,14 @@ std::string experiment_to_yaml(const Experiment& e) {
   for (const auto& o : e.base) out << o;
   out << YAML::EndSeq;
   out << YAML::Key << "conditions" << YAML::Value << YAML::BeginSeq;
-  for (const auto& c : e.conditions) {
+  for (std::size_t k = 0; k < e.conditions.size(); ++k) {
+    const ExperimentCondition& c = e.conditions[k];
     out << YAML::BeginMap << YAML::Key << "name" << YAML::Value << c.name;
     out << YAML::Key << "set" << YAML::Value << YAML::BeginSeq;
     for (const auto& o : c.overrides) out << o;
     out << YAML::EndSeq;
     if (!c.scenario_yaml.empty()) out << YAML::Key << "scenario" << YAML::Value << YAML::Literal << c.scenario_yaml;
-    out << YAML::Key << "resolved" << YAML::Value
-        << resolved_fingerprint(e, static_cast<std::size_t>(&c - e.conditions.data()));
+    out << YAML::Key << "resolved" << YAML::Value << resolved_fingerprint(e, k);
     out << YAML::EndMap;
   }
   out << YAML::EndSeq << YAML::EndMap;
